@@ -160,7 +160,7 @@ pub fn time_sequence(
     seq: &[ptsc::control::presets::SequenceStep],
     passes: usize,
     base: &ControllerSettings,
-) -> Result<(Vec<f64>, usize), Box<dyn std::error::Error>> {
+) -> Result<(Vec<f64>, usize, Profile), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{apply_sequence_targets, HumanoidStack};
     let gains = HumanoidGains::default();
     let settings = ControllerSettings { formulation, ..base.clone() };
@@ -168,12 +168,22 @@ pub fn time_sequence(
     let mut data = ptsc::model::Data::new(model);
     let mut samples = Vec::with_capacity(seq.len() * passes);
     let mut not_ok = 0;
+    let mut parts: [Vec<f64>; 4] = Default::default();
+    let mut iterations = Vec::new();
     for pass in 0..passes.max(2) {
         for step in seq {
             apply_sequence_targets(model, &mut ctrl, &ids, &gains, step, &mut data)?;
             let out = ctrl.step(model, &step.q, &step.v, step.support)?;
             if pass > 0 {
                 samples.push(out.timing.total * 1e6);
+                let t = &out.timing;
+                for (part, x) in parts.iter_mut().zip([t.dynamics, t.operational, t.assembly, t.solve]) {
+                    part.push(x * 1e6);
+                }
+                iterations.resize(out.levels.len(), 0.0);
+                for (it, level) in iterations.iter_mut().zip(&out.levels) {
+                    *it += level.iterations as f64;
+                }
                 if out.status != ptsc::control::ControlStatus::Ok {
                     not_ok += 1;
                     if std::env::var("PTSC_BENCH_VERBOSE").is_ok() && pass == 1 {
@@ -183,7 +193,27 @@ pub fn time_sequence(
             }
         }
     }
-    Ok((samples, not_ok))
+    let n = samples.len().max(1) as f64;
+    let profile = Profile {
+        parts_us: parts.map(|mut p| median_p95(&mut p).0),
+        mean_iterations: iterations.iter().map(|i| i / n).collect(),
+    };
+    Ok((samples, not_ok, profile))
+}
+
+/// Where a control step's time goes: medians of each part and mean iterations per level.
+pub struct Profile {
+    /// Medians (µs) of dynamics quantities, operational-space quantities (H⁻¹ solves, Λ, b_t), assembly, solves.
+    pub parts_us: [f64; 4],
+    pub mean_iterations: Vec<f64>,
+}
+
+impl std::fmt::Display for Profile {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let [d, o, a, s] = self.parts_us;
+        let its: Vec<String> = self.mean_iterations.iter().map(|i| format!("{i:.1}")).collect();
+        write!(f, "dynamics {d:.1} operational {o:.1} assembly {a:.1} solves {s:.1} µs; iterations per level {}", its.join(" / "))
+    }
 }
 
 /// Median and 95th percentile.
@@ -203,9 +233,10 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
                 continue;
             }
-            let (mut samples, not_ok) = time_sequence(model, form, &seq, passes, settings)?;
+            let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, settings)?;
             let (median, p95) = median_p95(&mut samples);
             println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved)", samples.len());
+            println!("  profile: {profile}");
             medians.push((median, p95));
         }
         if medians.len() == 2 {
