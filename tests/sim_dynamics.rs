@@ -1,5 +1,5 @@
-//! The simulator's integrator without contacts: its split ABA against
-//! `dynamics::aba_with_external_forces`, free fall against the analytic
+//! The simulator's integrator without contacts: one step (ABA split around
+//! the push wrenches, damping, joint limits) against v + Δt·`dynamics::aba_with_external_forces`, free fall against the analytic
 //! trajectory, and energy and momentum conservation with their first-order
 //! error scaling.
 

@@ -13,7 +13,7 @@ mod jacobians;
 mod kinematics;
 mod rnea;
 
-pub use aba::{aba, aba_with_external_forces};
+pub use aba::{aba, aba_accelerations, aba_kinematics, aba_with_external_forces};
 pub use centroidal::{ccrba, centroidal_momentum};
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};

@@ -1,7 +1,7 @@
 //! The workspace of the algorithms: every buffer is sized once in [`Data::new`].
 
 use super::Model;
-use crate::spatial::{Force, Inertia, Matrix3, Matrix6, Motion, Transform, Vector3, Vector6};
+use crate::spatial::{ArticulatedInertia, Force, Inertia, Matrix3, Motion, Transform, Vector3};
 use nalgebra::{DMatrix, DVector};
 
 /// Results and scratch space of the dynamics algorithms for one [`Model`].
@@ -49,13 +49,41 @@ pub struct Data {
     pub centroidal_inertia: Matrix3<f64>,
     /// A body or point Jacobian, 6 x nv, rows [angular; linear], world axes (scratch for callers).
     pub jacobian: DMatrix<f64>,
-    // ABA scratch.
-    pub(crate) articulated_inertia: Vec<Matrix6<f64>>,
-    pub(crate) articulated_bias: Vec<Vector6<f64>>,
-    pub(crate) aba_u_matrix: Vec<Matrix6<f64>>,
-    pub(crate) aba_d_inverse: Vec<Matrix6<f64>>,
-    pub(crate) aba_u: Vec<Vector6<f64>>,
+    // ABA scratch: articulated inertias Iᴬ and bias forces pᴬ, and what pass 2
+    // leaves for pass 3, in one array per joint kind (indexed by body) so that
+    // no step copies more than its own joint's numbers.
+    pub(crate) articulated_inertia: Vec<ArticulatedInertia>,
+    pub(crate) articulated_bias: Vec<Force>,
+    pub(crate) aba_hinge: Vec<HingeSolve>,
+    pub(crate) aba_ball: Vec<BallSolve>,
+    pub(crate) aba_free: Vec<FreeSolve>,
     pub(crate) velocity_product: Vec<Motion>,
+}
+
+/// ABA, hinge: U = Iᴬ S (angular and linear parts), 1/D, u = τ − Sᵀ pᴬ.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct HingeSolve {
+    pub u_ang: Vector3<f64>,
+    pub u_lin: Vector3<f64>,
+    pub d_inv: f64,
+    pub u: f64,
+}
+
+/// ABA, ball joint: U = [A; Bᵀ] (6×3, as two 3×3 blocks), D⁻¹, u.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct BallSolve {
+    pub u_ang: Matrix3<f64>,
+    pub u_lin: Matrix3<f64>,
+    pub d_inv: Matrix3<f64>,
+    pub u: Vector3<f64>,
+}
+
+/// ABA, free joint (always a child of the world): Iᴬ, the armature, and u.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FreeSolve {
+    pub inertia: ArticulatedInertia,
+    pub armature: [f64; 6],
+    pub u: Force,
 }
 
 impl Data {
@@ -83,11 +111,11 @@ impl Data {
             centroidal_momentum_bias: Force::ZERO,
             centroidal_inertia: Matrix3::zeros(),
             jacobian: DMatrix::zeros(6, nv),
-            articulated_inertia: vec![Matrix6::zeros(); n],
-            articulated_bias: vec![Vector6::zeros(); n],
-            aba_u_matrix: vec![Matrix6::zeros(); n],
-            aba_d_inverse: vec![Matrix6::zeros(); n],
-            aba_u: vec![Vector6::zeros(); n],
+            articulated_inertia: vec![ArticulatedInertia::ZERO; n],
+            articulated_bias: vec![Force::ZERO; n],
+            aba_hinge: vec![HingeSolve::default(); n],
+            aba_ball: vec![BallSolve::default(); n],
+            aba_free: vec![FreeSolve { inertia: ArticulatedInertia::ZERO, armature: [0.0; 6], u: Force::ZERO }; n],
             velocity_product: vec![Motion::ZERO; n],
         }
     }

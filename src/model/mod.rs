@@ -15,6 +15,7 @@ mod joint;
 pub use builder::{BodySpec, JointSpec, ModelBuilder};
 pub use config::MujocoConversion;
 pub use data::Data;
+pub(crate) use data::{BallSolve, FreeSolve, HingeSolve};
 pub use joint::{quaternion_rotation, unit_quaternion, Joint, JointKind};
 
 use crate::error::InputError;

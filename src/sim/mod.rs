@@ -32,9 +32,9 @@
 //! ω this scheme is stable for ω·Δt < 2 and does not pump energy (it conserves a
 //! modified energy); a damper b on mass m adds the condition b·Δt/m < 2, more
 //! precisely ω²Δt² + 2(b/m)Δt < 4. One step costs one ABA, split around the
-//! contact computation so that its first pass (poses, twists) also serves the
-//! contacts (`articulated.rs`: about 3 µs per standing step in all, where
-//! `dynamics::aba` alone takes about 6 µs).
+//! contact computation (`dynamics::aba_kinematics`, then the contacts, then
+//! `dynamics::aba_accelerations`) so that its first pass (poses, twists) also
+//! serves the contacts.
 //!
 //! # Step size and contact parameters
 //!
@@ -115,7 +115,6 @@
 //! flags `StepOutput::status`, and keeps the last good state.
 
 mod actuators;
-mod articulated;
 mod contact;
 mod limits;
 mod output;

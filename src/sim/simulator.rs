@@ -1,14 +1,13 @@
 //! The [`Simulator`]: owns the state and advances it by fixed steps.
 
 use super::actuators::Actuators;
-use super::articulated::Articulated;
 use super::contact::{build_points, cap_damping, Anchor, BodyGroup, ContactKind, ContactPass, ContactPoint};
 use super::limits::JointLimits;
 use super::output::{SimStatus, StepOutput};
 use super::push::{Push, MAX_PUSHES};
 use super::settings::SimSettings;
 use super::terrain::{HeightBound, Terrain};
-use crate::dynamics::{kinetic_energy, potential_energy};
+use crate::dynamics::{aba_accelerations, aba_kinematics, kinetic_energy, potential_energy};
 use crate::error::{check_vector, InputError, SimError};
 use crate::model::{Data, Model};
 use crate::spatial::{Force, Vector3};
@@ -33,7 +32,6 @@ pub struct Simulator {
     terrain: Terrain,
     bound: HeightBound,
     data: Data,
-    articulated: Articulated,
     q: Vec<f64>,
     v: Vec<f64>,
     /// Time set by `reset`/`set_time`, and the steps taken since: t = t0 + n·Δt (no drift from summing Δt).
@@ -51,7 +49,6 @@ pub struct Simulator {
     f_ext: Vec<Force>,
     q_next: Vec<f64>,
     v_next: Vec<f64>,
-    qacc: Vec<f64>,
     output: StepOutput,
 }
 
@@ -106,8 +103,6 @@ impl Simulator {
         Ok(Simulator {
             bound: terrain.height_bound(),
             data: Data::new(&model),
-            articulated: Articulated::new(&model),
-            qacc: vec![0.0; model.nv],
             q_next: q.clone(),
             v_next: v.clone(),
             q,
@@ -309,7 +304,7 @@ impl Simulator {
         self.output.joints_at_limit = self.limits.apply(&self.q, &self.v, &mut self.tau);
 
         // Kinematics at (q, v), then contacts and pushes as body wrenches.
-        self.articulated.kinematics(model, &mut self.data, &self.q, &self.v);
+        aba_kinematics(model, &mut self.data, &self.q, &self.v);
         self.f_ext.iter_mut().for_each(|f| *f = Force::ZERO);
         let pass = ContactPass {
             settings: &self.settings.contact,
@@ -334,9 +329,8 @@ impl Simulator {
         self.output.summarize(|i| points[i].kind == ContactKind::Sole);
 
         // Dynamics and the semi-implicit Euler update.
-        self.articulated
-            .accelerations(model, &self.data, &self.tau, &self.f_ext, &mut self.qacc);
-        for ((vn, v), a) in self.v_next.iter_mut().zip(&self.v).zip(&self.qacc) {
+        let qacc = aba_accelerations(model, &mut self.data, &self.tau, Some(&self.f_ext));
+        for ((vn, v), a) in self.v_next.iter_mut().zip(&self.v).zip(qacc.iter()) {
             *vn = v + dt * a;
         }
         if let Some(err) = self.check_runaway() {

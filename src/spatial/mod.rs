@@ -5,10 +5,12 @@
 //! `parent_from_child` maps coordinates in the child frame to the parent frame,
 //! `p_parent = rotation * p_child + translation`.
 
+mod articulated;
 mod inertia;
 mod motion;
 mod transform;
 
+pub use articulated::ArticulatedInertia;
 pub use inertia::Inertia;
 pub use motion::{Force, Motion};
 pub use transform::Transform;
