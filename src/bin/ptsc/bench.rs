@@ -33,6 +33,13 @@ pub enum BenchTarget {
         #[arg(long)]
         rebuild_solvers: bool,
     },
+    /// The control step inside closed-loop kick, jump and balance runs: conic
+    /// drives, QP solves the same commands on the same states in the shadow.
+    ClosedLoop {
+        /// Control rate (Hz).
+        #[arg(long, default_value_t = 200.0)]
+        control_hz: f64,
+    },
     /// One simulator step of the humanoid standing on both feet (all sole corners in contact).
     Sim {
         #[arg(long, default_value = "models/humanoid26.xml")]
@@ -55,6 +62,7 @@ pub fn run(target: BenchTarget) -> Result<(), Box<dyn std::error::Error>> {
             };
             crate::control_cmd::bench(&model, passes, &settings)?;
         }
+        BenchTarget::ClosedLoop { control_hz } => crate::closed_loop::bench(control_hz)?,
         BenchTarget::Sim { model } => {
             let model = ptsc::mjcf::load_file(&model)?;
             crate::sim_cmd::bench(&model, |name, f| report(name, f))?;

@@ -1,6 +1,7 @@
 //! `ptsc`: the command-line tool (model info, dynamics dumps, benchmarks).
 
 mod bench;
+mod closed_loop;
 mod control_cmd;
 mod dynamics_dump;
 mod info;
