@@ -3,6 +3,8 @@
 #   make demo   build the wasm package and serve the demo page on localhost (scripts/demo.sh)
 #   make test   install what is missing (scripts/setup.sh), then run every test:
 #               native, wasm build, wasm tests in Node, MuJoCo cross-check, browser test
+#   make bench-wasm / bench-browser / bench-memory   benchmarks (not in `make test`):
+#               wasm vs native control step in Node, the page's rate at 1 kHz, a 10-minute memory run
 #
 # Both are safe to run again; the second time is quick. The single steps
 # below can also be run on their own (`make test-wasm`, ...).
@@ -23,7 +25,7 @@ STEP := scripts/step.sh
 # may use threads, files or criterion. Add more with `--test NAME`.
 WASM_TESTS := --test wasm_smoke
 
-.PHONY: all demo test setup test-native build-wasm test-wasm test-mujoco test-browser
+.PHONY: all demo test setup test-native build-wasm test-wasm test-mujoco test-browser bench-wasm bench-browser bench-memory
 
 all: test
 
@@ -65,3 +67,25 @@ test-mujoco: setup
 test-browser: setup
 	$(STEP) "wasm package for the page" scripts/build-wasm.sh
 	$(STEP) "Browser end-to-end test (headless Chromium)" node tests/browser/e2e.mjs
+
+# --- Benchmarks (not part of `make test`) -----------------------------------
+
+# The control step as wasm in Node beside the native one, same source tree:
+# builds target/wasm-node/pkg (wasm-pack --target nodejs; the page's www/pkg is
+# left alone) and target/release/ptsc, runs `ptsc bench control` and the wasm
+# export benchControl over the same recorded sequences. ARGS="--rounds 3" etc.
+bench-wasm:
+	node scripts/bench-wasm-node.mjs $(ARGS)
+
+# The page's achieved control rate and real-time factor in headless Chromium,
+# at 1 kHz and 200 Hz, conic and QP (tests/browser/rate.mjs).
+bench-browser:
+	$(STEP) "wasm package for the page" scripts/build-wasm.sh
+	node tests/browser/rate.mjs $(ARGS)
+
+# Ten minutes of kicks, jumps, pushes and resets in headless Chromium, sampling
+# wasm memory and the JS heap (after a forced GC) every 10 s; prints a table and
+# a verdict. A smoke run: make bench-memory ARGS="--duration 30".
+bench-memory:
+	$(STEP) "wasm package for the page" scripts/build-wasm.sh
+	node tests/browser/memory.mjs --json target/browser-test/memory.json $(ARGS)

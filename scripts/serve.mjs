@@ -65,7 +65,15 @@ export function startServer({ root = DEFAULT_ROOT, port = 8000, host = '127.0.0.
           return;
         }
         const type = MIME[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
-        res.writeHead(200, { 'Content-Type': type, 'Content-Length': body.length, 'Cache-Control': 'no-store' });
+        // COOP + COEP make the page cross-origin isolated, which gives performance.now()
+        // (and so the controller's web_time timings) 5 µs resolution instead of 100 µs.
+        res.writeHead(200, {
+          'Content-Type': type,
+          'Content-Length': body.length,
+          'Cache-Control': 'no-store',
+          'Cross-Origin-Opener-Policy': 'same-origin',
+          'Cross-Origin-Embedder-Policy': 'require-corp',
+        });
         res.end(req.method === 'HEAD' ? undefined : body);
         if (log) console.log(`200 ${pathname}`);
       });

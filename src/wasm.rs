@@ -143,6 +143,14 @@ export interface TerrainGrid {
   heights: Float64Array; mu: Float64Array;
 }
 
+/** What `benchControl(sequence, formulation, passes)` returns; times in µs, one per timed step. */
+export interface BenchControlResult {
+  sequence: "kick" | "balance"; formulation: "conic" | "qp";
+  steps: number; timedPasses: number; notOk: number; clock: string;
+  totalUs: Float64Array; dynamicsUs: Float64Array; operationalUs: Float64Array;
+  assemblyUs: Float64Array; solveUs: Float64Array;
+}
+
 export interface DemoStatus {
   time: number; state: string; stateTime: number; behavior: string;
   /** A non-sole point (hand, knee, pelvis, head) touched the ground since the last reset. */
@@ -399,6 +407,102 @@ struct StatusOut<'a> {
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
     // json_compatible: None becomes null, maps become plain objects.
     value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(js_err)
+}
+
+/// The result of `benchControl`: per-step times (µs) of the timed passes, in step order.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct BenchHeader {
+    sequence: &'static str,
+    formulation: &'static str,
+    /// Steps in one pass over the sequence.
+    steps: usize,
+    /// Timed passes (the first, untimed pass that builds the solvers is not counted).
+    timed_passes: usize,
+    /// Steps whose status was not Ok (not every level solved).
+    not_ok: usize,
+    /// The clock the times come from.
+    clock: &'static str,
+}
+
+/// Runs the same recorded control sequence as `ptsc bench control` (native)
+/// through the controller and returns the controller's own per-step timings,
+/// measured inside wasm with `web_time::Instant` (performance.now()):
+/// `{ sequence, formulation, steps, timedPasses, notOk, clock, totalUs,
+/// dynamicsUs, operationalUs, assemblyUs, solveUs }`, the last five
+/// `Float64Array`s (copies) of one number per timed step.
+///
+/// `sequence`: "kick" or "balance"; `formulation`: "conic" or "qp"; `passes`:
+/// 2..=100 passes over the sequence, the first untimed (as natively: default 6).
+/// Settings are `ControllerSettings::default()` but the formulation, as
+/// `ptsc bench control` without flags. The sequence (1.2 s at 200 Hz) and the
+/// controller are built before the loop; inside it nothing allocates but the
+/// preallocated sample buffers' pushes.
+#[wasm_bindgen(js_name = benchControl, unchecked_return_type = "BenchControlResult")]
+pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<JsValue, JsError> {
+    use crate::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
+    use crate::control::{ControlStatus, ControllerSettings, Formulation};
+    let (sequence, kind) = match sequence {
+        "kick" => ("kick", SequenceKind::Kick),
+        "balance" => ("balance", SequenceKind::Balance),
+        other => return Err(JsError::new(&format!("benchControl: unknown sequence '{other}'; known: kick, balance"))),
+    };
+    let (formulation, form) = match formulation {
+        "conic" => ("conic", Formulation::Conic),
+        "qp" => ("qp", Formulation::Qp),
+        other => return Err(JsError::new(&format!("benchControl: unknown formulation '{other}'; known: conic, qp"))),
+    };
+    if !(2..=100).contains(&passes) {
+        return Err(JsError::new(&format!("benchControl: passes must be in 2..=100 (the first is untimed), got {passes}")));
+    }
+    let passes = passes as usize;
+    let model = crate::mjcf::load_str(crate::HUMANOID26_MJCF, "models/humanoid26.xml").map_err(js_err)?;
+    let seq = reference_sequence(&model, kind, 0.005).map_err(js_err)?;
+    let first = seq.first().ok_or_else(|| JsError::new("benchControl: empty reference sequence"))?;
+    let gains = HumanoidGains::default();
+    let settings = ControllerSettings { formulation: form, ..ControllerSettings::default() };
+    let (mut ctrl, ids) = humanoid_controller(&model, settings, &first.q, &gains, HumanoidStack::Kick).map_err(js_err)?;
+    let mut data = crate::model::Data::new(&model);
+    let n = seq.len() * (passes - 1);
+    let mut parts: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(n));
+    let mut not_ok = 0;
+    for pass in 0..passes {
+        for step in &seq {
+            apply_sequence_targets(&model, &mut ctrl, &ids, &gains, step, &mut data).map_err(js_err)?;
+            let out = ctrl.step(&model, &step.q, &step.v, step.support).map_err(js_err)?;
+            if pass > 0 {
+                let t = &out.timing;
+                for (part, x) in parts.iter_mut().zip([t.total, t.dynamics, t.operational, t.assembly, t.solve]) {
+                    part.push(x * 1e6);
+                }
+                if out.status != ControlStatus::Ok {
+                    not_ok += 1;
+                }
+            }
+        }
+    }
+    let header = BenchHeader {
+        sequence,
+        formulation,
+        steps: seq.len(),
+        timed_passes: passes - 1,
+        not_ok,
+        clock: "web_time::Instant (performance.now())",
+    };
+    let obj = to_js(&header)?;
+    for (name, part) in ["totalUs", "dynamicsUs", "operationalUs", "assemblyUs", "solveUs"].iter().zip(&parts) {
+        js_sys::Reflect::set(&obj, &(*name).into(), &Float64Array::from(part.as_slice()))
+            .map_err(|_| JsError::new("benchControl: could not build the result object"))?;
+    }
+    Ok(obj)
+}
+
+/// Bytes of this module's linear memory (`memory.buffer.byteLength`), for
+/// memory-growth checks from JS without reaching into the glue's internals.
+#[wasm_bindgen(js_name = wasmMemoryBytes)]
+pub fn wasm_memory_bytes() -> f64 {
+    // 64 KiB pages; f64 since a u32 overflows at 4 GiB.
+    core::arch::wasm32::memory_size::<0>() as f64 * 65536.0
 }
 
 /// The simulate-control loop of one humanoid, for a web page or Node.

@@ -123,6 +123,8 @@ class App {
     window.ptsc.app = this;
     window.ptsc.info = this.info;
     window.ptsc.status = () => demo.status();
+    // The module's linear memory (bytes); tests/browser/memory.mjs watches it for growth.
+    window.ptsc.wasmMemoryBytes = () => wasm.memory.buffer.byteLength;
     window.ptsc.ready = true;
     requestAnimationFrame((t) => this.frame(t));
   }

@@ -1,0 +1,155 @@
+#!/usr/bin/env node
+// The control step as wasm in Node beside the native one, from the same source
+// tree (`make bench-wasm`).
+//
+//   node scripts/bench-wasm-node.mjs              # build both, run both, print the table
+//   node scripts/bench-wasm-node.mjs --no-build   # use the existing builds
+//   options: --passes N (6, as `ptsc bench control`), --only conic|qp,
+//            --rounds R (1: native then wasm; R > 1 alternates them R times and
+//            reports the median of the per-round medians, which evens out a busy machine)
+//
+// 1. Builds the wasm package for Node (`wasm-pack build --release --target nodejs`)
+//    into target/wasm-node/pkg, not www/pkg. Same crate features as the page's
+//    `--target web` build, so it shares target/ (only wasm-bindgen's output differs).
+// 2. Builds the native CLI (`cargo build --release --bin ptsc`) and runs
+//    `target/release/ptsc bench control --passes N`.
+// 3. Runs the same recorded sequences (ptsc::control::presets::reference_sequence,
+//    kick and balance, 1.2 s at 200 Hz; first pass untimed) through the wasm export
+//    `benchControl(sequence, formulation, passes)`, which times each step inside
+//    wasm with web_time::Instant (performance.now() in Node), as the native bench
+//    times it with std's Instant.
+// Prints `NAME MEDIAN_US P95_US` lines: native_*, wasm_*, then ratio_* (wasm/native).
+
+import { spawnSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, '..');
+const PKG = path.join(ROOT, 'target', 'wasm-node', 'pkg');
+const CARGO_BIN = path.join(process.env.CARGO_HOME ?? path.join(os.homedir(), '.cargo'), 'bin');
+const ENV = { ...process.env, PATH: `${CARGO_BIN}${path.delimiter}${process.env.PATH ?? ''}` };
+const SEQUENCES = ['kick', 'balance'];
+
+function parseArgs(argv) {
+  const o = { build: true, passes: 6, only: null, rounds: 1 };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i], v = argv[i + 1];
+    if (a === '--no-build') o.build = false;
+    else if (a === '--passes') (o.passes = Number(v)), i++;
+    else if (a === '--rounds') (o.rounds = Number(v)), i++;
+    else if (a === '--only') (o.only = v), i++;
+    else if (a === '-h' || a === '--help') {
+      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--passes 6] [--rounds 1] [--only conic|qp]');
+      process.exit(0);
+    } else fail(`unknown argument '${a}' (see --help)`);
+  }
+  if (!Number.isInteger(o.passes) || o.passes < 2 || o.passes > 100) fail(`--passes must be a whole number in 2..100, got ${o.passes}`);
+  if (!Number.isInteger(o.rounds) || o.rounds < 1 || o.rounds > 20) fail(`--rounds must be a whole number in 1..20, got ${o.rounds}`);
+  if (o.only !== null && o.only !== 'conic' && o.only !== 'qp') fail(`--only must be conic or qp, got '${o.only}'`);
+  return o;
+}
+
+function fail(msg) {
+  console.error(`bench-wasm-node: ${msg}`);
+  process.exit(1);
+}
+
+function run(cmd, args, { capture = false, env = ENV } = {}) {
+  const t0 = Date.now();
+  const r = spawnSync(cmd, args, { cwd: ROOT, env, stdio: capture ? ['ignore', 'pipe', 'inherit'] : 'inherit', encoding: 'utf8' });
+  if (r.error) fail(`${cmd}: ${r.error.message}`);
+  if (r.status !== 0) fail(`${cmd} ${args.join(' ')} exited with ${r.status}`);
+  if (!capture) console.log(`    took ${((Date.now() - t0) / 1000).toFixed(0)} s: ${cmd} ${args.join(' ')}`);
+  return r.stdout;
+}
+
+/** Median and 95th percentile exactly as `ptsc bench control` (sorted; index n/2 and 95n/100). */
+function medianP95(values) {
+  const s = Float64Array.from(values).sort();
+  const n = Math.max(1, s.length);
+  return [s[Math.floor(n / 2)], s[Math.min(n - 1, Math.floor((n * 95) / 100))]];
+}
+
+const median = (xs) => medianP95(xs)[0];
+
+function native(o) {
+  const env = o.only ? { ...ENV, PTSC_BENCH_ONLY: o.only } : ENV;
+  const out = run(path.join(ROOT, 'target', 'release', 'ptsc'), ['bench', 'control', '--passes', String(o.passes)], { capture: true, env });
+  const res = {};
+  for (const line of out.split('\n')) {
+    const m = /^control_(conic|qp)_(kick|balance) ([\d.]+) ([\d.]+)\s+\((\d+) steps, (\d+) not/.exec(line);
+    if (m) res[`${m[1]}_${m[2]}`] = { median: Number(m[3]), p95: Number(m[4]), steps: Number(m[5]), notOk: Number(m[6]) };
+  }
+  if (!Object.keys(res).length) fail(`could not read the native bench's output:\n${out}`);
+  return res;
+}
+
+function wasm(o, mod) {
+  const res = {};
+  for (const seq of SEQUENCES) {
+    for (const form of ['conic', 'qp']) {
+      if (o.only && o.only !== form) continue;
+      const r = mod.benchControl(seq, form, o.passes);
+      const [med, p95] = medianP95(r.totalUs);
+      const parts = ['dynamicsUs', 'operationalUs', 'assemblyUs', 'solveUs'].map((k) => median(r[k]));
+      res[`${form}_${seq}`] = { median: med, p95, steps: r.totalUs.length, notOk: r.notOk, parts };
+    }
+  }
+  return res;
+}
+
+function main() {
+  const o = parseArgs(process.argv.slice(2));
+  if (o.build) {
+    console.log('==> wasm package for Node: wasm-pack build --release --target nodejs (into target/wasm-node/pkg)');
+    run('wasm-pack', ['build', '--release', '--target', 'nodejs', '--out-dir', PKG, '--out-name', 'ptsc', '--no-pack']);
+    console.log('==> native CLI: cargo build --release --bin ptsc');
+    run('cargo', ['build', '--release', '--bin', 'ptsc']);
+  }
+  if (!fs.existsSync(path.join(PKG, 'ptsc.js'))) fail(`${PKG}/ptsc.js is missing: run without --no-build`);
+  if (!fs.existsSync(path.join(ROOT, 'target', 'release', 'ptsc'))) fail('target/release/ptsc is missing: run without --no-build');
+  // --target nodejs emits CommonJS; the repo's package.json says "type": "module", so mark the dir.
+  fs.writeFileSync(path.join(PKG, 'package.json'), '{ "type": "commonjs" }\n');
+  const mod = createRequire(import.meta.url)(path.join(PKG, 'ptsc.js'));
+  if (typeof mod.benchControl !== 'function') fail('this wasm package has no benchControl export: rebuild it (run without --no-build)');
+  const wasmSize = fs.statSync(path.join(PKG, 'ptsc_bg.wasm')).size;
+  const rev = spawnSync('git', ['rev-parse', '--short', 'HEAD'], { cwd: ROOT, encoding: 'utf8' }).stdout?.trim();
+  const dirty = spawnSync('git', ['status', '--porcelain', '--untracked-files=no'], { cwd: ROOT, encoding: 'utf8' }).stdout?.trim() ? ' (+ uncommitted changes)' : '';
+  console.log(`==> control step, ${o.passes} passes (first untimed), ${o.rounds} round(s); git ${rev}${dirty}; node ${process.version}; ` +
+    `${os.cpus().length} CPUs (${os.cpus()[0]?.model?.trim()}); load ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}; wasm ${(wasmSize / 1024).toFixed(0)} KiB`);
+
+  const rounds = { native: [], wasm: [] };
+  for (let r = 0; r < o.rounds; r++) {
+    rounds.native.push(native(o));
+    rounds.wasm.push(wasm(o, mod));
+  }
+  // Per key: the median over rounds of the median and of the p95.
+  const combine = (list) => {
+    const out = {};
+    for (const k of Object.keys(list[0])) {
+      out[k] = { ...list[0][k], median: median(list.map((x) => x[k].median)), p95: median(list.map((x) => x[k].p95)) };
+    }
+    return out;
+  };
+  const nat = combine(rounds.native), wa = combine(rounds.wasm);
+  const keys = Object.keys(wa).filter((k) => nat[k]);
+  console.log('NAME MEDIAN_US P95_US');
+  for (const k of keys) console.log(`native_control_${k} ${nat[k].median.toFixed(3)} ${nat[k].p95.toFixed(3)}  (${nat[k].steps} steps, ${nat[k].notOk} not all levels solved)`);
+  for (const k of keys) {
+    const [d, op, as, so] = wa[k].parts;
+    console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved; ` +
+      `medians: dynamics ${d.toFixed(1)} operational ${op.toFixed(1)} assembly ${as.toFixed(1)} solves ${so.toFixed(1)} µs)`);
+  }
+  for (const k of keys) console.log(`ratio_control_${k} ${(wa[k].median / nat[k].median).toFixed(3)} ${(wa[k].p95 / nat[k].p95).toFixed(3)}  (wasm/native, median and p95)`);
+  for (const seq of SEQUENCES) {
+    if (wa[`conic_${seq}`] && wa[`qp_${seq}`]) {
+      console.log(`wasm_ratio_conic_qp_${seq} ${(wa[`conic_${seq}`].median / wa[`qp_${seq}`].median).toFixed(3)} ${(wa[`conic_${seq}`].p95 / wa[`qp_${seq}`].p95).toFixed(3)}  (conic/QP in wasm, median and p95)`);
+    }
+  }
+}
+
+main();

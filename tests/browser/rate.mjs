@@ -1,0 +1,147 @@
+#!/usr/bin/env node
+// The page's achieved control rate and real-time factor in headless Chromium
+// (`make bench-browser`; not part of `make test`). Serves www/ itself (build it
+// first with scripts/build-wasm.sh), sets the control rate and formulation
+// through the page's own controls, resets, lets it run --warmup seconds, then
+// measures over --window seconds of wall time:
+//   RTF        simulated time / wall time (target ≥ 1.0 at speed 1)
+//   control    control steps per wall second (the rate set × RTF)
+//   fps        animation frames per second
+//   step       the page's running estimate of one simulation step's wall cost
+//   solve      p50 / p95 / max of the controller's step time from the telemetry
+//   budget     fraction of wall time spent inside demo.step()
+// `balance` measures standing; `kick` and `jump` trigger the behavior at the
+// start of the window (at simulated t = 0.5 s after reset, as e2e.mjs does).
+//
+//   node tests/browser/rate.mjs                          # 1 kHz and 200 Hz, conic and QP, balance and kick
+//   node tests/browser/rate.mjs --hz 1000 --formulation conic --modes balance,kick,jump --window 10
+// Prints one line per case and the RTF ≥ 1 verdict; exit status 1 if a 1 kHz case is below --min-rtf (default 1.0)
+// or the page logs a console error.
+
+import { openPage, sleep, waitFor } from './harness.mjs';
+
+function parseArgs(argv) {
+  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i], v = argv[i + 1];
+    if (a === '--hz') (o.hz = v.split(',').map(Number)), i++;
+    else if (a === '--formulation') (o.formulation = v.split(',')), i++;
+    else if (a === '--modes') (o.modes = v.split(',')), i++;
+    else if (a === '--warmup') (o.warmup = Number(v)), i++;
+    else if (a === '--window') (o.window = Number(v)), i++;
+    else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
+    else if (a === '--verbose') o.verbose = true;
+    else if (a === '-h' || a === '--help') {
+      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
+      process.exit(0);
+    } else throw new Error(`unknown argument '${a}' (see --help)`);
+  }
+  return o;
+}
+
+async function measure(page, o, hz, formulation, mode) {
+  await page.selectOption('#opt-formulation', formulation);
+  await page.selectOption('#opt-control-hz', String(hz));
+  await page.click('#btn-reset');
+  if (mode !== 'balance') {
+    // Start the behavior at simulated t = 0.5 s (see e2e.mjs), then measure.
+    await page.evaluate(() => {
+      window.ptsc.app.setPaused(true);
+      const demo = window.ptsc.demo;
+      if (demo.time < 0.5) demo.advance(0.5 - demo.time);
+    });
+    await page.click(`#btn-${mode}`);
+    await page.evaluate(() => window.ptsc.app.setPaused(false));
+  } else {
+    await sleep(o.warmup * 1000);
+  }
+  const sample = () =>
+    page.evaluate(() => {
+      const s = window.ptsc.status();
+      const app = window.ptsc.app;
+      return { t: s.time, steps: s.controlSteps, wall: performance.now(), frames: window.ptsc.frames, fell: s.fell, hz: s.controlHz, form: s.formulation, stepMs: app.stepCostMs };
+    });
+  // The page's time inside demo.step(): wrap it for the window.
+  await page.evaluate(() => {
+    const demo = window.ptsc.demo;
+    const orig = demo.step.bind(demo);
+    window.__rate = { ms: 0, orig };
+    demo.step = (n) => {
+      const t0 = performance.now();
+      try {
+        return orig(n);
+      } finally {
+        window.__rate.ms += performance.now() - t0;
+      }
+    };
+    window.ptsc.app.solveCount = 0;
+    window.ptsc.app.solveHead = 0;
+  });
+  const a = await sample();
+  await sleep(o.window * 1000);
+  const b = await sample();
+  const extra = await page.evaluate(() => {
+    const app = window.ptsc.app;
+    const n = app.solveCount;
+    const xs = Array.from(app.solveRing.subarray(0, n)).sort((x, y) => x - y);
+    const q = (p) => (n ? xs[Math.min(n - 1, Math.floor((n * p) / 100))] : NaN);
+    const ms = window.__rate.ms;
+    window.ptsc.demo.step = window.__rate.orig;
+    delete window.ptsc.demo.step; // back to the prototype's method
+    return { p50: q(50), p95: q(95), max: n ? xs[n - 1] : NaN, n, stepMs: ms, state: window.ptsc.status().state };
+  });
+  const wall = (b.wall - a.wall) / 1000;
+  return {
+    hz, formulation, mode,
+    rtf: (b.t - a.t) / wall,
+    control: (b.steps - a.steps) / wall,
+    fps: (b.frames - a.frames) / wall,
+    stepUs: b.stepMs * 1000,
+    busy: extra.stepMs / (b.wall - a.wall),
+    solve: extra,
+    fell: b.fell,
+    set: b.hz,
+    form: b.form,
+  };
+}
+
+async function main() {
+  const o = parseArgs(process.argv.slice(2));
+  const { page, consoleErrors, close } = await openPage({ verbose: o.verbose });
+  let bad = false;
+  try {
+    console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);
+    console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  SOLVE_MS p50/p95/max  (steps)  FELL');
+    for (const hz of o.hz) {
+      for (const f of o.formulation) {
+        for (const mode of o.modes) {
+          const r = await measure(page, o, hz, f, mode);
+          const name = `page_${f}_${hz}hz_${mode}`;
+          const s = r.solve;
+          console.log(
+            `${name.padEnd(27)} ${r.rtf.toFixed(2).padStart(5)} ${r.control.toFixed(0).padStart(11)} ${r.fps.toFixed(0).padStart(5)} ${r.stepUs.toFixed(0).padStart(8)} ` +
+              `${(r.busy * 100).toFixed(0).padStart(4)}%  ${s.p50.toFixed(2)}/${s.p95.toFixed(2)}/${s.max.toFixed(2)} (${s.n})  ${r.fell ? 'FELL' : 'no'}`,
+          );
+          if (r.set !== hz || r.form !== f) {
+            console.log(`  the page did not take the options: set ${r.set} Hz ${r.form}`);
+            bad = true;
+          }
+          if (hz >= 1000 && r.rtf < o.minRtf) bad = true;
+        }
+      }
+    }
+    if (consoleErrors.length) {
+      console.log(`console errors: ${consoleErrors.slice(0, 3).join(' | ')}`);
+      bad = true;
+    }
+    console.log(`verdict: ${bad ? 'FAIL' : 'PASS'} (1 kHz cases at RTF ≥ ${o.minRtf})`);
+  } finally {
+    await close();
+  }
+  process.exit(bad ? 1 : 0);
+}
+
+main().catch((e) => {
+  console.error(`rate.mjs: ${e.stack ?? e}`);
+  process.exit(1);
+});
