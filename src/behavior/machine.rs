@@ -28,6 +28,13 @@ struct Body {
 struct Memory {
     /// Balance/Land: the desired CoM at entry and the goal at entry (the blend's offset).
     com_offset: Vector3<f64>,
+    /// Balance: the switches the CoM goal is computed from (debounced), the
+    /// last switch reading and since when it has lasted, and when the current
+    /// blend toward the goal began.
+    goal_mask: [bool; 2],
+    candidate_mask: [bool; 2],
+    candidate_since: f64,
+    blend_start: f64,
     /// A CoM spline (Shift, Squat) and the CoM it ends at (held in Lift/Kick/Return).
     com_spline: Cubic3,
     com_hold: Vector3<f64>,
@@ -108,6 +115,10 @@ impl BehaviorLayer {
         let z = Vector3::zeros();
         let mem = Memory {
             com_offset: z,
+            goal_mask: [true; 2],
+            candidate_mask: [true; 2],
+            candidate_since: 0.0,
+            blend_start: 0.0,
             com_spline: rest3(z),
             com_hold: z,
             foot_home: z,
@@ -247,6 +258,10 @@ impl BehaviorLayer {
             State::Balance => {
                 let goal = self.balance_goal(s.foot_contact, 0.0);
                 self.mem.com_offset = com_d - goal;
+                self.mem.goal_mask = s.foot_contact;
+                self.mem.candidate_mask = s.foot_contact;
+                self.mem.candidate_since = t;
+                self.mem.blend_start = t;
             }
             State::Land => {}
             State::Shift => {
@@ -257,7 +272,10 @@ impl BehaviorLayer {
                 let foot = self.support_middle(only);
                 let mut target = middle + ks.shift_fraction * (foot - middle);
                 target.z = middle.z;
-                self.mem.com_spline = Cubic3::rest_to_rest(com_d, target, ks.shift_time);
+                // From the desired CoM's position and velocity now, so the
+                // command stays continuous even if the balance blend is still moving.
+                let vel = self.commands.com_velocity;
+                self.mem.com_spline = Cubic3::new(com_d, vel, target, Vector3::zeros(), ks.shift_time);
                 self.mem.com_hold = target;
             }
             State::Lift => {
@@ -363,7 +381,11 @@ impl BehaviorLayer {
         let (kick, _) = self.kick_feet();
         match (self.behavior, self.state) {
             (_, State::Balance) if self.done => None,
-            (Behavior::Kick, State::Balance) if tau >= ks.balance_time => Some(State::Shift),
+            (Behavior::Kick, State::Balance) if tau >= ks.balance_time => {
+                // Settled: the balance blend done and the CoM nearly still (or waited long enough).
+                let settled = tau >= self.settings.settle_time && self.data.com_velocity.norm() < ks.settle_speed;
+                (settled || tau >= ks.balance_time + ks.settle_timeout).then_some(State::Shift)
+            }
             (Behavior::Jump, State::Balance) if tau >= js.balance_time => Some(State::Squat),
             (_, State::Shift) if tau >= ks.shift_time => Some(State::Lift),
             (_, State::Lift) if tau >= ks.lift_time => Some(State::Kick),
@@ -382,6 +404,26 @@ impl BehaviorLayer {
             (_, State::Flight) if tau >= js.min_flight_time && (s.foot_contact[0] || s.foot_contact[1]) => Some(State::Land),
             (_, State::Land) if tau >= js.land_time => Some(State::Balance),
             _ => None,
+        }
+    }
+
+    /// Balance: adopts a new switch reading for the CoM goal once it has lasted
+    /// `debounce` s, and restarts the blend from the desired CoM of this
+    /// instant to the new goal (over `settle`), so the goal never jumps.
+    fn debounce_goal(&mut self, s: &Sensors, debounce: f64, settle: f64) {
+        if s.foot_contact != self.mem.candidate_mask {
+            self.mem.candidate_mask = s.foot_contact;
+            self.mem.candidate_since = s.t;
+        }
+        let cand = self.mem.candidate_mask;
+        if cand != self.mem.goal_mask && (cand[0] || cand[1]) && s.t - self.mem.candidate_since >= debounce - 1e-9 {
+            // The desired CoM now, on the current blend.
+            let old = self.balance_goal(self.mem.goal_mask, 0.0);
+            let (b, _, _) = Cubic::rest_to_rest(1.0, 0.0, settle).eval(s.t - self.mem.blend_start);
+            let com_d = old + self.mem.com_offset * b;
+            self.mem.goal_mask = cand;
+            self.mem.com_offset = com_d - self.balance_goal(cand, 0.0);
+            self.mem.blend_start = s.t;
         }
     }
 
@@ -408,13 +450,18 @@ impl BehaviorLayer {
         c.feet = [FootCommand::Hold; 2];
         let switches = Support(u32::from(s.foot_contact[0]) | (u32::from(s.foot_contact[1]) << 1));
         let (kick, stance) = self.kick_feet();
-        let blend = Cubic::rest_to_rest(1.0, 0.0, st.settle_time).eval(tau);
         match self.state {
             State::Balance | State::Land => {
                 let land = self.state == State::Land;
                 let drop = if land { js.land_depth } else { 0.0 };
-                let goal = self.balance_goal(s.foot_contact, drop);
-                // Balance blends from the desired CoM at entry to the goal; Land aims at the goal.
+                if !land {
+                    self.debounce_goal(s, st.contact_debounce, st.settle_time);
+                }
+                let mask = if land { s.foot_contact } else { self.mem.goal_mask };
+                let goal = self.balance_goal(mask, drop);
+                // Balance blends from the desired CoM at entry (or at the last
+                // support change) to the goal; Land aims at the goal.
+                let blend = Cubic::rest_to_rest(1.0, 0.0, st.settle_time).eval(s.t - self.mem.blend_start);
                 let (b, bd, bdd) = if land { (0.0, 0.0, 0.0) } else { blend };
                 let off = self.mem.com_offset;
                 let c = &mut self.commands;
@@ -429,6 +476,22 @@ impl BehaviorLayer {
                     c.com_acceleration = z;
                 }
                 c.stack = if self.behavior == Behavior::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
+                if !land {
+                    // A foot in the air (the kick's foot that brushed the ground
+                    // and bounced, a foot lifted by a push) is lowered, flat,
+                    // until its switch closes, rather than held where it is.
+                    for k in 0..2 {
+                        if !s.foot_contact[k] {
+                            let target = FrameTarget {
+                                rotation: self.nominal_foot_rot[k],
+                                position: self.foot_pos(k),
+                                angular_velocity: z,
+                                linear_velocity: Vector3::new(0.0, 0.0, -st.touchdown_speed),
+                            };
+                            self.commands.feet[k] = self.track(target, z, z);
+                        }
+                    }
+                }
             }
             State::Shift | State::Squat => {
                 let (p, v, a) = self.mem.com_spline.eval(tau);

@@ -59,6 +59,17 @@ pub struct BehaviorSettings {
     /// Time over which the balance regime moves the desired CoM from where it
     /// was at entry to the middle of the support polygon (s, cubic). Default 0.8.
     pub settle_time: f64,
+    /// A change of the foot switches moves the balance regime's CoM goal only
+    /// once it has lasted this long (s); the goal then blends to the new
+    /// support over `settle_time` from the desired CoM of that instant, never
+    /// jumping. A foot that brushes the ground and bounces off (the kick's
+    /// returning foot) would otherwise swing the goal between one foot and the
+    /// middle of both. Default 0.05.
+    pub contact_debounce: f64,
+    /// In Balance, a foot whose switch is open is lowered at this speed (m/s),
+    /// kept flat, until its switch closes, instead of being held in the air.
+    /// Default 0.15.
+    pub touchdown_speed: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
 }
@@ -80,6 +91,8 @@ impl Default for BehaviorSettings {
             swing_kp: 200.0,
             swing_kd: 28.0,
             settle_time: 0.8,
+            contact_debounce: 0.05,
+            touchdown_speed: 0.15,
             kick: KickSettings::default(),
             jump: JumpSettings::default(),
         }
@@ -94,6 +107,11 @@ pub struct KickSettings {
     pub foot: Side,
     /// Balance before the kick starts (s). Default 0.3.
     pub balance_time: f64,
+    /// After `balance_time`, Shift waits until the robot is settled: CoM speed
+    /// below `settle_speed` (m/s) and the balance blend done (`settle_time`),
+    /// or until `settle_timeout` s more have passed. Defaults 0.02 m/s, 2 s.
+    pub settle_speed: f64,
+    pub settle_timeout: f64,
     /// Shift: CoM to the stance foot's centre, cubic (s). Default 0.8.
     pub shift_time: f64,
     /// Where over the stance foot the CoM goes: fraction of the way from the
@@ -125,6 +143,8 @@ impl Default for KickSettings {
         KickSettings {
             foot: Side::Right,
             balance_time: 0.3,
+            settle_speed: 0.02,
+            settle_timeout: 2.0,
             shift_time: 0.8,
             shift_fraction: 1.0,
             lift_time: 0.5,
@@ -244,7 +264,11 @@ impl BehaviorSettings {
             ("locked_arm_weight", self.locked_arm_weight),
             ("swing_kp", self.swing_kp),
             ("swing_kd", self.swing_kd),
+            ("contact_debounce", self.contact_debounce),
+            ("touchdown_speed", self.touchdown_speed),
             ("kick.balance_time", k.balance_time),
+            ("kick.settle_speed", k.settle_speed),
+            ("kick.settle_timeout", k.settle_timeout),
             ("kick.shift_fraction", k.shift_fraction),
             ("kick.lift_height", k.lift_height),
             ("kick.gamma", k.gamma),

@@ -47,6 +47,9 @@ pub struct RunArgs {
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
     pub control_hz: f64,
+    /// Balancing before the behavior is triggered (s).
+    #[arg(long, default_value_t = 0.5)]
+    pub warmup: f64,
     /// Write the summary as JSON here.
     #[arg(long)]
     pub summary_json: Option<PathBuf>,
@@ -94,7 +97,11 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         control_hz: args.control_hz,
         ..WorldSettings::default()
     };
-    let settings = ScenarioSettings { world, behavior, record: args.out.is_some(), ..ScenarioSettings::default() };
+    if !(args.warmup.is_finite() && (0.0..=60.0).contains(&args.warmup)) {
+        return Err(format!("--warmup must be in [0, 60] s, got {}", args.warmup).into());
+    }
+    let settings =
+        ScenarioSettings { world, behavior, warmup: args.warmup, record: args.out.is_some(), ..ScenarioSettings::default() };
     let (summary, rows, _) = run_scenario(&settings)?;
     println!("{}", serde_json::to_string_pretty(&summary)?);
     if let Some(path) = &args.summary_json {
