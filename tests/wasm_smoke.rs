@@ -277,3 +277,24 @@ fn kick_completes_and_returns_to_balance_in_wasm() {
     let sum = scenario(ptsc::behavior::Behavior::Kick, 10.0);
     assert!(!sum.fell && sum.completed && sum.success, "kick failed in wasm: {sum:?}");
 }
+
+/// The benchmark export `benchControl` (scripts/bench-wasm-node.mjs) runs the
+/// recorded sequence and returns one positive, finite time per timed step; bad
+/// arguments are JS errors, not panics.
+#[wasm_bindgen_test]
+fn bench_control_export_times_every_step() {
+    use wasm_bindgen::JsCast;
+    let r = ptsc::wasm::bench_control("kick", "qp", 2).unwrap_or_else(|_| panic!("benchControl(kick, qp, 2) threw"));
+    let get = |k: &str| js_sys::Reflect::get(&r, &k.into()).expect(k);
+    let steps = get("steps").as_f64().expect("steps");
+    let total: js_sys::Float64Array = get("totalUs").dyn_into().expect("totalUs is a Float64Array");
+    let times = total.to_vec();
+    assert_eq!(times.len() as f64, steps, "one time per step of the one timed pass");
+    assert!(steps >= 200.0, "the kick sequence is 1.2 s at 200 Hz, got {steps} steps");
+    assert!(times.iter().all(|t| t.is_finite() && *t > 0.0), "every step time is positive and finite");
+    assert_eq!(get("notOk").as_f64(), Some(0.0), "every level of every step solved");
+    assert!(ptsc::wasm::bench_control("walk", "qp", 2).is_err());
+    assert!(ptsc::wasm::bench_control("kick", "lp", 2).is_err());
+    assert!(ptsc::wasm::bench_control("kick", "qp", 1).is_err());
+    assert!(ptsc::wasm::wasm_memory_bytes() >= 65536.0);
+}

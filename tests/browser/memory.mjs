@@ -129,6 +129,7 @@ async function main() {
     let nextSample = 0, nextAction = o.action, k = 0;
     let last = null;
     console.log('  wall_s   sim_s   rtf  wasm_bytes  js_heap_used  js_heap_total  dom_nodes  listeners  actions  falls');
+    // Falls seen by the poll before each action (the action then resets).
     let falls = 0, wasFallen = false;
     for (;;) {
       const now = wall();
@@ -149,15 +150,15 @@ async function main() {
         nextSample += o.sample;
         if (w >= o.duration) break;
       }
+      const fell = await page.evaluate(() => window.ptsc.status().fell);
+      if (fell && !wasFallen) falls++;
+      wasFallen = fell;
       if (now >= nextAction) {
         const what = await act(page, k++);
         counts[what.split(' ')[0]] = (counts[what.split(' ')[0]] ?? 0) + 1;
         if (o.verbose) console.log(`  ${now.toFixed(1)} s: ${what}`);
         nextAction += o.action;
       }
-      const fell = await page.evaluate(() => window.ptsc.status().fell);
-      if (fell && !wasFallen) falls++;
-      wasFallen = fell;
       await sleep(Math.max(20, Math.min(nextSample, nextAction) * 1000 - (Date.now() - t0)));
     }
 

@@ -9,7 +9,8 @@
 //   fps        animation frames per second
 //   step       the page's running estimate of one simulation step's wall cost
 //   solve      p50 / p95 / max of the controller's step time from the telemetry
-//   budget     fraction of wall time spent inside demo.step()
+//   busy       fraction of wall time spent inside demo.step()
+//   draw       wall ms per frame of everything else the frame does (telemetry, drawing, plots, HUD)
 // `balance` measures standing; `kick` and `jump` trigger the behavior at the
 // start of the window (at simulated t = 0.5 s after reset, as e2e.mjs does).
 //
@@ -64,14 +65,26 @@ async function measure(page, o, hz, formulation, mode) {
   // The page's time inside demo.step(): wrap it for the window.
   await page.evaluate(() => {
     const demo = window.ptsc.demo;
+    const app = window.ptsc.app;
     const orig = demo.step.bind(demo);
-    window.__rate = { ms: 0, orig };
+    const tick = app.tick.bind(app);
+    window.__rate = { ms: 0, tickMs: 0, ticks: 0 };
     demo.step = (n) => {
       const t0 = performance.now();
       try {
         return orig(n);
       } finally {
         window.__rate.ms += performance.now() - t0;
+      }
+    };
+    // The whole frame's work (stepping, telemetry, drawing, plots, HUD).
+    app.tick = (now, dt) => {
+      const t0 = performance.now();
+      try {
+        return tick(now, dt);
+      } finally {
+        window.__rate.tickMs += performance.now() - t0;
+        window.__rate.ticks++;
       }
     };
     window.ptsc.app.solveCount = 0;
@@ -85,10 +98,10 @@ async function measure(page, o, hz, formulation, mode) {
     const n = app.solveCount;
     const xs = Array.from(app.solveRing.subarray(0, n)).sort((x, y) => x - y);
     const q = (p) => (n ? xs[Math.min(n - 1, Math.floor((n * p) / 100))] : NaN);
-    const ms = window.__rate.ms;
-    window.ptsc.demo.step = window.__rate.orig;
-    delete window.ptsc.demo.step; // back to the prototype's method
-    return { p50: q(50), p95: q(95), max: n ? xs[n - 1] : NaN, n, stepMs: ms, state: window.ptsc.status().state };
+    const { ms, tickMs, ticks } = window.__rate;
+    delete window.ptsc.demo.step; // back to the prototypes' methods
+    delete app.tick;
+    return { p50: q(50), p95: q(95), max: n ? xs[n - 1] : NaN, n, stepMs: ms, otherMs: (tickMs - ms) / Math.max(1, ticks), isolated: window.crossOriginIsolated };
   });
   const wall = (b.wall - a.wall) / 1000;
   return {
@@ -98,6 +111,8 @@ async function measure(page, o, hz, formulation, mode) {
     fps: (b.frames - a.frames) / wall,
     stepUs: b.stepMs * 1000,
     busy: extra.stepMs / (b.wall - a.wall),
+    otherMs: extra.otherMs,
+    isolated: extra.isolated,
     solve: extra,
     fell: b.fell,
     set: b.hz,
@@ -111,7 +126,7 @@ async function main() {
   let bad = false;
   try {
     console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);
-    console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  SOLVE_MS p50/p95/max  (steps)  FELL');
+    console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  DRAW_MS  SOLVE_MS p50/p95/max  (steps)  FELL');
     for (const hz of o.hz) {
       for (const f of o.formulation) {
         for (const mode of o.modes) {
@@ -120,8 +135,9 @@ async function main() {
           const s = r.solve;
           console.log(
             `${name.padEnd(27)} ${r.rtf.toFixed(2).padStart(5)} ${r.control.toFixed(0).padStart(11)} ${r.fps.toFixed(0).padStart(5)} ${r.stepUs.toFixed(0).padStart(8)} ` +
-              `${(r.busy * 100).toFixed(0).padStart(4)}%  ${s.p50.toFixed(2)}/${s.p95.toFixed(2)}/${s.max.toFixed(2)} (${s.n})  ${r.fell ? 'FELL' : 'no'}`,
+              `${(r.busy * 100).toFixed(0).padStart(4)}% ${r.otherMs.toFixed(1).padStart(8)}  ${s.p50.toFixed(2)}/${s.p95.toFixed(2)}/${s.max.toFixed(2)} (${s.n})  ${r.fell ? 'FELL' : 'no'}`,
           );
+          if (!r.isolated) console.log('  note: the page is not cross-origin isolated: performance.now() has 100 µs resolution');
           if (r.set !== hz || r.form !== f) {
             console.log(`  the page did not take the options: set ${r.set} Hz ${r.form}`);
             bad = true;
