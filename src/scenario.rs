@@ -32,6 +32,19 @@ pub struct ScenarioSettings {
     pub criteria: BalanceCriteria,
     /// Keep every telemetry row (for the CSV). Default false.
     pub record: bool,
+    /// Pushes applied during the run (times after the trigger). Default none.
+    pub pushes: Vec<ScenarioPush>,
+}
+
+/// A push on a body during a scenario: `force` (N, world axes) at the body's
+/// CoM for `duration` s, starting `time` s after the trigger (rounded up to
+/// the scenario's 10 ms check interval).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioPush {
+    pub body: String,
+    pub time: f64,
+    pub force: [f64; 3],
+    pub duration: f64,
 }
 
 impl Default for ScenarioSettings {
@@ -45,6 +58,7 @@ impl Default for ScenarioSettings {
             balance_time: 10.0,
             criteria: BalanceCriteria::default(),
             record: false,
+            pushes: Vec::new(),
         }
     }
 }
@@ -105,6 +119,16 @@ pub struct RunSummary {
     pub final_margin_m: f64,
     pub final_com_speed: f64,
     pub final_max_joint_speed: f64,
+    /// Largest horizontal distance of the CoM from where it was at the trigger, over the run after it (m).
+    pub max_com_drift_m: f64,
+    /// Simulation steps of the whole run (from t = 0) in which the simulator
+    /// flagged at least one sole point slipping (its per-point stick-slip flags).
+    pub slip_steps: u64,
+    /// The same, counted after the trigger only.
+    pub slip_steps_after_trigger: u64,
+    /// The simulator's ground friction outside patches and the controller's assumed μ.
+    pub ground_friction: f64,
+    pub controller_friction: f64,
 }
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
@@ -136,6 +160,10 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
     center_of_mass(&model, &mut data);
     let com_z0 = data.com.z;
+    let com_xy0 = [data.com.x, data.com.y];
+    let slip0 = world.sole_slip_steps();
+    let mut max_drift = 0.0f64;
+    let mut pushed = vec![false; settings.pushes.len()];
     world.trigger(settings.behavior)?;
     let key_state = match settings.behavior {
         Behavior::Jump => Some(State::Thrust as usize as f64),
@@ -149,12 +177,19 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let mut prev_shoulder: [Option<f64>; 2] = [None, None];
     let mut balanced_since: Option<f64> = None;
     let check = loop {
+        for (p, done) in settings.pushes.iter().zip(pushed.iter_mut()) {
+            if !*done && world.time() - t0 >= p.time - 1e-9 {
+                world.push(&p.body, p.force, p.duration, None)?;
+                *done = true;
+            }
+        }
         world.advance(chunk)?;
         for r in world.take_telemetry().chunks_exact(TELEMETRY_STRIDE) {
             if r[2].is_finite() {
                 solve.push(r[2]);
             }
             peak_z = peak_z.max(r[14]);
+            max_drift = max_drift.max(((r[12] - com_xy0[0]).powi(2) + (r[13] - com_xy0[1]).powi(2)).sqrt());
             // Shoulder angles are atan2 values in (−180°, 180°]: unwrap them so an
             // arm that swings over the top counts its whole excursion.
             let unwrap = |prev: &mut Option<f64>, a: f64| {
@@ -229,6 +264,109 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         final_margin_m: check.margin.unwrap_or(f64::NAN),
         final_com_speed: check.com_speed,
         final_max_joint_speed: check.max_joint_speed,
+        max_com_drift_m: max_drift,
+        slip_steps: world.sole_slip_steps(),
+        slip_steps_after_trigger: world.sole_slip_steps() - slip0,
+        ground_friction: ws.ground_friction,
+        controller_friction: ws.controller_friction,
     };
     Ok((summary, rows, world))
+}
+
+/// The result of [`push_sweep`] in one direction.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct PushSweep {
+    /// Unit direction of the push (world axes).
+    pub direction: [f64; 3],
+    /// Largest impulse (N·s) recovered, and the smallest one that was not (the bracket).
+    pub recovered_ns: f64,
+    pub failed_ns: f64,
+    /// Whether the failures in the sweep were falls (an extra contact point touched).
+    pub failures_fell: Vec<bool>,
+    /// Runs made.
+    pub runs: usize,
+}
+
+/// How a push sweep is run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PushSweepSettings {
+    /// The base scenario (its behavior is forced to balance, its pushes replaced).
+    /// Default: warm-up 1.5 s, so the initial settling is over before the push.
+    pub scenario: ScenarioSettings,
+    /// The pushed body. Default "pelvis" (the trunk, at about the CoM's height).
+    pub body: String,
+    /// Push duration (s). Default 0.1.
+    pub duration: f64,
+    /// Push start after the trigger (s). Default 0.5.
+    pub time: f64,
+    /// Run length after the trigger (s): the robot must stand balanced for the
+    /// scenario's `hold` at its end. Default 4.
+    pub run_time: f64,
+    /// Impulse bracket (N·s) and bisection steps. Defaults 0, 60, 8.
+    pub min_ns: f64,
+    pub max_ns: f64,
+    pub steps: usize,
+}
+
+impl Default for PushSweepSettings {
+    fn default() -> Self {
+        PushSweepSettings {
+            scenario: ScenarioSettings { warmup: 1.5, ..ScenarioSettings::default() },
+            body: "pelvis".to_string(),
+            duration: 0.1,
+            time: 0.5,
+            run_time: 4.0,
+            min_ns: 0.0,
+            max_ns: 60.0,
+            steps: 8,
+        }
+    }
+}
+
+/// Balancing, one push of `impulse` N·s along `direction` (unit): the summary of that run.
+pub fn push_run(sweep: &PushSweepSettings, direction: [f64; 3], impulse: f64) -> Result<RunSummary, Error> {
+    let f = impulse / sweep.duration;
+    let s = ScenarioSettings {
+        behavior: Behavior::Balance,
+        balance_time: sweep.run_time,
+        pushes: vec![ScenarioPush {
+            body: sweep.body.clone(),
+            time: sweep.time,
+            force: [f * direction[0], f * direction[1], f * direction[2]],
+            duration: sweep.duration,
+        }],
+        ..sweep.scenario.clone()
+    };
+    Ok(run(&s)?.0)
+}
+
+/// Bisection for the largest impulse (N·s) along `direction` after which the
+/// robot, balancing, does not fall (no extra contact point touches) and ends
+/// balanced (judged from the simulator, see [`run`]). Assumes a bigger push
+/// is never easier; the bracket's upper end is checked to fail.
+pub fn push_sweep(sweep: &PushSweepSettings, direction: [f64; 3]) -> Result<PushSweep, Error> {
+    let (mut lo, mut hi) = (sweep.min_ns, sweep.max_ns);
+    let mut out = PushSweep { direction, ..PushSweep::default() };
+    let top = push_run(sweep, direction, hi)?;
+    out.runs += 1;
+    if top.success {
+        out.recovered_ns = hi;
+        out.failed_ns = f64::INFINITY;
+        return Ok(out);
+    }
+    out.failures_fell.push(top.fell);
+    for _ in 0..sweep.steps {
+        let mid = 0.5 * (lo + hi);
+        let r = push_run(sweep, direction, mid)?;
+        out.runs += 1;
+        if r.success {
+            lo = mid;
+        } else {
+            out.failures_fell.push(r.fell);
+            hi = mid;
+        }
+    }
+    out.recovered_ns = lo;
+    out.failed_ns = hi;
+    Ok(out)
 }

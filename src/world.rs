@@ -70,6 +70,18 @@ pub fn terrain_kind_name(kind: TerrainKind) -> &'static str {
     }
 }
 
+/// Where the robot starts (at t = 0 and after a reset), at rest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InitialStance {
+    /// The model's neutral configuration (straight legs, arms hanging): the
+    /// controller then crouches into the behaviors' nominal pose in the first
+    /// second, with a transient of the feet on the ground.
+    Neutral,
+    /// The behaviors' nominal pose ([`crate::behavior::nominal_pose`]: knees and
+    /// elbows bent, soles on z = 0): standing still from the start.
+    Nominal,
+}
+
 /// Everything a [`World`] can be told. Plain data; [`WorldSettings::validate`] checks it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WorldSettings {
@@ -82,6 +94,12 @@ pub struct WorldSettings {
     /// Friction coefficient of the slippery patch in the *simulator* (dimensionless,
     /// 0–5). Default 0.4, the paper's. The controller keeps assuming `controller_friction`.
     pub slippery_friction: f64,
+    /// Friction coefficient of the ground outside every patch in the *simulator*
+    /// (dimensionless, 0–5). Default [`crate::sim::NOMINAL_FRICTION`] (1.0); set it
+    /// to `controller_friction` for a run where μ_sim = μ_ctrl.
+    pub ground_friction: f64,
+    /// The configuration at t = 0 and after a reset. Default [`InitialStance::Neutral`].
+    pub initial_stance: InitialStance,
     /// Control rate (Hz). The simulation rate must be a whole multiple of it. Default 1000.
     pub control_hz: f64,
     /// Conic or QP. Default [`Formulation::Conic`].
@@ -110,6 +128,8 @@ impl Default for WorldSettings {
             terrain: TerrainKind::Flat,
             terrain_seed: 1,
             slippery_friction: crate::sim::SLIPPERY_FRICTION,
+            ground_friction: crate::sim::NOMINAL_FRICTION,
+            initial_stance: InitialStance::Neutral,
             control_hz: 1000.0,
             formulation: Formulation::Conic,
             compare: false,
@@ -167,6 +187,10 @@ impl WorldSettings {
         if !(mu.is_finite() && (0.0..=5.0).contains(&mu)) {
             return Err(invalid(format!("muSlippery (the slippery patch's friction) must be in 0..5, got {mu}")));
         }
+        let mu = self.ground_friction;
+        if !(mu.is_finite() && (0.0..=5.0).contains(&mu)) {
+            return Err(invalid(format!("muGround (the ground's friction outside the patches) must be in 0..5, got {mu}")));
+        }
         let mu = self.controller_friction;
         if !(mu.is_finite() && mu > 0.0 && mu <= 5.0) {
             return Err(invalid(format!("muController must be in (0, 5], got {mu}")));
@@ -184,6 +208,7 @@ impl WorldSettings {
     /// The simulator's terrain for these settings.
     pub fn build_terrain(&self) -> Terrain {
         let mut terrain = Terrain::preset(self.terrain, self.terrain_seed);
+        terrain.friction = self.ground_friction;
         if self.terrain == TerrainKind::Slippery {
             for p in &mut terrain.friction_patches {
                 p.friction = self.slippery_friction;
@@ -591,6 +616,11 @@ pub struct World {
     phase: usize,
     control_steps: u64,
     sim_steps: u64,
+    /// Simulation steps in which at least one sole point was flagged slipping by the simulator.
+    sole_slip_steps: u64,
+    /// The state at t = 0 (see [`InitialStance`]).
+    initial_q: Vec<f64>,
+    zero_v: Vec<f64>,
     last_report: BrainReport,
     /// `telemetry_capacity × TELEMETRY_STRIDE` values, `telemetry_rows` of them filled.
     telemetry: Vec<f64>,
@@ -618,7 +648,10 @@ impl World {
         settings.validate()?;
         let steps_per_control = settings.steps_per_control()?;
         let landmarks = Landmarks::find(&model)?;
-        let sim = Simulator::new(model.clone(), settings.sim.clone(), settings.build_terrain())?;
+        let mut sim = Simulator::new(model.clone(), settings.sim.clone(), settings.build_terrain())?;
+        let initial_q = initial_configuration(&model, &settings, &sim)?;
+        let zero_v = vec![0.0; model.nv];
+        sim.set_state(&initial_q, &zero_v)?;
         let npoints = sim.contact_points().len();
         let brain = make_brain(&model, &settings, sim.q(), sim.time())?;
         Ok(World {
@@ -628,6 +661,9 @@ impl World {
             phase: 0,
             control_steps: 0,
             sim_steps: 0,
+            sole_slip_steps: 0,
+            initial_q,
+            zero_v,
             last_report: BrainReport::NONE,
             telemetry: vec![0.0; settings.telemetry_capacity * TELEMETRY_STRIDE],
             telemetry_rows: 0,
@@ -738,6 +774,9 @@ impl World {
             }
             self.sim.step(&self.ctrl)?;
             self.sim_steps += 1;
+            if self.sole_slipping() {
+                self.sole_slip_steps += 1;
+            }
             self.phase += 1;
             if self.phase >= self.steps_per_control {
                 self.phase = 0;
@@ -765,6 +804,18 @@ impl World {
         self.control_steps += 1;
         self.record_telemetry();
         Ok(())
+    }
+
+    /// Whether the simulator flagged any sole point slipping in the last step.
+    pub fn sole_slipping(&self) -> bool {
+        let out = self.sim.output();
+        self.sim.contact_points().iter().zip(&out.contacts).any(|(p, c)| p.kind == ContactKind::Sole && c.in_contact && c.slipping)
+    }
+
+    /// Simulation steps since the last reset in which the simulator flagged at
+    /// least one sole point slipping (its own per-point stick-slip flags).
+    pub fn sole_slip_steps(&self) -> u64 {
+        self.sole_slip_steps
     }
 
     /// The binary foot switches: any sole point of that foot touching (from the last step's contacts).
@@ -901,6 +952,8 @@ impl World {
     /// Back to the initial stance at t = 0: simulator, control layer, telemetry.
     pub fn reset(&mut self) {
         self.sim.reset();
+        // The initial state was checked when it was built; it cannot fail here.
+        let _ = self.sim.set_state(&self.initial_q, &self.zero_v);
         // Re-aim the controller at the initial stance. This cannot fail for a state
         // that built the world; if it ever did, the robot goes passive and says so.
         if self.has_controller() && self.brain.trigger(Behavior::Balance, &self.model, self.sim.q(), self.sim.v(), 0.0).is_err() {
@@ -911,6 +964,7 @@ impl World {
         self.phase = 0;
         self.control_steps = 0;
         self.sim_steps = 0;
+        self.sole_slip_steps = 0;
         self.last_report = BrainReport::NONE;
         self.telemetry_rows = 0;
         self.telemetry_dropped = 0;
@@ -926,7 +980,12 @@ impl World {
         let rebuild = settings.sim != self.settings.sim
             || settings.terrain != self.settings.terrain
             || settings.terrain_seed != self.settings.terrain_seed
-            || settings.slippery_friction != self.settings.slippery_friction;
+            || settings.slippery_friction != self.settings.slippery_friction
+            || settings.ground_friction != self.settings.ground_friction
+            || settings.initial_stance != self.settings.initial_stance
+            || (settings.initial_stance == InitialStance::Nominal
+                && (settings.behavior.nominal_knee != self.settings.behavior.nominal_knee
+                    || settings.behavior.nominal_elbow != self.settings.behavior.nominal_elbow));
         let recapacity = settings.telemetry_capacity != self.settings.telemetry_capacity;
         let rebrain = settings.controller != self.settings.controller
             || settings.formulation != self.settings.formulation
@@ -935,11 +994,20 @@ impl World {
             || settings.behavior != self.settings.behavior
             || settings.controller_friction != self.settings.controller_friction;
         // Build everything that can fail before changing anything.
+        let initial_q = if rebuild {
+            let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;
+            Some(initial_configuration(&self.model, &settings, &sim)?)
+        } else {
+            None
+        };
         let brain = if rebrain { Some(make_brain(&self.model, &settings, self.sim.q(), self.sim.time())?) } else { None };
         if rebuild {
             let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;
             let n = sim.contact_points().len();
             self.sim = sim;
+            if let Some(q) = initial_q {
+                self.initial_q = q;
+            }
             self.contacts = vec![0.0; n * CONTACT_STRIDE];
             self.support = Vec::with_capacity(2 * n);
             self.hull_scratch = Vec::with_capacity(n + 1);
@@ -1126,6 +1194,54 @@ impl World {
 }
 
 /// The control layer for these settings, aimed at the stance `q`.
+/// The configuration at t = 0 for these settings. The nominal stance starts
+/// preloaded: sunk into the ground, and pitched by a fraction of a degree, so
+/// that the contact springs of its sole points carry the weight with the
+/// centre of pressure under the CoM from the first step. Started just
+/// touching, the robot drops for a few ms while the controller's torques
+/// already assume support, rocks onto its heels, and the soles skid.
+fn initial_configuration(model: &Model, settings: &WorldSettings, sim: &Simulator) -> Result<Vec<f64>, Error> {
+    let mut q = match settings.initial_stance {
+        InitialStance::Neutral => return Ok(model.neutral()),
+        InitialStance::Nominal => crate::behavior::nominal_pose(model, &behavior_settings(settings))?,
+    };
+    let k = settings.sim.contact.normal_stiffness;
+    if !model.has_floating_base() || k <= 0.0 {
+        return Ok(q);
+    }
+    let mut data = Data::new(model);
+    forward_kinematics(model, &mut data, &q, &vec![0.0; model.nv]);
+    center_of_mass(model, &mut data);
+    let cx = data.com.x;
+    let xs: Vec<f64> = sim
+        .contact_points()
+        .iter()
+        .filter(|p| p.kind == ContactKind::Sole)
+        .map(|p| data.world_from_body[p.body].transform_point(&p.position).x - cx)
+        .collect();
+    let n = xs.len() as f64;
+    if n < 2.0 {
+        return Ok(q);
+    }
+    // Penetrations d_i = a + b x_i (x_i from the CoM): Σ k d_i = m g, Σ k d_i x_i = 0.
+    let (s1, s2) = (xs.iter().sum::<f64>(), xs.iter().map(|x| x * x).sum::<f64>());
+    let det = n * s2 - s1 * s1;
+    if det.abs() < 1e-12 {
+        return Ok(q);
+    }
+    let w = model.total_mass * 9.81 / k;
+    let (a, b) = (w * s2 / det, -w * s1 / det);
+    // A rotation θ about the world y axis through the root lowers a point at x by θ (x − x_root).
+    let root_x = q[0] - cx;
+    let theta = b;
+    q[2] -= a + b * root_x;
+    let base = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[3], q[4], q[5], q[6]));
+    let tilted = nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::y_axis(), theta) * base;
+    let c = tilted.quaternion().coords; // x, y, z, w
+    q[3..7].copy_from_slice(&[c[3], c[0], c[1], c[2]]);
+    Ok(q)
+}
+
 fn make_brain(model: &Model, settings: &WorldSettings, q: &[f64], t: f64) -> Result<Brain, Error> {
     if !settings.controller {
         return Ok(Brain::Passive);

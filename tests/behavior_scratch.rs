@@ -163,3 +163,26 @@ fn flight_momentum_conservation() {
         sim.step(&zero).unwrap();
     }
 }
+
+#[test]
+#[ignore]
+fn print_slips() {
+    use ptsc::world::World;
+    let hz: f64 = std::env::var("HZ").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
+    let mu: f64 = std::env::var("MU").ok().and_then(|s| s.parse().ok()).unwrap_or(0.6);
+    let stance = if std::env::var("NOMINAL").is_ok() { ptsc::world::InitialStance::Nominal } else { ptsc::world::InitialStance::Neutral };
+    let mut w = World::humanoid(WorldSettings { control_hz: hz, ground_friction: mu, initial_stance: stance, ..WorldSettings::default() }).unwrap();
+    let mut last = 0;
+    for k in 0..4000 {
+        w.step(1).unwrap();
+        if w.sole_slip_steps() != last {
+            last = w.sole_slip_steps();
+            if k % 10 == 0 || k < 40 {
+                let sim = w.simulator();
+                let names: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(_, c)| c.slipping).map(|(p, c)| format!("{} fn={:.1} ft=({:.1},{:.1}) pen={:.4}", p.name, c.force.z, c.force.x, c.force.y, c.penetration)).collect();
+                eprintln!("t={:.4} slipping {}: {:?}", sim.time(), names.len(), &names[..names.len().min(3)]);
+            }
+        }
+    }
+    eprintln!("total {}", w.sole_slip_steps());
+}

@@ -7,8 +7,8 @@
 use crate::sim_cmd;
 use clap::{Args, ValueEnum};
 use ptsc::behavior::{Behavior, STATE_NAMES};
-use ptsc::scenario::{run as run_scenario, ScenarioSettings};
-use ptsc::world::{WorldSettings, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
+use ptsc::scenario::{push_sweep as sweep_direction, run as run_scenario, PushSweepSettings, ScenarioSettings};
+use ptsc::world::{InitialStance, WorldSettings, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -50,6 +50,17 @@ pub struct RunArgs {
     /// Balancing before the behavior is triggered (s).
     #[arg(long, default_value_t = 0.5)]
     pub warmup: f64,
+    /// The simulator's ground friction outside patches (default: the preset's, 1.0).
+    #[arg(long)]
+    pub ground_friction: Option<f64>,
+    /// Start standing still in the behaviors' nominal pose (contacts preloaded)
+    /// instead of the model's neutral pose.
+    #[arg(long)]
+    pub start_nominal: bool,
+    /// Balance only: instead of one run, find by bisection the largest 0.1 s push
+    /// on the pelvis (N·s) recovered forward, backward and sideways (left); prints them.
+    #[arg(long)]
+    pub push_sweep: bool,
     /// Write the summary as JSON here.
     #[arg(long)]
     pub summary_json: Option<PathBuf>,
@@ -95,8 +106,16 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
             FormulationArg::Qp => ptsc::control::Formulation::Qp,
         },
         control_hz: args.control_hz,
+        ground_friction: args.ground_friction.unwrap_or(ptsc::sim::NOMINAL_FRICTION),
+        initial_stance: if args.start_nominal { InitialStance::Nominal } else { InitialStance::Neutral },
         ..WorldSettings::default()
     };
+    if args.push_sweep {
+        if behavior != Behavior::Balance {
+            return Err("--push-sweep needs --behavior balance".into());
+        }
+        return push_sweep(world, args);
+    }
     if !(args.warmup.is_finite() && (0.0..=60.0).contains(&args.warmup)) {
         return Err(format!("--warmup must be in [0, 60] s, got {}", args.warmup).into());
     }
@@ -120,4 +139,36 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
     } else {
         Err(format!("the run did not succeed (fell: {}, final state {})", summary.fell, summary.final_state).into())
     }
+}
+
+/// `--push-sweep`: three bisections (forward +x, backward −x, sideways +y).
+fn push_sweep(world: WorldSettings, args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let sweep = PushSweepSettings {
+        scenario: ScenarioSettings { world, ..PushSweepSettings::default().scenario },
+        ..PushSweepSettings::default()
+    };
+    let mut results = Vec::new();
+    for (name, dir) in [("forward", [1.0, 0.0, 0.0]), ("backward", [-1.0, 0.0, 0.0]), ("sideways", [0.0, 1.0, 0.0])] {
+        let r = sweep_direction(&sweep, dir)?;
+        println!(
+            "push {name:8} recovered {:6.2} N·s, fails at {:6.2} N·s ({} runs, {:.1} N for {} s on {})",
+            r.recovered_ns,
+            r.failed_ns,
+            r.runs,
+            r.recovered_ns / sweep.duration,
+            sweep.duration,
+            sweep.body
+        );
+        results.push(serde_json::json!({
+            "direction": name, "recovered_ns": r.recovered_ns, "failed_ns": r.failed_ns, "runs": r.runs,
+            "failures_fell": r.failures_fell,
+        }));
+    }
+    let json = serde_json::json!({
+        "body": sweep.body, "duration_s": sweep.duration, "control_hz": args.control_hz, "pushes": results,
+    });
+    if let Some(path) = &args.summary_json {
+        std::fs::write(path, serde_json::to_string_pretty(&json)?)?;
+    }
+    Ok(())
 }
