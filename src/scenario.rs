@@ -126,6 +126,9 @@ pub struct RunSummary {
     pub slip_steps: u64,
     /// The same, counted after the trigger only.
     pub slip_steps_after_trigger: u64,
+    /// The same, counted from the first touchdown of a jump (its first Land
+    /// state) on; 0 for the other behaviors.
+    pub slip_steps_after_touchdown: u64,
     /// The simulator's ground friction outside patches and the controller's assumed μ.
     pub ground_friction: f64,
     pub controller_friction: f64,
@@ -164,6 +167,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let slip0 = world.sole_slip_steps();
     let mut max_drift = 0.0f64;
     let mut pushed = vec![false; settings.pushes.len()];
+    let mut touchdown_slip0: Option<u64> = None;
     world.trigger(settings.behavior)?;
     let key_state = match settings.behavior {
         Behavior::Jump => Some(State::Thrust as usize as f64),
@@ -210,6 +214,9 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
             }
         }
         let t = world.time();
+        if touchdown_slip0.is_none() && world.state_name() == State::Land.name() {
+            touchdown_slip0 = Some(world.sole_slip_steps());
+        }
         forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
         center_of_mass(&model, &mut data);
         let check = check_balance(world.simulator(), &data, &settings.criteria);
@@ -267,6 +274,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         max_com_drift_m: max_drift,
         slip_steps: world.sole_slip_steps(),
         slip_steps_after_trigger: world.sole_slip_steps() - slip0,
+        slip_steps_after_touchdown: touchdown_slip0.map_or(0, |s0| world.sole_slip_steps() - s0),
         ground_friction: ws.ground_friction,
         controller_friction: ws.controller_friction,
     };

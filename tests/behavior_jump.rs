@@ -71,3 +71,75 @@ fn jump_lands_and_balances_at_200_hz_and_arms_swing() {
     // The squat's lean dominates |pitch| max; compare the rotation during thrust.
     assert!(locked.torso_pitch_excursion_deg > free.torso_pitch_excursion_deg, "locked {locked:?} free {free:?}");
 }
+
+fn jump_on(hz: f64, terrain: ptsc::sim::TerrainKind, seed: u64) -> RunSummary {
+    let s = ScenarioSettings {
+        world: WorldSettings { control_hz: hz, terrain, terrain_seed: seed, ..WorldSettings::default() },
+        behavior: Behavior::Jump,
+        ..ScenarioSettings::default()
+    };
+    run(&s).unwrap().0
+}
+
+/// Landing on the slippery patch (μ_sim = 0.4 where the controller assumes
+/// 0.6), same controller and settings as on flat ground: the simulator flags
+/// the soles slipping after touchdown (more than on flat ground), and the
+/// robot recovers and balances. The arms' motion is not authored; it is printed.
+fn slippery_landing(hz: f64) {
+    let slip = jump_on(hz, ptsc::sim::TerrainKind::Slippery, 1);
+    let flat = jump_on(hz, ptsc::sim::TerrainKind::Flat, 1);
+    eprintln!(
+        "slippery jump {hz} Hz: success {} distance {:.3} m, slip steps after touchdown {} (flat: {}), shoulders whole run {:.1}/{:.1} deg (flat {:.1}/{:.1}), in thrust {:.1}/{:.1} deg",
+        slip.success,
+        slip.jump_distance_m,
+        slip.slip_steps_after_touchdown,
+        flat.slip_steps_after_touchdown,
+        slip.shoulder_excursion_total_deg.left,
+        slip.shoulder_excursion_total_deg.right,
+        flat.shoulder_excursion_total_deg.left,
+        flat.shoulder_excursion_total_deg.right,
+        slip.shoulder_excursion_deg.left,
+        slip.shoulder_excursion_deg.right
+    );
+    assert!(slip.success && !slip.fell, "{hz} Hz: did not recover from the slippery landing: {slip:?}");
+    assert!(
+        slip.slip_steps_after_touchdown > flat.slip_steps_after_touchdown,
+        "{hz} Hz: the feet did not slip more on the patch ({}) than on flat ground ({})",
+        slip.slip_steps_after_touchdown,
+        flat.slip_steps_after_touchdown
+    );
+}
+
+#[test]
+fn jump_lands_on_the_slippery_patch_slips_and_recovers_at_200_hz() {
+    slippery_landing(200.0);
+}
+
+#[test]
+fn jump_lands_on_the_slippery_patch_slips_and_recovers_at_1_khz() {
+    slippery_landing(1000.0);
+}
+
+/// Jump onto the uneven course (seeds 1-3), same controller and settings as
+/// on flat ground. Does NOT pass yet (measured at 200 Hz / 1 kHz: seed 1 fails
+/// at both, the right shank's ankle end touches a step edge in Land; seed 2
+/// fails at 200 Hz, the hips touch in Balance after a one-foot landing, and
+/// lands at 1 kHz; seed 3 fails at both, a non-sole corner of the right foot
+/// box touches a bump in Land). The robot leaves the ground pitched ~20°
+/// forward in flight on flat ground too; on the course one foot lands first on
+/// a bump or step edge and the body keeps rotating. Kept as the target.
+#[test]
+#[ignore = "jump onto the uneven course falls for seeds 1 and 3 (see the doc comment for measurements)"]
+fn jump_onto_uneven_ground_lands_and_balances() {
+    let mut failed = Vec::new();
+    for hz in [200.0, 1000.0] {
+        for seed in 1..=3 {
+            let s = jump_on(hz, ptsc::sim::TerrainKind::Uneven, seed);
+            eprintln!("uneven seed {seed} {hz} Hz: success {} fell {} distance {:.3}", s.success, s.fell, s.jump_distance_m);
+            if !s.success {
+                failed.push((hz, seed));
+            }
+        }
+    }
+    assert!(failed.is_empty(), "failed (Hz, seed): {failed:?}");
+}

@@ -186,3 +186,25 @@ fn print_slips() {
     }
     eprintln!("total {}", w.sole_slip_steps());
 }
+
+#[test]
+#[ignore]
+fn print_first_fall_contact() {
+    use ptsc::sim::ContactKind;
+    use ptsc::world::World;
+    let hz: f64 = std::env::var("HZ").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
+    let seed: u64 = std::env::var("SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    let mut w = World::humanoid(WorldSettings { control_hz: hz, terrain: ptsc::sim::TerrainKind::Uneven, terrain_seed: seed, ..WorldSettings::default() }).unwrap();
+    w.advance(0.5).unwrap();
+    w.trigger(Behavior::Jump).unwrap();
+    for _ in 0..8000 {
+        w.step(1).unwrap();
+        let sim = w.simulator();
+        let hits: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(p, c)| p.kind == ContactKind::Body && c.in_contact).map(|(p, c)| format!("{} at ({:.3},{:.3},{:.3})", p.name, c.position.x, c.position.y, c.position.z)).collect();
+        if !hits.is_empty() {
+            let soles: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(p, c)| p.kind == ContactKind::Sole && c.in_contact).map(|(p, c)| format!("{} z={:.3}", p.name, c.position.z)).collect();
+            eprintln!("t={:.3} state {} hits {:?} soles {:?}", sim.time(), w.state_name(), hits, soles);
+            break;
+        }
+    }
+}
