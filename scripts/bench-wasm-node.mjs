@@ -4,7 +4,7 @@
 //
 //   node scripts/bench-wasm-node.mjs              # build both, run both, print the table
 //   node scripts/bench-wasm-node.mjs --no-build   # use the existing builds
-//   options: --passes N (6, as `ptsc bench control`), --only conic|qp,
+//   options: --passes N (6, as `ptsc bench control`), --only conic|qp|conic_dense,
 //            --rounds R (1: native then wasm; R > 1 alternates them R times and
 //            reports the median of the per-round medians, which evens out a busy machine)
 //
@@ -18,7 +18,10 @@
 //    `benchControl(sequence, formulation, passes)`, which times each step inside
 //    wasm with web_time::Instant (performance.now() in Node), as the native bench
 //    times it with std's Instant.
-// Prints `NAME MEDIAN_US P95_US` lines: native_*, wasm_*, then ratio_* (wasm/native).
+// Prints `NAME MEDIAN_US P95_US` lines: native_*, wasm_*, then ratio_* (wasm/native),
+// each with the medians of the step's parts (dynamics, operational, assembly, solves).
+// p95 is sensitive to other processes on the machine (a preempted step); the
+// medians are what to compare.
 
 import { spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -43,13 +46,13 @@ function parseArgs(argv) {
     else if (a === '--rounds') (o.rounds = Number(v)), i++;
     else if (a === '--only') (o.only = v), i++;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--passes 6] [--rounds 1] [--only conic|qp]');
+      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--passes 6] [--rounds 1] [--only conic|qp|conic_dense]');
       process.exit(0);
     } else fail(`unknown argument '${a}' (see --help)`);
   }
   if (!Number.isInteger(o.passes) || o.passes < 2 || o.passes > 100) fail(`--passes must be a whole number in 2..100, got ${o.passes}`);
   if (!Number.isInteger(o.rounds) || o.rounds < 1 || o.rounds > 20) fail(`--rounds must be a whole number in 1..20, got ${o.rounds}`);
-  if (o.only !== null && o.only !== 'conic' && o.only !== 'qp') fail(`--only must be conic or qp, got '${o.only}'`);
+  if (o.only !== null && !/^[a-z_]+$/.test(o.only)) fail(`--only must be a configuration name (conic, qp, conic_dense), got '${o.only}'`);
   return o;
 }
 
@@ -80,20 +83,34 @@ function native(o) {
   const env = o.only ? { ...ENV, PTSC_BENCH_ONLY: o.only } : ENV;
   const out = run(path.join(ROOT, 'target', 'release', 'ptsc'), ['bench', 'control', '--passes', String(o.passes)], { capture: true, env });
   const res = {};
+  let lastKey = null;
   for (const line of out.split('\n')) {
-    const m = /^control_(conic|qp)_(kick|balance) ([\d.]+) ([\d.]+)\s+\((\d+) steps, (\d+) not/.exec(line);
-    if (m) res[`${m[1]}_${m[2]}`] = { median: Number(m[3]), p95: Number(m[4]), steps: Number(m[5]), notOk: Number(m[6]) };
+    // control_<config>_<sequence>: config conic, qp, and whatever else the native bench runs (conic_dense, ...).
+    const m = /^control_([a-z_]+?)_(kick|balance) ([\d.]+) ([\d.]+)\s+\((\d+) steps, (\d+) not/.exec(line);
+    if (m) {
+      lastKey = `${m[1]}_${m[2]}`;
+      res[lastKey] = { median: Number(m[3]), p95: Number(m[4]), steps: Number(m[5]), notOk: Number(m[6]), parts: null };
+    }
+    const p = /^\s+profile: dynamics ([\d.]+) operational ([\d.]+) assembly ([\d.]+) solves ([\d.]+)/.exec(line);
+    if (p && lastKey) res[lastKey].parts = p.slice(1, 5).map(Number);
   }
   if (!Object.keys(res).length) fail(`could not read the native bench's output:\n${out}`);
   return res;
 }
 
-function wasm(o, mod) {
+/** The same configurations as the native run found (conic, qp, conic_dense, ...), where this wasm build has them. */
+function wasm(o, mod, configs) {
   const res = {};
   for (const seq of SEQUENCES) {
-    for (const form of ['conic', 'qp']) {
+    for (const form of configs) {
       if (o.only && o.only !== form) continue;
-      const r = mod.benchControl(seq, form, o.passes);
+      let r;
+      try {
+        r = mod.benchControl(seq, form, o.passes);
+      } catch (e) {
+        if (/unknown configuration/.test(e.message)) continue;
+        throw e;
+      }
       const [med, p95] = medianP95(r.totalUs);
       const parts = ['dynamicsUs', 'operationalUs', 'assemblyUs', 'solveUs'].map((k) => median(r[k]));
       res[`${form}_${seq}`] = { median: med, p95, steps: r.totalUs.length, notOk: r.notOk, parts };
@@ -124,26 +141,31 @@ function main() {
 
   const rounds = { native: [], wasm: [] };
   for (let r = 0; r < o.rounds; r++) {
-    rounds.native.push(native(o));
-    rounds.wasm.push(wasm(o, mod));
+    const nat = native(o);
+    rounds.native.push(nat);
+    const configs = [...new Set(Object.keys(nat).map((k) => k.replace(/_(kick|balance)$/, '')))];
+    rounds.wasm.push(wasm(o, mod, configs));
   }
   // Per key: the median over rounds of the median and of the p95.
   const combine = (list) => {
     const out = {};
     for (const k of Object.keys(list[0])) {
-      out[k] = { ...list[0][k], median: median(list.map((x) => x[k].median)), p95: median(list.map((x) => x[k].p95)) };
+      const parts = list[0][k].parts ? list[0][k].parts.map((_, j) => median(list.map((x) => x[k].parts?.[j] ?? NaN))) : null;
+      out[k] = { ...list[0][k], median: median(list.map((x) => x[k].median)), p95: median(list.map((x) => x[k].p95)), parts };
     }
     return out;
   };
+  const profile = (parts) => {
+    if (!parts) return '';
+    const [d, op, as, so] = parts;
+    return `; medians: dynamics ${d.toFixed(1)} operational ${op.toFixed(1)} assembly ${as.toFixed(1)} solves ${so.toFixed(1)} µs`;
+  };
   const nat = combine(rounds.native), wa = combine(rounds.wasm);
   const keys = Object.keys(wa).filter((k) => nat[k]);
+  const nativeKeys = Object.keys(nat);
   console.log('NAME MEDIAN_US P95_US');
-  for (const k of keys) console.log(`native_control_${k} ${nat[k].median.toFixed(3)} ${nat[k].p95.toFixed(3)}  (${nat[k].steps} steps, ${nat[k].notOk} not all levels solved)`);
-  for (const k of keys) {
-    const [d, op, as, so] = wa[k].parts;
-    console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved; ` +
-      `medians: dynamics ${d.toFixed(1)} operational ${op.toFixed(1)} assembly ${as.toFixed(1)} solves ${so.toFixed(1)} µs)`);
-  }
+  for (const k of nativeKeys) console.log(`native_control_${k} ${nat[k].median.toFixed(3)} ${nat[k].p95.toFixed(3)}  (${nat[k].steps} steps, ${nat[k].notOk} not all levels solved${profile(nat[k].parts)})`);
+  for (const k of keys) console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved${profile(wa[k].parts)})`);
   for (const k of keys) console.log(`ratio_control_${k} ${(wa[k].median / nat[k].median).toFixed(3)} ${(wa[k].p95 / nat[k].p95).toFixed(3)}  (wasm/native, median and p95)`);
   for (const seq of SEQUENCES) {
     if (wa[`conic_${seq}`] && wa[`qp_${seq}`]) {

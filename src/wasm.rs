@@ -450,7 +450,7 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
     let (formulation, form) = match formulation {
         "conic" => ("conic", Formulation::Conic),
         "qp" => ("qp", Formulation::Qp),
-        other => return Err(JsError::new(&format!("benchControl: unknown formulation '{other}'; known: conic, qp"))),
+        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp"))),
     };
     if !(2..=100).contains(&passes) {
         return Err(JsError::new(&format!("benchControl: passes must be in 2..=100 (the first is untimed), got {passes}")));
