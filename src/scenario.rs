@@ -34,6 +34,9 @@ pub struct ScenarioSettings {
     pub record: bool,
     /// Pushes applied during the run (times after the trigger). Default none.
     pub pushes: Vec<ScenarioPush>,
+    /// Start from this configuration (qpos, at rest) instead of the world's
+    /// initial stance. Default none.
+    pub initial_q: Option<Vec<f64>>,
 }
 
 /// A push on a body during a scenario: `force` (N, world axes) at the body's
@@ -59,6 +62,7 @@ impl Default for ScenarioSettings {
             criteria: BalanceCriteria::default(),
             record: false,
             pushes: Vec::new(),
+            initial_q: None,
         }
     }
 }
@@ -156,6 +160,9 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let model = world.model().clone();
     let mut data = Data::new(&model);
     let mut rows: Vec<f64> = Vec::new();
+    if let Some(q) = &settings.initial_q {
+        world.set_robot_state(q, &vec![0.0; model.nv])?;
+    }
     world.advance(settings.warmup)?;
     world.take_telemetry();
     let t0 = world.time();

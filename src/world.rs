@@ -970,6 +970,21 @@ impl World {
         self.telemetry_dropped = 0;
     }
 
+    /// Teleports the robot to (q, v) (MuJoCo's qpos layout; the contact anchors
+    /// are forgotten) and restarts the control layer balancing from there. The
+    /// time and the telemetry go on. Errors (and changes nothing) if `q` or `v`
+    /// is malformed.
+    pub fn set_robot_state(&mut self, q: &[f64], v: &[f64]) -> Result<(), Error> {
+        self.sim.set_state(q, v)?;
+        if self.has_controller() {
+            let t = self.sim.time();
+            self.brain.trigger(Behavior::Balance, &self.model, self.sim.q(), self.sim.v(), t)?;
+        }
+        self.behavior = Behavior::Balance;
+        self.phase = 0;
+        Ok(())
+    }
+
     /// Replaces the settings. Changes that need a new simulator (terrain, its
     /// seed and friction, the simulator's own settings) rebuild it and reset;
     /// the others apply from the next control step. Returns whether it reset.

@@ -5,6 +5,7 @@ mod closed_loop;
 mod control_cmd;
 mod dynamics_dump;
 mod info;
+mod robustness_cmd;
 mod run_cmd;
 mod sim_cmd;
 
@@ -39,6 +40,9 @@ enum Command {
     /// One control step of the balance stack at a state (MuJoCo conventions); writes every
     /// level's problem in Clarabel's standard form with its solution to DIR/level_K.json.
     Control(control_cmd::ControlArgs),
+    /// The kick and the jump under random perturbations (joint angles, gains, μ_sim,
+    /// the uneven course's seed), seeded: prints the success rate of each.
+    Robustness(robustness_cmd::RobustnessArgs),
     /// Benchmarks that print `NAME MEDIAN_US P95_US` lines.
     Bench {
         #[command(subcommand)]
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
         Command::Dynamics { model, state } => dynamics_dump::run(&model, &state),
         Command::Run(args) => run_cmd::run(&args),
         Command::Control(args) => control_cmd::run(&args),
+        Command::Robustness(args) => robustness_cmd::run(&args),
         Command::Bench { what } => bench::run(what),
     };
     match result {

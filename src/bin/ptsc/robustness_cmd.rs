@@ -1,0 +1,163 @@
+//! `ptsc robustness`: the kick and the jump under random perturbations
+//! (issue 5's robustness sweep), seeded: initial joint angles ±2° (hinges;
+//! ball joints a rotation of up to 2° about each axis), every gain of the
+//! behaviors ±10% (independently), the simulator's ground friction ±0.1, and
+//! the uneven course's seed. Success is the scenario's, judged from the
+//! simulator. Prints one line per failure and the success rate per behavior.
+
+use clap::{Args, ValueEnum};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use ptsc::behavior::{Behavior, BehaviorSettings};
+use ptsc::control::presets::humanoid_feet;
+use ptsc::dynamics::forward_kinematics_pose;
+use ptsc::model::{Data, JointKind, Model};
+use ptsc::scenario::{run as run_scenario, ScenarioSettings};
+use ptsc::world::WorldSettings;
+use rand::{rngs::SmallRng, Rng, SeedableRng};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Which {
+    Kick,
+    Jump,
+    Both,
+}
+
+#[derive(Args, Debug)]
+pub struct RobustnessArgs {
+    #[arg(long, value_enum, default_value = "both")]
+    pub behavior: Which,
+    /// Runs per behavior.
+    #[arg(long, default_value_t = 100)]
+    pub runs: usize,
+    /// Seed of the perturbations.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    #[arg(long, default_value_t = 200.0)]
+    pub control_hz: f64,
+    /// Terrain: uneven (a random course seed per run, as the issue asks) or flat / slippery.
+    #[arg(long, value_enum, default_value = "uneven")]
+    pub terrain: crate::sim_cmd::TerrainArg,
+    /// Largest initial joint-angle offset (deg), relative gain change, ground-friction change.
+    #[arg(long, default_value_t = 2.0)]
+    pub joint_deg: f64,
+    #[arg(long, default_value_t = 0.1)]
+    pub gain_fraction: f64,
+    #[arg(long, default_value_t = 0.1)]
+    pub friction_delta: f64,
+}
+
+/// Every gain of the behaviors, each scaled by its own factor in [1 − f, 1 + f].
+fn perturb_gains(b: &mut BehaviorSettings, f: f64, rng: &mut SmallRng) {
+    let mut s = |x: &mut f64| *x *= 1.0 + rng.random_range(-f..=f);
+    s(&mut b.com_kp);
+    s(&mut b.com_kd);
+    s(&mut b.angular_momentum_kd);
+    s(&mut b.pose_kp);
+    s(&mut b.pose_kd);
+    s(&mut b.swing_kp);
+    s(&mut b.swing_kd);
+    s(&mut b.jump.thrust_kp);
+    s(&mut b.jump.thrust_kd);
+    s(&mut b.jump.flight_kp);
+    s(&mut b.jump.flight_kd);
+    s(&mut b.jump.land_kp);
+    s(&mut b.jump.land_kd);
+}
+
+/// The neutral stance with every joint angle offset by up to `deg`, lowered
+/// or raised so the lowest sole point is on z = 0.
+fn perturbed_q(model: &Model, deg: f64, rng: &mut SmallRng) -> Result<Vec<f64>, Box<dyn std::error::Error>> {
+    let mut q = model.neutral();
+    let a = deg.to_radians();
+    for body in &model.bodies {
+        let j = &body.joint;
+        match j.kind {
+            JointKind::Hinge { .. } => {
+                let mut x = q[j.idx_q] + rng.random_range(-a..=a);
+                if let Some((lo, hi)) = j.range {
+                    x = x.clamp(lo, hi);
+                }
+                q[j.idx_q] = x;
+            }
+            JointKind::Ball => {
+                let i = j.idx_q;
+                let r0 = UnitQuaternion::from_quaternion(Quaternion::new(q[i], q[i + 1], q[i + 2], q[i + 3]));
+                let d = Vector3::new(rng.random_range(-a..=a), rng.random_range(-a..=a), rng.random_range(-a..=a));
+                let c = (r0 * UnitQuaternion::from_scaled_axis(d)).quaternion().coords;
+                q[i..i + 4].copy_from_slice(&[c[3], c[0], c[1], c[2]]);
+            }
+            JointKind::Free => {}
+        }
+    }
+    let mut data = Data::new(model);
+    forward_kinematics_pose(model, &mut data, &q);
+    let lowest = humanoid_feet(model)?
+        .iter()
+        .flat_map(|f| f.points.iter().map(|p| data.world_from_body[f.body].transform_point(p).z).collect::<Vec<_>>())
+        .fold(f64::INFINITY, f64::min);
+    if model.has_floating_base() && lowest.is_finite() {
+        q[2] -= lowest;
+    }
+    Ok(q)
+}
+
+pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
+    if args.runs == 0 || args.runs > 100_000 {
+        return Err("--runs must be 1..100000".into());
+    }
+    let behaviors: &[Behavior] = match args.behavior {
+        Which::Kick => &[Behavior::Kick],
+        Which::Jump => &[Behavior::Jump],
+        Which::Both => &[Behavior::Kick, Behavior::Jump],
+    };
+    let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml")?;
+    for &behavior in behaviors {
+        let mut rng = SmallRng::seed_from_u64(args.seed ^ (behavior as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let mut ok = 0;
+        let mut fell = 0;
+        let started = std::time::Instant::now();
+        for k in 0..args.runs {
+            let mut b = BehaviorSettings::default();
+            perturb_gains(&mut b, args.gain_fraction, &mut rng);
+            let mu = ptsc::sim::NOMINAL_FRICTION + rng.random_range(-args.friction_delta..=args.friction_delta);
+            let course = rng.random_range(1..=1_000_000u64);
+            let q = perturbed_q(&model, args.joint_deg, &mut rng)?;
+            let world = WorldSettings {
+                control_hz: args.control_hz,
+                terrain: args.terrain.into(),
+                terrain_seed: course,
+                ground_friction: mu,
+                behavior: b,
+                ..WorldSettings::default()
+            };
+            let s = ScenarioSettings { world, behavior, initial_q: Some(q), ..ScenarioSettings::default() };
+            let sum = run_scenario(&s)?.0;
+            if sum.success {
+                ok += 1;
+            } else {
+                fell += usize::from(sum.fell);
+                println!(
+                    "{} run {k}: FAILED (fell {}, final state {}, balanced {:.2} s; mu {mu:.3}, course seed {course})",
+                    behavior.name(),
+                    sum.fell,
+                    sum.final_state,
+                    sum.balanced_time_s
+                );
+            }
+        }
+        println!(
+            "robustness {}: {ok}/{} succeeded ({:.1}%), {fell} falls; {} Hz, terrain {:?}, joints ±{}°, gains ±{:.0}%, μ_sim ±{}, seed {} ({:.0} s)",
+            behavior.name(),
+            args.runs,
+            100.0 * ok as f64 / args.runs as f64,
+            args.control_hz,
+            args.terrain,
+            args.joint_deg,
+            100.0 * args.gain_fraction,
+            args.friction_delta,
+            args.seed,
+            started.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}
