@@ -82,6 +82,7 @@
 mod commands;
 mod conic;
 mod contacts;
+pub mod dense_ipm;
 mod operational;
 mod output;
 pub mod presets;
@@ -98,7 +99,7 @@ pub use commands::{
 pub use contacts::{ContactFoot, Support};
 pub use operational::TreeCholesky;
 pub use output::{ControlOutput, ControlStatus, LevelReport, SolveStatus, Timing};
-pub use settings::{ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold};
+pub use settings::{ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
 pub use solver::{ConeJson, CscJson, StandardForm};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
@@ -848,6 +849,7 @@ impl Controller {
         report.status = status;
         report.iterations = level.iterations;
         report.retried = level.retried;
+        report.backend = level.backend;
         report.solve_time = solve_time;
         status
     }

@@ -1,6 +1,7 @@
 //! What a control step returns: torques, forces, accelerations, per-level
 //! errors, solver statuses and a timing breakdown (the telemetry the page plots).
 
+use super::settings::SolverBackend;
 use crate::spatial::Vector3;
 
 /// Outcome of one level's solve.
@@ -58,13 +59,18 @@ pub struct LevelReport {
     pub error_norm: f64,
     /// Wall time of this level's solve (s), including the update of the solver's data.
     pub solve_time: f64,
-    /// True if the persistent solver failed numerically and a fresh one solved this level.
+    /// True if the first attempt failed and a second one produced this report: a
+    /// fresh Clarabel solver after a numerical failure of the persistent one, or
+    /// Clarabel after the dense solver did not solve the level.
     pub retried: bool,
+    /// The solver whose result this is (with [`SolverBackend::Dense`] selected, a level
+    /// with equality rows or one the dense solver failed on is Clarabel's).
+    pub backend: SolverBackend,
 }
 
 impl Default for LevelReport {
     fn default() -> Self {
-        LevelReport { status: SolveStatus::NotRun, iterations: 0, error_norm: 0.0, solve_time: 0.0, retried: false }
+        LevelReport { status: SolveStatus::NotRun, iterations: 0, error_norm: 0.0, solve_time: 0.0, retried: false, backend: SolverBackend::Clarabel }
     }
 }
 

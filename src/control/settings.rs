@@ -82,6 +82,21 @@ pub enum Fallback {
     GravityCompensation,
 }
 
+/// Which interior-point solver solves each level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolverBackend {
+    /// Clarabel 0.11 (sparse KKT, LDLᵀ), one persistent solver per level. The reference.
+    Clarabel,
+    /// The crate's dense interior-point method ([`super::dense_ipm`]): normal
+    /// equations N = P + AᵀW⁻²A over the level's n ≈ 45 variables, the structure
+    /// of each cone exploited. It handles nonnegative and second-order cones only:
+    /// a level with equality rows (the QP, [`ErrorVariables::Explicit`],
+    /// [`ErrorVariables::Accelerations`], [`PriorityHold::Exact`]) is solved by
+    /// Clarabel, and so is a level the dense solver does not solve to full
+    /// tolerance (reported in [`super::LevelReport::backend`] and `retried`).
+    Dense,
+}
+
 /// Settings of the prioritized task-space controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerSettings {
@@ -128,6 +143,9 @@ pub struct ControllerSettings {
     /// place each step (fixed sparsity patterns); false rebuilds every solver
     /// every step (the slow reference path). Default true.
     pub persistent_solvers: bool,
+    /// Which solver solves the levels (the tolerances and `max_iter` apply to both;
+    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Clarabel`].
+    pub solver: SolverBackend,
 }
 
 impl Default for ControllerSettings {
@@ -147,6 +165,7 @@ impl Default for ControllerSettings {
             fallback: Fallback::HoldLastTorques,
             qp_regularization: 0.0,
             persistent_solvers: true,
+            solver: SolverBackend::Clarabel,
         }
     }
 }

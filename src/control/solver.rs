@@ -9,8 +9,9 @@
 //! Clarabel's `update_A`/`update_P` can overwrite the values in place (this needs
 //! `presolve_enable = false` and `input_sparse_dropzeros = false`).
 
+use super::dense_ipm::{DenseIpm, DenseIpmSettings};
 use super::output::SolveStatus;
-use super::settings::ControllerSettings;
+use super::settings::{ControllerSettings, SolverBackend};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use serde::Serialize;
@@ -198,29 +199,113 @@ pub(crate) struct LevelProblem {
     pub b: Vec<f64>,
     pub cones: Vec<Cone>,
     solver: Option<DefaultSolver<f64>>,
+    /// The dense solver for this level's pattern (made at its first dense solve).
+    dense: DenseState,
     /// Primal solution of the last solve (n).
     pub x: Vec<f64>,
     pub status: SolveStatus,
     pub iterations: u32,
-    /// True if the last solve needed a fresh solver after a numerical failure.
+    /// True if the last solve needed a second attempt: a fresh Clarabel solver after a
+    /// numerical failure, or Clarabel after the dense solver failed.
     pub retried: bool,
+    /// The solver that produced the last result.
+    pub backend: SolverBackend,
+}
+
+/// Whether a level has a dense solver.
+enum DenseState {
+    Untried,
+    /// Zero cones (equality rows): always Clarabel.
+    Unsupported,
+    Ready(Box<DenseIpm>),
 }
 
 impl LevelProblem {
     pub fn new(p: FixedCsc, q: Vec<f64>, a: FixedCsc, b: Vec<f64>, cones: Vec<Cone>) -> LevelProblem {
         let n = a.n;
-        LevelProblem { p, q, a, b, cones, solver: None, x: vec![0.0; n], status: SolveStatus::NotRun, iterations: 0, retried: false }
+        LevelProblem {
+            p,
+            q,
+            a,
+            b,
+            cones,
+            solver: None,
+            dense: DenseState::Untried,
+            x: vec![0.0; n],
+            status: SolveStatus::NotRun,
+            iterations: 0,
+            retried: false,
+            backend: SolverBackend::Clarabel,
+        }
     }
 
     /// A placeholder (no allocation) while a level is taken out of its structure.
     pub fn empty() -> LevelProblem {
         let e = FixedCsc { m: 0, n: 0, colptr: Vec::new(), rowval: Vec::new(), nzval: Vec::new(), slot: Vec::new(), #[cfg(debug_assertions)] entry_rc: Vec::new() };
-        LevelProblem { p: e.clone(), q: Vec::new(), a: e, b: Vec::new(), cones: Vec::new(), solver: None, x: Vec::new(), status: SolveStatus::NotRun, iterations: 0, retried: false }
+        LevelProblem {
+            p: e.clone(),
+            q: Vec::new(),
+            a: e,
+            b: Vec::new(),
+            cones: Vec::new(),
+            solver: None,
+            dense: DenseState::Untried,
+            x: Vec::new(),
+            status: SolveStatus::NotRun,
+            iterations: 0,
+            retried: false,
+            backend: SolverBackend::Clarabel,
+        }
     }
 
-    /// Solves with the current values. Reuses the Clarabel solver (values
-    /// updated in place) when `settings.persistent_solvers`, else rebuilds it.
+    /// Solves with the current values, with the backend of `settings.solver`.
+    /// Dense: the level's [`DenseIpm`] (made at the first solve); if the level has
+    /// equality rows, or the dense solver does not end in `Solved`, Clarabel
+    /// solves it (the latter reported as `retried`; `backend` says which solver's
+    /// result this is). Clarabel: reuses the solver (values updated in place) when
+    /// `settings.persistent_solvers`, else rebuilds it.
     pub fn solve(&mut self, settings: &ControllerSettings) -> SolveStatus {
+        if settings.solver == SolverBackend::Dense {
+            if !(self.a.nzval.iter().chain(&self.b).chain(&self.p.nzval).chain(&self.q).all(|x| x.is_finite())) {
+                self.status = SolveStatus::NonFiniteData;
+                self.iterations = 0;
+                self.retried = false;
+                self.backend = SolverBackend::Dense;
+                return self.status;
+            }
+            if matches!(self.dense, DenseState::Untried) {
+                let cones: Vec<ConeJson> = self.cones.iter().map(|c| c.json()).collect();
+                self.dense = match DenseIpm::new(self.a.n, self.a.m, &self.p.colptr, &self.p.rowval, &self.a.colptr, &self.a.rowval, &cones) {
+                    Ok(d) => DenseState::Ready(Box::new(d)),
+                    Err(_) => DenseState::Unsupported,
+                };
+            }
+            let mut dense_iterations = 0;
+            let mut attempted = false;
+            if let DenseState::Ready(d) = &mut self.dense {
+                let st = DenseIpmSettings { tol_gap_abs: settings.tol_gap, tol_gap_rel: settings.tol_gap, tol_feas: settings.tol_feas, max_iter: settings.max_iter, ..DenseIpmSettings::default() };
+                let status = d.solve(&self.p.nzval, &self.q, &self.a.nzval, &self.b, &st);
+                if status == SolveStatus::Solved {
+                    self.x.copy_from_slice(d.x());
+                    self.iterations = d.iterations();
+                    self.status = status;
+                    self.retried = false;
+                    self.backend = SolverBackend::Dense;
+                    return status;
+                }
+                dense_iterations = d.iterations();
+                attempted = true;
+            }
+            let status = self.solve_clarabel(settings);
+            self.iterations += dense_iterations;
+            self.retried |= attempted;
+            return status;
+        }
+        self.solve_clarabel(settings)
+    }
+
+    fn solve_clarabel(&mut self, settings: &ControllerSettings) -> SolveStatus {
+        self.backend = SolverBackend::Clarabel;
         let status = self.solve_once(settings);
         // A persistent solver keeps the equilibration (scaling) of its first
         // problem; when a later problem fails numerically with it, a fresh

@@ -223,24 +223,41 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
     (samples[n / 2], samples[((n * 95) / 100).min(n - 1)])
 }
 
-/// `ptsc bench control`: both sequences, both formulations (same settings but the formulation).
+/// `ptsc bench control`: both sequences; conic and QP with Clarabel (and their
+/// ratio, Clarabel on both sides), then conic with the dense interior-point solver
+/// (the QP has equality rows, which the dense solver leaves to Clarabel). Same
+/// settings otherwise. `PTSC_BENCH_ONLY=conic|qp|conic_dense` runs one of them.
 pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence, SequenceKind};
+    use ptsc::control::SolverBackend;
     for (name, kind) in [("kick", SequenceKind::Kick), ("balance", SequenceKind::Balance)] {
         let seq = reference_sequence(model, kind, 0.005)?;
         let mut medians = Vec::new();
-        for (fname, form) in [("conic", Formulation::Conic), ("qp", Formulation::Qp)] {
+        let configs = [
+            ("conic", Formulation::Conic, SolverBackend::Clarabel),
+            ("qp", Formulation::Qp, SolverBackend::Clarabel),
+            ("conic_dense", Formulation::Conic, SolverBackend::Dense),
+        ];
+        for (fname, form, backend) in configs {
             if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
                 continue;
             }
-            let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, settings)?;
+            let base = ControllerSettings { solver: backend, ..settings.clone() };
+            let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, &base)?;
             let (median, p95) = median_p95(&mut samples);
-            println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved)", samples.len());
+            println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved; {backend:?})", samples.len());
             println!("  profile: {profile}");
-            medians.push((median, p95));
+            medians.push((fname, median, p95));
+            if medians.len() == 2 && medians[0].0 == "conic" && medians[1].0 == "qp" {
+                println!(
+                    "control_ratio_{name} {:.3} {:.3}  (conic/QP, both Clarabel, median and p95)",
+                    medians[0].1 / medians[1].1,
+                    medians[0].2 / medians[1].2
+                );
+            }
         }
-        if medians.len() == 2 {
-            println!("control_ratio_{name} {:.3} {:.3}  (conic/QP, median and p95)", medians[0].0 / medians[1].0, medians[0].1 / medians[1].1);
+        if let (Some(c), Some(d)) = (medians.iter().find(|m| m.0 == "conic"), medians.iter().find(|m| m.0 == "conic_dense")) {
+            println!("control_speedup_{name} {:.2} {:.2}  (conic Clarabel / conic dense, median and p95)", c.1 / d.1, c.2 / d.2);
         }
     }
     Ok(())
