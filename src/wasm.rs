@@ -145,7 +145,7 @@ export interface TerrainGrid {
 
 /** What `benchControl(sequence, formulation, passes)` returns; times in µs, one per timed step. */
 export interface BenchControlResult {
-  sequence: "kick" | "balance"; formulation: "conic" | "qp";
+  sequence: "kick" | "balance"; formulation: "conic" | "qp" | "conic_dense";
   steps: number; timedPasses: number; notOk: number; clock: string;
   totalUs: Float64Array; dynamicsUs: Float64Array; operationalUs: Float64Array;
   assemblyUs: Float64Array; solveUs: Float64Array;
@@ -432,25 +432,29 @@ struct BenchHeader {
 /// dynamicsUs, operationalUs, assemblyUs, solveUs }`, the last five
 /// `Float64Array`s (copies) of one number per timed step.
 ///
-/// `sequence`: "kick" or "balance"; `formulation`: "conic" or "qp"; `passes`:
-/// 2..=100 passes over the sequence, the first untimed (as natively: default 6).
-/// Settings are `ControllerSettings::default()` but the formulation, as
-/// `ptsc bench control` without flags. The sequence (1.2 s at 200 Hz) and the
+/// `sequence`: "kick" or "balance"; `formulation`: a configuration of
+/// `ptsc bench control`: "conic" or "qp" (Clarabel on every level) or
+/// "conic_dense" (the dense interior-point backend); `passes`: 2..=100 passes
+/// over the sequence, the first untimed (as natively: default 6). Settings are
+/// `ControllerSettings::default()` but the formulation and the solver backend,
+/// as `ptsc bench control` without flags. The sequence (1.2 s at 200 Hz) and the
 /// controller are built before the loop; inside it nothing allocates but the
 /// preallocated sample buffers' pushes.
 #[wasm_bindgen(js_name = benchControl, unchecked_return_type = "BenchControlResult")]
 pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<JsValue, JsError> {
     use crate::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-    use crate::control::{ControlStatus, ControllerSettings, Formulation};
+    use crate::control::{ControlStatus, ControllerSettings, Formulation, SolverBackend};
     let (sequence, kind) = match sequence {
         "kick" => ("kick", SequenceKind::Kick),
         "balance" => ("balance", SequenceKind::Balance),
         other => return Err(JsError::new(&format!("benchControl: unknown sequence '{other}'; known: kick, balance"))),
     };
-    let (formulation, form) = match formulation {
-        "conic" => ("conic", Formulation::Conic),
-        "qp" => ("qp", Formulation::Qp),
-        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp"))),
+    // The configurations of `ptsc bench control`: Clarabel on every level, or the dense interior-point backend.
+    let (formulation, form, backend) = match formulation {
+        "conic" => ("conic", Formulation::Conic, SolverBackend::Clarabel),
+        "qp" => ("qp", Formulation::Qp, SolverBackend::Clarabel),
+        "conic_dense" => ("conic_dense", Formulation::Conic, SolverBackend::Dense),
+        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp, conic_dense"))),
     };
     if !(2..=100).contains(&passes) {
         return Err(JsError::new(&format!("benchControl: passes must be in 2..=100 (the first is untimed), got {passes}")));
@@ -460,7 +464,7 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
     let seq = reference_sequence(&model, kind, 0.005).map_err(js_err)?;
     let first = seq.first().ok_or_else(|| JsError::new("benchControl: empty reference sequence"))?;
     let gains = HumanoidGains::default();
-    let settings = ControllerSettings { formulation: form, ..ControllerSettings::default() };
+    let settings = ControllerSettings { formulation: form, solver: backend, ..ControllerSettings::default() };
     let (mut ctrl, ids) = humanoid_controller(&model, settings, &first.q, &gains, HumanoidStack::Kick).map_err(js_err)?;
     let mut data = crate::model::Data::new(&model);
     let n = seq.len() * (passes - 1);
