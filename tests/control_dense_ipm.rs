@@ -14,7 +14,7 @@
 
 use ptsc::control::dense_ipm::{DenseIpm, DenseIpmSettings};
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ConeJson, ControllerSettings, SolveStatus, StandardForm};
+use ptsc::control::{ConeJson, ControlStatus, ControllerSettings, SolveStatus, SolverBackend, StandardForm};
 use ptsc::model::Data;
 
 fn solve_dense(f: &StandardForm) -> (DenseIpm, SolveStatus) {
@@ -29,6 +29,7 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
     let gains = HumanoidGains::default();
     let mut compared = 0;
     let mut failures = 0;
+    let mut worst_ratio = 0.0f64;
     let (mut max_dz, mut max_dx, mut iters_d, mut iters_c) = (0.0f64, 0.0f64, 0u64, 0u64);
     for kind in [SequenceKind::Kick, SequenceKind::Balance] {
         let seq = reference_sequence(&model, kind, 0.002).unwrap();
@@ -56,6 +57,12 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
                 let n = f.a.n;
                 let (zc, zd) = (f.x[n - 1], ipm.x()[n - 1]);
                 let dz = (zc - zd).abs() / zc.abs().max(1.0);
+                // Both stop at a 1e-7 relative gap and at residuals 1e-7 relative to
+                // (‖b‖∞ + ‖x‖ + ‖s‖): z* may differ by about that much times the data scale.
+                let bmax = f.b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let xmax = f.x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let bound = 10.0 * 1e-7 * (2.0 * zc.abs().max(1.0) + bmax + xmax);
+                worst_ratio = worst_ratio.max((zc - zd).abs() / bound);
                 let scale = f.x.iter().fold(1.0f64, |a, v| a.max(v.abs()));
                 let dx = f.x.iter().zip(ipm.x()).fold(0.0f64, |a, (p, q)| a.max((p - q).abs())) / scale;
                 max_dz = max_dz.max(dz);
@@ -67,7 +74,9 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
         }
     }
     println!("{failures} failures; compared {compared} level problems: max |Δz*|/max(1,|z*|) = {max_dz:.3e}, max |Δx|∞/‖x‖∞ = {max_dx:.3e}; iterations dense {iters_d}, Clarabel {iters_c}");
-    assert_eq!(failures, 0);
+    println!("worst |Δz*| / (1e-6 (2 max(1,|z*|) + ‖b‖∞ + ‖x‖∞)) = {worst_ratio:.3}");
+    assert_eq!(failures, 0, "the dense solver should solve every level problem Clarabel solved");
+    assert!(worst_ratio < 1.0);
     assert!(compared > 3000);
 }
 
@@ -111,4 +120,203 @@ fn replay_dumped_problem() {
     println!("{:.1} µs per solve, {:.2} µs per iteration", t0.elapsed().as_secs_f64() * 1e3, t0.elapsed().as_secs_f64() * 1e3 / ipm.iterations() as f64);
     let x = fs(&v["x"]);
     println!("{st:?} after {} its: z dense {:.9e}, Clarabel {:.9e}; cones {:?}", ipm.iterations(), ipm.x()[n - 1], x[n - 1], cones);
+}
+
+/// Two controllers, Clarabel and Dense, on the same states: same statuses, the same
+/// accelerations q̈ and task errors e (what the stack determines), and the dense
+/// backend solves every level itself (no fallback to Clarabel). τ and the contact
+/// forces are compared and reported but not required to agree closely: in double
+/// support the internal forces between the contact points (and the torques that go
+/// with them) do not change q̈, so each level's optimum is a set, and two interior-point
+/// solvers stop at different points of it.
+#[test]
+fn dense_controller_matches_clarabel_controller() {
+    let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap();
+    let gains = HumanoidGains::default();
+    let (mut max_dtau, mut max_df, mut max_dqdd, mut max_de, mut steps, mut fallbacks) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0, 0);
+    let (mut max_dtau_single, mut single) = (0.0f64, 0);
+    for kind in [SequenceKind::Kick, SequenceKind::Balance] {
+        let seq = reference_sequence(&model, kind, 0.005).unwrap();
+        let make = |solver| {
+            let settings = ControllerSettings { solver, ..ControllerSettings::default() };
+            humanoid_controller(&model, settings, &seq[0].q, &gains, HumanoidStack::Kick).unwrap()
+        };
+        let (mut c_ref, ids) = make(SolverBackend::Clarabel);
+        let (mut c_dense, _) = make(SolverBackend::Dense);
+        let (mut d1, mut d2) = (Data::new(&model), Data::new(&model));
+        for s in &seq {
+            apply_sequence_targets(&model, &mut c_ref, &ids, &gains, s, &mut d1).unwrap();
+            apply_sequence_targets(&model, &mut c_dense, &ids, &gains, s, &mut d2).unwrap();
+            let a = c_ref.step(&model, &s.q, &s.v, s.support).unwrap().clone();
+            let b = c_dense.step(&model, &s.q, &s.v, s.support).unwrap();
+            assert_eq!(a.status, ControlStatus::Ok, "{kind:?} t={}", s.t);
+            assert_eq!(b.status, a.status, "{kind:?} t={}", s.t);
+            for (la, lb) in a.levels.iter().zip(&b.levels) {
+                assert_eq!(la.status, lb.status);
+                assert_eq!(la.backend, SolverBackend::Clarabel);
+                fallbacks += (lb.backend != SolverBackend::Dense) as usize;
+            }
+            let maxdiff = |x: &[f64], y: &[f64]| x.iter().zip(y).fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+            let maxabs = |x: &[f64]| x.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            let dtau = maxdiff(&a.tau, &b.tau) / maxabs(&a.tau);
+            max_dtau = max_dtau.max(dtau);
+            if s.support.contains(0) != s.support.contains(1) {
+                max_dtau_single = max_dtau_single.max(dtau);
+                single += 1;
+            }
+            let f_scale = a.forces.iter().fold(1.0f64, |m, f| m.max(f.norm()));
+            max_df = max_df.max(a.forces.iter().zip(&b.forces).fold(0.0f64, |m, (x, y)| m.max((x - y).norm())) / f_scale);
+            max_dqdd = max_dqdd.max(maxdiff(&a.qacc, &b.qacc) / maxabs(&a.qacc));
+            max_de = max_de.max(maxdiff(&a.task_errors, &b.task_errors) / maxabs(&a.task_errors));
+            steps += 1;
+        }
+    }
+    println!(
+        "{steps} steps ({single} single support): max |Δq̈|∞/‖q̈‖∞ = {max_dqdd:.3e}, max |Δe|∞/max(1,‖e‖∞) = {max_de:.3e}, \
+         max |Δτ|∞/‖τ‖∞ = {max_dtau:.3e} (single support {max_dtau_single:.3e}), max |ΔF|/max |F| = {max_df:.3e}, {fallbacks} level fallbacks"
+    );
+    assert_eq!(fallbacks, 0);
+    assert!(single > 0);
+    // The relaxed holds (eq. 22) let each level's errors move by ~1e-7 × 100 × the data scale,
+    // which is about the size of these differences.
+    assert!(max_dqdd < 2e-3 && max_de < 5e-3, "q̈ {max_dqdd:.3e}, e {max_de:.3e}");
+    // On one foot the optimum is unique: τ agrees too.
+    assert!(max_dtau_single < 2e-3, "single-support τ {max_dtau_single:.3e}");
+}
+
+/// Deterministic xorshift generator (seeded).
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// Euclidean projection of p onto the second-order cone {x : ‖x₁‖ ≤ x₀}.
+fn project_soc(p: &[f64]) -> Vec<f64> {
+    let t = p[1..].iter().map(|v| v * v).sum::<f64>().sqrt();
+    if t <= p[0] {
+        p.to_vec()
+    } else if t <= -p[0] {
+        vec![0.0; p.len()]
+    } else {
+        let a = 0.5 * (p[0] + t);
+        let mut x = vec![a];
+        x.extend(p[1..].iter().map(|v| a * v / t));
+        x
+    }
+}
+
+/// A dense CSC pattern of an m × n matrix given by rows.
+fn csc(rows: &[Vec<f64>], n: usize) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+    let (mut colptr, mut rowval, mut nz) = (vec![0], Vec::new(), Vec::new());
+    for c in 0..n {
+        for (r, row) in rows.iter().enumerate() {
+            if row[c] != 0.0 {
+                rowval.push(r);
+                nz.push(row[c]);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    (colptr, rowval, nz)
+}
+
+/// min t s.t. ‖x − p‖ ≤ t, x ∈ K (K = SOC(d) or the orthant): the optimum is the
+/// projection of p onto K and t* = ‖p − proj(p)‖. Also as a QP, min ½‖x − p‖² (P = I).
+#[test]
+fn random_projections_have_known_optima() {
+    let mut rng = Rng(0x9e3779b97f4a7c15);
+    let mut solved = 0;
+    for trial in 0..300 {
+        let d = 2 + trial % 9;
+        let scale = 10f64.powf(2.0 * rng.uniform());
+        let p: Vec<f64> = (0..d).map(|_| scale * rng.uniform()).collect();
+        let soc = trial % 2 == 0;
+        let expected: Vec<f64> = if soc { project_soc(&p) } else { p.iter().map(|v| v.max(0.0)).collect() };
+        let tstar = p.iter().zip(&expected).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
+        let k_cone = if soc { ConeJson::Soc(d) } else { ConeJson::Nonneg(d) };
+        // Epigraph form, variables (x, t): rows (t, x − p) ∈ SOC(1 + d): −t ≤ 0 ..., x ∈ K: −x + s = 0.
+        let n = d + 1;
+        let mut rows = Vec::new();
+        let mut b = Vec::new();
+        let mut r0 = vec![0.0; n];
+        r0[d] = -1.0;
+        rows.push(r0);
+        b.push(0.0);
+        for i in 0..d {
+            let mut r = vec![0.0; n];
+            r[i] = -1.0;
+            rows.push(r);
+            b.push(-p[i]);
+        }
+        for i in 0..d {
+            let mut r = vec![0.0; n];
+            r[i] = -1.0;
+            rows.push(r);
+            b.push(0.0);
+        }
+        let (colptr, rowval, nz) = csc(&rows, n);
+        let cones = [ConeJson::Soc(1 + d), k_cone];
+        let mut q = vec![0.0; n];
+        q[d] = 1.0;
+        let mut ipm = DenseIpm::new(n, rows.len(), &vec![0; n + 1], &[], &colptr, &rowval, &cones).unwrap();
+        let st = ipm.solve(&[], &q, &nz, &b, &DenseIpmSettings::default());
+        assert_eq!(st, SolveStatus::Solved, "trial {trial}");
+        let tol = 1e-5 * scale.max(1.0);
+        assert!((ipm.x()[d] - tstar).abs() < tol, "trial {trial}: t {} vs {tstar}", ipm.x()[d]);
+        for i in 0..d {
+            assert!((ipm.x()[i] - expected[i]).abs() < 1e-3 * scale.max(1.0), "trial {trial} x[{i}] {} vs {}", ipm.x()[i], expected[i]);
+        }
+        // QP form: min ½xᵀx − pᵀx s.t. x ∈ K.
+        let rows_k: Vec<Vec<f64>> = (0..d).map(|i| (0..d).map(|j| if i == j { -1.0 } else { 0.0 }).collect()).collect();
+        let (colptr, rowval, nz) = csc(&rows_k, d);
+        let pcol: Vec<usize> = (0..=d).collect();
+        let prow: Vec<usize> = (0..d).collect();
+        let mut ipm = DenseIpm::new(d, d, &pcol, &prow, &colptr, &rowval, &[k_cone]).unwrap();
+        let qv: Vec<f64> = p.iter().map(|v| -v).collect();
+        let st = ipm.solve(&vec![1.0; d], &qv, &nz, &vec![0.0; d], &DenseIpmSettings::default());
+        assert_eq!(st, SolveStatus::Solved, "QP trial {trial}");
+        for i in 0..d {
+            // Strong convexity: ½‖x − x*‖² ≤ the gap (≤ 1e-7 max(1, |f*|)), so ‖x − x*‖ ≲ 5e-4 max(1, scale).
+            assert!((ipm.x()[i] - expected[i]).abs() < 1e-3 * scale.max(1.0), "QP trial {trial} x[{i}] {} vs {}", ipm.x()[i], expected[i]);
+        }
+        solved += 2;
+    }
+    assert_eq!(solved, 600);
+}
+
+/// Infeasible and unbounded problems end in a failure status; NaN data in NonFiniteData;
+/// zero cones are reported as unsupported. Nothing panics and no NaN is reported as a solution.
+#[test]
+fn infeasible_unbounded_and_bad_data_fail_cleanly() {
+    let settings = DenseIpmSettings::default();
+    // x ≥ 1 and x ≤ −1: rows −x + s = −1, x + s = −1, s ≥ 0.
+    let mut ipm = DenseIpm::new(1, 2, &[0, 0], &[], &[0, 2], &[0, 1], &[ConeJson::Nonneg(2)]).unwrap();
+    let st = ipm.solve(&[], &[1.0], &[-1.0, 1.0], &[-1.0, -1.0], &settings);
+    assert_eq!(st, SolveStatus::Infeasible);
+    // ‖(x, y)‖ ≤ t with t ≤ −1: rows (−t, −x, −y) ∈ SOC(3), t + s = −1.
+    let mut ipm = DenseIpm::new(3, 4, &[0, 0, 0, 0], &[], &[0, 1, 2, 4], &[1, 2, 0, 3], &[ConeJson::Soc(3), ConeJson::Nonneg(1)]).unwrap();
+    let st = ipm.solve(&[], &[0.0, 0.0, 1.0], &[-1.0, -1.0, -1.0, 1.0], &[0.0, 0.0, 0.0, -1.0], &settings);
+    assert!(!st.is_solved(), "{st:?}");
+    // min x s.t. x ≤ 1: unbounded below.
+    let mut ipm = DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(1)]).unwrap();
+    let st = ipm.solve(&[], &[1.0], &[1.0], &[1.0], &settings);
+    assert_eq!(st, SolveStatus::Unbounded);
+    // min t s.t. ‖x‖ ≤ t, x free, t free (bounded: t* = 0) — and the same with NaN data.
+    let mut ipm = DenseIpm::new(2, 2, &[0, 0, 0], &[], &[0, 1, 2], &[1, 0], &[ConeJson::Soc(2)]).unwrap();
+    assert_eq!(ipm.solve(&[], &[0.0, 1.0], &[-1.0, -1.0], &[0.0, 0.0], &settings), SolveStatus::Solved);
+    assert!(ipm.x()[1].abs() < 1e-6);
+    assert_eq!(ipm.solve(&[], &[0.0, f64::NAN], &[-1.0, -1.0], &[0.0, 0.0], &settings), SolveStatus::NonFiniteData);
+    assert_eq!(ipm.solve(&[], &[0.0, 1.0], &[-1.0, f64::INFINITY], &[0.0, 0.0], &settings), SolveStatus::NonFiniteData);
+    // Wrong lengths: a failure status, not a panic.
+    assert!(!ipm.solve(&[], &[0.0], &[-1.0, -1.0], &[0.0, 0.0], &settings).is_solved());
+    // Zero cones are not supported.
+    assert!(DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Zero(1)]).is_err());
+    // Inconsistent patterns are rejected.
+    assert!(DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[5], &[ConeJson::Nonneg(1)]).is_err());
+    assert!(DenseIpm::new(1, 2, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(1)]).is_err());
 }
