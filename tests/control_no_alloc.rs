@@ -6,7 +6,7 @@
 //! that per level solved and nothing else. One test in this file: the counter is global.
 
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ControlStatus, ControllerSettings, Formulation};
+use ptsc::control::{ControlStatus, ControllerSettings, Formulation, SolverBackend};
 use ptsc::model::Data;
 mod alloc_counter;
 
@@ -37,9 +37,17 @@ fn control_steps_do_not_allocate() {
     assert!(per_solve <= 2, "Clarabel allocates {per_solve} times per solve: look again");
     let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap();
     let seq = reference_sequence(&model, SequenceKind::Kick, 0.02).unwrap();
-    for form in [Formulation::Conic, Formulation::Qp] {
+    // The dense backend (conic) allocates nothing at all; the QP has equality rows
+    // and stays with Clarabel under the dense setting too.
+    let configs = [
+        (Formulation::Conic, SolverBackend::Clarabel),
+        (Formulation::Qp, SolverBackend::Clarabel),
+        (Formulation::Conic, SolverBackend::Dense),
+        (Formulation::Qp, SolverBackend::Dense),
+    ];
+    for (form, solver) in configs {
         let gains = HumanoidGains::default();
-        let settings = ControllerSettings { formulation: form, ..ControllerSettings::default() };
+        let settings = ControllerSettings { formulation: form, solver, ..ControllerSettings::default() };
         let (mut ctrl, ids) = humanoid_controller(&model, settings, &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
         let mut data = Data::new(&model);
         // Warm-up: builds the solvers of every support set in the sequence.
@@ -50,14 +58,24 @@ fn control_steps_do_not_allocate() {
         let before = alloc_counter::allocations();
         let mut ok = 0;
         let mut solves = 0;
+        let mut clarabel_solves = 0;
         for s in &seq {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
             let out = ctrl.step(&model, &s.q, &s.v, s.support).unwrap();
             ok += (out.status == ControlStatus::Ok) as usize;
             solves += out.levels.iter().filter(|l| l.status != ptsc::control::SolveStatus::NotRun).count();
+            clarabel_solves += out.levels.iter().filter(|l| l.status != ptsc::control::SolveStatus::NotRun && l.backend == SolverBackend::Clarabel).count();
         }
         let allocations = alloc_counter::allocations() - before;
-        assert_eq!(ok, seq.len(), "{form:?}: every step should solve");
-        assert_eq!(allocations, solves * per_solve, "{form:?}: {allocations} allocations in {} steps ({solves} solves)", seq.len());
+        assert_eq!(ok, seq.len(), "{form:?} {solver:?}: every step should solve");
+        if form == Formulation::Conic && solver == SolverBackend::Dense {
+            assert_eq!(clarabel_solves, 0, "the dense backend should solve every conic level");
+        }
+        assert_eq!(
+            allocations,
+            clarabel_solves * per_solve,
+            "{form:?} {solver:?}: {allocations} allocations in {} steps ({solves} solves, {clarabel_solves} by Clarabel)",
+            seq.len()
+        );
     }
 }
