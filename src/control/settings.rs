@@ -144,7 +144,11 @@ pub struct ControllerSettings {
     /// every step (the slow reference path). Default true.
     pub persistent_solvers: bool,
     /// Which solver solves the levels (the tolerances and `max_iter` apply to both;
-    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Clarabel`].
+    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Clarabel`]:
+    /// with Dense the closed-loop balance test slips (in double support the optimum
+    /// of a level is a set — internal forces between the contact points do not
+    /// change q̈ — and the dense solver stops at a different point of it: τ and the
+    /// forces differ by up to ~20 % where q̈ agrees to 4e-4), so Dense is not the default yet.
     pub solver: SolverBackend,
 }
 
