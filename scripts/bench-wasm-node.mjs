@@ -18,6 +18,9 @@
 //    `benchControl(sequence, formulation, passes)`, which times each step inside
 //    wasm with web_time::Instant (performance.now() in Node), as the native bench
 //    times it with std's Instant.
+// 4. Steps the page's `Demo` class (the whole simulate-control loop, no drawing)
+//    flat out for 3 simulated seconds at 1 kHz and 200 Hz: the ceiling of the
+//    page's real-time factor on this machine.
 // Prints `NAME MEDIAN_US P95_US` lines: native_*, wasm_*, then ratio_* (wasm/native),
 // each with the medians of the step's parts (dynamics, operational, assembly, solves).
 // p95 is sensitive to other processes on the machine (a preempted step); the
@@ -119,6 +122,35 @@ function wasm(o, mod, configs) {
   return res;
 }
 
+/**
+ * The whole simulate-control loop as wasm (the page's `Demo` class, no drawing), stepped flat out:
+ * simulated seconds per wall second, the ceiling of the page's real-time factor on this machine.
+ */
+function demoCeiling(mod, o) {
+  const lines = [];
+  for (const hz of [1000, 200]) {
+    for (const formulation of ['conic', 'qp']) {
+      if (o.only && o.only !== formulation) continue;
+      for (const mode of ['balance', 'kick']) {
+        const demo = new mod.Demo({ controlHz: hz, formulation });
+        try {
+          demo.advance(0.5);
+          if (mode !== 'balance') demo.trigger(mode);
+          const t0 = performance.now();
+          const sim0 = demo.time;
+          demo.advance(3.0);
+          const wall = (performance.now() - t0) / 1000;
+          const s = demo.status();
+          lines.push(`wasm_demo_${formulation}_${hz}hz_${mode} ${((demo.time - sim0) / wall).toFixed(2)}  (simulated s per wall s over 3 s, ${s.fell ? 'FELL' : 'upright'})`);
+        } finally {
+          demo.free();
+        }
+      }
+    }
+  }
+  return lines;
+}
+
 function main() {
   const o = parseArgs(process.argv.slice(2));
   if (o.build) {
@@ -167,6 +199,8 @@ function main() {
   for (const k of nativeKeys) console.log(`native_control_${k} ${nat[k].median.toFixed(3)} ${nat[k].p95.toFixed(3)}  (${nat[k].steps} steps, ${nat[k].notOk} not all levels solved${profile(nat[k].parts)})`);
   for (const k of keys) console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved${profile(wa[k].parts)})`);
   for (const k of keys) console.log(`ratio_control_${k} ${(wa[k].median / nat[k].median).toFixed(3)} ${(wa[k].p95 / nat[k].p95).toFixed(3)}  (wasm/native, median and p95)`);
+  console.log('NAME REAL_TIME_FACTOR  (the Demo class in Node, flat out, no drawing: the ceiling of the page\'s RTF)');
+  for (const line of demoCeiling(mod, o)) console.log(line);
   for (const seq of SEQUENCES) {
     if (wa[`conic_${seq}`] && wa[`qp_${seq}`]) {
       console.log(`wasm_ratio_conic_qp_${seq} ${(wa[`conic_${seq}`].median / wa[`qp_${seq}`].median).toFixed(3)} ${(wa[`conic_${seq}`].p95 / wa[`qp_${seq}`].p95).toFixed(3)}  (conic/QP in wasm, median and p95)`);
