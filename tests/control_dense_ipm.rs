@@ -19,7 +19,8 @@ use ptsc::model::Data;
 
 fn solve_dense(f: &StandardForm) -> (DenseIpm, SolveStatus) {
     let mut ipm = DenseIpm::new(f.a.n, f.a.m, &f.p.colptr, &f.p.rowval, &f.a.colptr, &f.a.rowval, &f.cones).expect("supported");
-    let st = ipm.solve(&f.p.nzval, &f.q, &f.a.nzval, &f.b, &DenseIpmSettings::default());
+    let settings = DenseIpmSettings { adaptive_refinement: std::env::var("DENSE_EXACT_REFINEMENT").is_err(), ..DenseIpmSettings::default() };
+    let st = ipm.solve(&f.p.nzval, &f.q, &f.a.nzval, &f.b, &settings);
     (ipm, st)
 }
 

@@ -48,6 +48,8 @@ pub(crate) struct ConicContext<'a> {
     pub mu: f64,
     pub hold: PriorityHold,
     pub errors: ErrorVariables,
+    /// ρ of [`super::ControllerSettings::force_regularization`] (last level only).
+    pub force_regularization: f64,
 }
 
 impl ConicContext<'_> {
@@ -133,7 +135,15 @@ impl ConicContext<'_> {
             self.error_row(a, b, row, r, explicit, nx, 0.0, 1.0);
             row += 1;
         }
-        cones.push(Cone::Soc(1 + self.level_rows[k].len()));
+        // The last level also holds √ρ F_sp: its optimum is then unique (least-norm forces).
+        let reg_rows = if k + 1 == self.level_rows.len() && self.force_regularization > 0.0 { 3 * self.nc } else { 0 };
+        let sr = self.force_regularization.sqrt();
+        for i in 0..reg_rows {
+            a.entry(row, self.nu + i, -sr);
+            b.push(0.0);
+            row += 1;
+        }
+        cones.push(Cone::Soc(1 + self.level_rows[k].len() + reg_rows));
         // Earlier levels, each within ε_j of its own optimum.
         if !exact {
             for j in 0..k {

@@ -51,6 +51,7 @@
 
 use super::output::SolveStatus;
 use super::solver::ConeJson;
+use web_time::Instant;
 
 /// Settings of [`DenseIpm`]; the defaults are Clarabel's (with the controller's tolerances).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -77,6 +78,86 @@ pub struct DenseIpmSettings {
     pub refinement_steps: u32,
     /// Fraction of the distance to the cone boundary a step may go. Default 0.99.
     pub step_fraction: f64,
+    /// Refine a Newton direction only until its reduced-KKT residual is below
+    /// `1e-3 · (‖r‖∞ + μ)` (an inexact Newton step: a small fraction of what the step
+    /// is to remove, r the current primal and dual residuals, μ the complementarity),
+    /// with the fixed floor of `refinement_steps`' tolerance below it. False refines
+    /// every direction to that floor. Default true.
+    pub adaptive_refinement: bool,
+    /// Accumulate [`DenseIpmProfile`] timers (a clock read per part and iteration). Default false.
+    pub profile: bool,
+}
+
+/// Where a [`DenseIpm`]'s time goes, summed over solves since the last reset (seconds;
+/// only with [`DenseIpmSettings::profile`], counters always).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DenseIpmProfile {
+    pub solves: u64,
+    pub iterations: u64,
+    /// Normal-equation solves with N's factor (initial point, Newton directions, refinement).
+    pub factor_solves: u64,
+    /// Refinement corrections applied (each one factor solve plus products with A, Aᵀ).
+    pub refinements: u64,
+    /// Copying A into the solver's storage and the J-Grams A_bᵀJA_b.
+    pub load: f64,
+    /// Residuals and convergence tests.
+    pub residuals: f64,
+    /// NT scaling and λ.
+    pub scaling: f64,
+    /// Assembling N = P + AᵀW⁻²A.
+    pub form_n: f64,
+    /// Cholesky factorization of N.
+    pub cholesky: f64,
+    /// Newton directions: the first solve of each (right-hand side, factor solve, Δz).
+    pub solves_time: f64,
+    /// Iterative refinement of the directions.
+    pub refinement: f64,
+    /// Step lengths, the corrector's right-hand side and the update of the iterates.
+    pub step: f64,
+    /// The initial point (one factorization and solve).
+    pub start: f64,
+}
+
+impl DenseIpmProfile {
+    /// Adds another profile's counts and times.
+    pub fn add(&mut self, o: &DenseIpmProfile) {
+        self.solves += o.solves;
+        self.iterations += o.iterations;
+        self.factor_solves += o.factor_solves;
+        self.refinements += o.refinements;
+        self.load += o.load;
+        self.residuals += o.residuals;
+        self.scaling += o.scaling;
+        self.form_n += o.form_n;
+        self.cholesky += o.cholesky;
+        self.solves_time += o.solves_time;
+        self.refinement += o.refinement;
+        self.step += o.step;
+        self.start += o.start;
+    }
+}
+
+/// A clock that is read only when profiling.
+struct Clock {
+    on: bool,
+    last: Option<Instant>,
+}
+
+impl Clock {
+    fn new(on: bool) -> Clock {
+        Clock { on, last: if on { Some(Instant::now()) } else { None } }
+    }
+    /// Seconds since the last lap (0 when off).
+    #[inline]
+    fn lap(&mut self) -> f64 {
+        if !self.on {
+            return 0.0;
+        }
+        let now = Instant::now();
+        let dt = self.last.map_or(0.0, |t| (now - t).as_secs_f64());
+        self.last = Some(now);
+        dt
+    }
 }
 
 impl Default for DenseIpmSettings {
@@ -93,6 +174,8 @@ impl Default for DenseIpmSettings {
             regularization: 1e-13,
             refinement_steps: 3,
             step_fraction: 0.99,
+            adaptive_refinement: true,
+            profile: false,
         }
     }
 }
@@ -285,6 +368,7 @@ pub struct DenseIpm {
     factorizations: u32,
     status: SolveStatus,
     objective: f64,
+    profile: DenseIpmProfile,
 }
 
 impl DenseIpm {
@@ -433,6 +517,7 @@ impl DenseIpm {
             factorizations: 0,
             status: SolveStatus::NotRun,
             objective: f64::NAN,
+            profile: DenseIpmProfile::default(),
         })
     }
 
@@ -464,6 +549,13 @@ impl DenseIpm {
     pub fn factorizations(&self) -> u32 {
         self.factorizations
     }
+    /// Counters and (with [`DenseIpmSettings::profile`]) times since the last [`DenseIpm::reset_profile`].
+    pub fn profile(&self) -> &DenseIpmProfile {
+        &self.profile
+    }
+    pub fn reset_profile(&mut self) {
+        self.profile = DenseIpmProfile::default();
+    }
     /// Status of the last solve.
     pub fn status(&self) -> SolveStatus {
         self.status
@@ -481,7 +573,9 @@ impl DenseIpm {
         self.iterations = 0;
         self.factorizations = 0;
         self.objective = f64::NAN;
+        self.profile.solves += 1;
         self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
+        self.profile.iterations += self.iterations as u64;
         if self.status.is_solved() && !self.x.iter().all(|v| v.is_finite()) {
             self.status = SolveStatus::NonFiniteSolution;
         }
@@ -496,14 +590,16 @@ impl DenseIpm {
         if !p.iter().chain(q).chain(a).chain(b).all(|v| v.is_finite()) {
             return SolveStatus::NonFiniteData;
         }
+        let mut clk = Clock::new(st.profile);
         self.load(a);
+        self.profile.load += clk.lap();
         let norm_b = b.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
         let norm_q = q.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
 
         // Start: [P Aᵀ; A −I][x; z] = [−q; b], s = b − Ax, z = Ax − b (CVXOPT's
         // coneqp), each shifted into the interior of K.
         self.set_identity_scaling();
-        if !self.factor(p, st) {
+        if !self.factor(p, st, &mut clk) {
             return SolveStatus::NumericalError;
         }
         for i in 0..n {
@@ -519,6 +615,7 @@ impl DenseIpm {
         }
         shift_into_cone(&self.pat.blocks, &mut self.s);
         shift_into_cone(&self.pat.blocks, &mut self.z);
+        self.profile.start += clk.lap();
 
         let mut stalls = 0;
         loop {
@@ -582,22 +679,27 @@ impl DenseIpm {
                 return fail(SolveStatus::IterationLimit);
             }
             self.iterations += 1;
+            let res_max = self.rx.iter().chain(&self.rz).fold(0.0f64, |acc, v| acc.max(v.abs()));
+            self.profile.residuals += clk.lap();
 
             // NT scaling, λ = W z, N = P + AᵀW⁻²A.
             if !self.compute_scaling() {
                 return fail(SolveStatus::NumericalError);
             }
             let mu = dot(&self.s, &self.z) / self.degree.max(1.0);
+            self.profile.scaling += clk.lap();
             // Newton directions are refined until their residuals are far below what
-            // the convergence tests resolve.
-            let ref_tol = 1e-5 * st.tol_feas.min(st.tol_gap_rel) * (norm_b + norm_q + nx + ns + nz).max(1.0);
-            if !self.factor(p, st) {
+            // the convergence tests resolve, or (adaptive) a small fraction of what the
+            // step is to remove.
+            let floor = 1e-5 * st.tol_feas.min(st.tol_gap_rel) * (norm_b + norm_q + nx + ns + nz).max(1.0);
+            let ref_tol = if st.adaptive_refinement { floor.max(1e-3 * (res_max + mu)) } else { floor };
+            if !self.factor(p, st, &mut clk) {
                 return fail(SolveStatus::NumericalError);
             }
             // Predictor: d_s = −λ∘λ, full residuals.
             jordan_square(&self.pat.blocks, &self.lambda, &mut self.rhs_s);
             self.rhs_s.iter_mut().for_each(|v| *v = -*v);
-            self.newton(p, 1.0, ref_tol, st);
+            self.newton(p, 1.0, ref_tol, st, &mut clk);
             std::mem::swap(&mut self.dx, &mut self.dx_aff);
             std::mem::swap(&mut self.ds, &mut self.ds_aff);
             std::mem::swap(&mut self.dz, &mut self.dz_aff);
@@ -619,7 +721,8 @@ impl DenseIpm {
                     Kind::Soc => self.rhs_s[blk.start] += sigma * mu,
                 }
             }
-            self.newton(p, 1.0 - sigma, ref_tol, st);
+            self.profile.step += clk.lap();
+            self.newton(p, 1.0 - sigma, ref_tol, st, &mut clk);
             let alpha_max = max_step(&self.pat.blocks, &self.s, &self.ds).min(max_step(&self.pat.blocks, &self.z, &self.dz));
             let alpha = (st.step_fraction * alpha_max).min(1.0);
             if !(alpha.is_finite() && alpha >= 0.0) {
@@ -633,6 +736,7 @@ impl DenseIpm {
                 self.s[i] += alpha * self.ds[i];
                 self.z[i] += alpha * self.dz[i];
             }
+            self.profile.step += clk.lap();
         }
     }
 
@@ -728,7 +832,7 @@ impl DenseIpm {
     }
 
     /// Assembles N = P + AᵀW⁻²A (upper triangle) with the current scaling and factors it.
-    fn factor(&mut self, p: &[f64], st: &DenseIpmSettings) -> bool {
+    fn factor(&mut self, p: &[f64], st: &DenseIpmSettings, clk: &mut Clock) -> bool {
         let n = self.n;
         let nm = &mut self.nmat;
         nm.fill(0.0);
@@ -781,6 +885,7 @@ impl DenseIpm {
             }
         }
         let dmax = (0..n).fold(0.0f64, |acc, i| acc.max(nm[i * n + i].abs()));
+        self.profile.form_n += clk.lap();
         if !dmax.is_finite() {
             return false;
         }
@@ -790,10 +895,12 @@ impl DenseIpm {
         for _ in 0..6 {
             self.factorizations += 1;
             if cholesky_upper(nm, &mut self.chol, n, reg, reg * reg * dmax) {
+                self.profile.cholesky += clk.lap();
                 return true;
             }
             reg = (reg * 1e3).max(1e-12);
         }
+        self.profile.cholesky += clk.lap();
         false
     }
 
@@ -803,6 +910,7 @@ impl DenseIpm {
         let n = self.n;
         self.dx.copy_from_slice(&self.tn);
         chol_solve(&self.chol, n, &mut self.dx);
+        self.profile.factor_solves += 1;
         let norm_rhs = self.tn.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
         for _ in 0..st.refinement_steps {
             sym_upper_mul(&self.p_colptr, &self.p_rowval, p, &self.dx, &mut self.tn2);
@@ -818,6 +926,8 @@ impl DenseIpm {
                 break;
             }
             chol_solve(&self.chol, n, &mut self.tn3);
+            self.profile.factor_solves += 1;
+            self.profile.refinements += 1;
             for i in 0..n {
                 self.dx[i] += self.tn3[i];
             }
@@ -831,7 +941,7 @@ impl DenseIpm {
     /// Δz = W⁻²(AΔx − t), then refined on the reduced KKT residuals: Δz's
     /// rounding error is amplified by W⁻² (huge along an active cone's boundary),
     /// and only a residual that contains W²Δz sees it. Finally Δs = −f·rz − AΔx.
-    fn newton(&mut self, p: &[f64], f: f64, tol: f64, st: &DenseIpmSettings) {
+    fn newton(&mut self, p: &[f64], f: f64, tol: f64, st: &DenseIpmSettings, clk: &mut Clock) {
         let (n, m) = (self.n, self.m);
         self.tm.copy_from_slice(&self.rhs_s);
         jordan_div(&self.pat.blocks, &self.lambda, &mut self.tm);
@@ -855,6 +965,10 @@ impl DenseIpm {
             self.tn.copy_from_slice(&self.tn3);
             self.pat.a_t_mul_add(&self.tm, 1.0, &mut self.tn, &mut self.loc);
             chol_solve(&self.chol, n, &mut self.tn);
+            self.profile.factor_solves += 1;
+            if k > 0 {
+                self.profile.refinements += 1;
+            }
             self.pat.a_mul(&self.tn, &mut self.tm, &mut self.loc);
             for i in 0..m {
                 self.adx[i] += self.tm[i];
@@ -866,6 +980,9 @@ impl DenseIpm {
             }
             for i in 0..m {
                 self.dz[i] += self.tm[i];
+            }
+            if k == 0 {
+                self.profile.solves_time += clk.lap();
             }
             if k == st.refinement_steps {
                 break;
@@ -889,6 +1006,7 @@ impl DenseIpm {
         for i in 0..m {
             self.ds[i] = -f * self.rz[i] - self.adx[i];
         }
+        self.profile.refinement += clk.lap();
     }
 }
 

@@ -536,6 +536,20 @@ impl Controller {
         }
     }
 
+    /// The dense solver's counters and timers summed over every level of every cached
+    /// structure (times only with [`ControllerSettings::solver_profile`]); `reset` zeroes them.
+    pub fn solver_profile(&mut self, reset: bool) -> dense_ipm::DenseIpmProfile {
+        let mut total = dense_ipm::DenseIpmProfile::default();
+        for s in &mut self.structures {
+            for l in &mut s.levels {
+                if let Some(p) = l.dense_profile(reset) {
+                    total.add(&p);
+                }
+            }
+        }
+        total
+    }
+
     /// Every level's problem of the last step in Clarabel's standard form, with its solution.
     pub fn standard_forms(&self) -> Vec<StandardForm> {
         match self.current {
@@ -776,6 +790,7 @@ impl Controller {
             mu: self.settings.friction_coefficient,
             hold: self.settings.priority_hold,
             errors: self.settings.error_variables,
+            force_regularization: self.settings.force_regularization,
         }
     }
 
@@ -1098,6 +1113,9 @@ fn validate_settings(s: &ControllerSettings) -> Result<(), ControlError> {
     }
     if !(s.static_regularization.is_finite() && s.static_regularization >= 0.0 && s.qp_regularization.is_finite() && s.qp_regularization >= 0.0) {
         return bad("static_regularization/qp_regularization", "must be finite and non-negative");
+    }
+    if !(s.force_regularization.is_finite() && s.force_regularization >= 0.0) {
+        return bad("force_regularization", "must be finite and non-negative");
     }
     if s.max_iter == 0 {
         return bad("max_iter", "must be at least 1");

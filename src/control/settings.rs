@@ -150,6 +150,24 @@ pub struct ControllerSettings {
     /// change q̈ — and the dense solver stops at a different point of it: τ and the
     /// forces differ by up to ~20 % where q̈ agrees to 4e-4), so Dense is not the default yet.
     pub solver: SolverBackend,
+    /// Conic formulation with eliminated or explicit errors: weight ρ of ρ‖F_sp‖²
+    /// added inside the *last* level's objective cone, z ≥ ‖(W_k e_k, √ρ F_sp)‖
+    /// ((task units)²/N², relative to the task rows' squared weighted units).
+    /// Why: in double support a level's optimum is a set (internal forces between
+    /// the contact points, with the torques that balance them, do not change q̈),
+    /// and where in that set an interior-point solver stops depends on its path,
+    /// so the forces — and their margins to the friction cones — differed by solver.
+    /// ρ > 0 makes the last level's optimum unique: the least-norm forces, which
+    /// carry no internal squeeze. It biases the last level's task errors by
+    /// O(ρ‖F‖²/‖W_k e_k‖) (checked in tests/control_dense_ipm.rs to stay within the
+    /// priority hold's relaxation); 0 is the paper's problem. Default 0: measured on
+    /// the balance reference sequence, ρ = 1e-8, 1e-6 and 1e-4 all made the third
+    /// level fail (numerical errors, iteration limits, for the dense solver and for
+    /// Clarabel after it) in about 1 step in 10, so the remedy is not usable as is.
+    pub force_regularization: f64,
+    /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
+    /// costs a clock read per part and iteration. Default false.
+    pub solver_profile: bool,
 }
 
 impl Default for ControllerSettings {
@@ -170,6 +188,8 @@ impl Default for ControllerSettings {
             qp_regularization: 0.0,
             persistent_solvers: true,
             solver: SolverBackend::Clarabel,
+            force_regularization: 0.0,
+            solver_profile: false,
         }
     }
 }

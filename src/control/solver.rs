@@ -9,7 +9,7 @@
 //! Clarabel's `update_A`/`update_P` can overwrite the values in place (this needs
 //! `presolve_enable = false` and `input_sparse_dropzeros = false`).
 
-use super::dense_ipm::{DenseIpm, DenseIpmSettings};
+use super::dense_ipm::{DenseIpm, DenseIpmProfile, DenseIpmSettings};
 use super::output::SolveStatus;
 use super::settings::{ControllerSettings, SolverBackend};
 use clarabel::algebra::CscMatrix;
@@ -283,7 +283,14 @@ impl LevelProblem {
             let mut dense_iterations = 0;
             let mut attempted = false;
             if let DenseState::Ready(d) = &mut self.dense {
-                let st = DenseIpmSettings { tol_gap_abs: settings.tol_gap, tol_gap_rel: settings.tol_gap, tol_feas: settings.tol_feas, max_iter: settings.max_iter, ..DenseIpmSettings::default() };
+                let st = DenseIpmSettings {
+                    tol_gap_abs: settings.tol_gap,
+                    tol_gap_rel: settings.tol_gap,
+                    tol_feas: settings.tol_feas,
+                    max_iter: settings.max_iter,
+                    profile: settings.solver_profile,
+                    ..DenseIpmSettings::default()
+                };
                 let status = d.solve(&self.p.nzval, &self.q, &self.a.nzval, &self.b, &st);
                 if status == SolveStatus::Solved {
                     self.x.copy_from_slice(d.x());
@@ -372,6 +379,20 @@ impl LevelProblem {
             }
         }
         self.status
+    }
+
+    /// The dense solver's profile (None if this level has none).
+    pub fn dense_profile(&mut self, reset: bool) -> Option<DenseIpmProfile> {
+        match &mut self.dense {
+            DenseState::Ready(d) => {
+                let p = *d.profile();
+                if reset {
+                    d.reset_profile();
+                }
+                Some(p)
+            }
+            _ => None,
+        }
     }
 
     /// The problem and its last solution in JSON form.

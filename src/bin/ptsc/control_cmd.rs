@@ -242,12 +242,19 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
                 continue;
             }
-            let base = ControllerSettings { solver: backend, ..settings.clone() };
+            let mut base = ControllerSettings { solver: backend, ..settings.clone() };
+            // Experiments: PTSC_FORCE_REG=ρ overrides ControllerSettings::force_regularization.
+            if let Some(r) = std::env::var("PTSC_FORCE_REG").ok().and_then(|v| v.parse().ok()) {
+                base.force_regularization = r;
+            }
             let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, &base)?;
             let (median, p95) = median_p95(&mut samples);
             println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved; {backend:?})", samples.len());
             println!("  profile: {profile}");
             medians.push((fname, median, p95));
+            if backend == SolverBackend::Dense {
+                println!("  dense solver, per iteration: {}", dense_profile(model, form, &seq, &base)?);
+            }
             if medians.len() == 2 && medians[0].0 == "conic" && medians[1].0 == "qp" {
                 println!(
                     "control_ratio_{name} {:.3} {:.3}  (conic/QP, both Clarabel, median and p95)",
@@ -261,4 +268,49 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
         }
     }
     Ok(())
+}
+
+/// One untimed-for-medians pass of a dense controller with the solver's timers on
+/// (a second controller, so the clock reads do not touch the medians above).
+fn dense_profile(
+    model: &ptsc::model::Model,
+    formulation: Formulation,
+    seq: &[ptsc::control::presets::SequenceStep],
+    base: &ControllerSettings,
+) -> Result<String, Box<dyn std::error::Error>> {
+    use ptsc::control::presets::{apply_sequence_targets, HumanoidStack};
+    let gains = HumanoidGains::default();
+    let settings = ControllerSettings { formulation, solver_profile: true, ..base.clone() };
+    let (mut ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &gains, HumanoidStack::Kick)?;
+    let mut data = ptsc::model::Data::new(model);
+    for pass in 0..2 {
+        for step in seq {
+            apply_sequence_targets(model, &mut ctrl, &ids, &gains, step, &mut data)?;
+            ctrl.step(model, &step.q, &step.v, step.support)?;
+        }
+        if pass == 0 {
+            ctrl.solver_profile(true);
+        }
+    }
+    let p = ctrl.solver_profile(false);
+    let it = (p.iterations.max(1)) as f64;
+    let us = |t: f64| t * 1e6 / it;
+    let total = p.load + p.start + p.residuals + p.scaling + p.form_n + p.cholesky + p.solves_time + p.refinement + p.step;
+    Ok(format!(
+        "{:.2} µs = load+Gram {:.2}, start {:.2}, residuals {:.2}, scaling {:.2}, form N {:.2}, Cholesky {:.2}, solves {:.2}, refinement {:.2}, step {:.2}; \
+         {:.2} iterations/solve, {:.2} factor solves and {:.2} refinements per iteration",
+        us(total),
+        us(p.load),
+        us(p.start),
+        us(p.residuals),
+        us(p.scaling),
+        us(p.form_n),
+        us(p.cholesky),
+        us(p.solves_time),
+        us(p.refinement),
+        us(p.step),
+        p.iterations as f64 / p.solves.max(1) as f64,
+        p.factor_solves as f64 / it,
+        p.refinements as f64 / it,
+    ))
 }
