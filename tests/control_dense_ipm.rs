@@ -136,6 +136,8 @@ fn dense_controller_matches_clarabel_controller() {
     let gains = HumanoidGains::default();
     let (mut max_dtau, mut max_df, mut max_dqdd, mut max_de, mut steps, mut fallbacks) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0, 0);
     let (mut max_dtau_single, mut single) = (0.0f64, 0);
+    // (min, sum, count, count below 0.1) of the relative friction margins, Clarabel then Dense.
+    let mut margins = [(f64::INFINITY, 0.0f64, 0usize, 0usize); 2];
     for kind in [SequenceKind::Kick, SequenceKind::Balance] {
         let seq = reference_sequence(&model, kind, 0.005).unwrap();
         let make = |solver| {
@@ -169,6 +171,21 @@ fn dense_controller_matches_clarabel_controller() {
             max_df = max_df.max(a.forces.iter().zip(&b.forces).fold(0.0f64, |m, (x, y)| m.max((x - y).norm())) / f_scale);
             max_dqdd = max_dqdd.max(maxdiff(&a.qacc, &b.qacc) / maxabs(&a.qacc));
             max_de = max_de.max(maxdiff(&a.task_errors, &b.task_errors) / maxabs(&a.task_errors));
+            // Friction-cone margins (μ f_z − ‖f_t‖)/(μ f_z) of the loaded points, double support.
+            if s.support.contains(0) && s.support.contains(1) {
+                let mu = ControllerSettings::default().friction_coefficient;
+                for (m, out) in margins.iter_mut().zip([&a, b]) {
+                    for f in &out.forces {
+                        if f.z > 1.0 {
+                            let r = (mu * f.z - (f.x * f.x + f.y * f.y).sqrt()) / (mu * f.z);
+                            m.0 = m.0.min(r);
+                            m.1 += r;
+                            m.2 += 1;
+                            m.3 += (r < 0.1) as usize;
+                        }
+                    }
+                }
+            }
             steps += 1;
         }
     }
@@ -176,6 +193,15 @@ fn dense_controller_matches_clarabel_controller() {
         "{steps} steps ({single} single support): max |Δq̈|∞/‖q̈‖∞ = {max_dqdd:.3e}, max |Δe|∞/max(1,‖e‖∞) = {max_de:.3e}, \
          max |Δτ|∞/‖τ‖∞ = {max_dtau:.3e} (single support {max_dtau_single:.3e}), max |ΔF|/max |F| = {max_df:.3e}, {fallbacks} level fallbacks"
     );
+    for (name, m) in ["Clarabel", "Dense"].iter().zip(&margins) {
+        println!(
+            "double support, {name}: relative friction margin (μf_z − ‖f_t‖)/(μf_z) min {:.3}, mean {:.3}, {} of {} loaded points below 0.1",
+            m.0,
+            m.1 / m.2.max(1) as f64,
+            m.3,
+            m.2
+        );
+    }
     assert_eq!(fallbacks, 0);
     assert!(single > 0);
     // The relaxed holds (eq. 22) let each level's errors move by ~1e-7 × 100 × the data scale,
