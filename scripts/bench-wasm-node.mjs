@@ -4,6 +4,8 @@
 //
 //   node scripts/bench-wasm-node.mjs              # build both, run both, print the table
 //   node scripts/bench-wasm-node.mjs --no-build   # use the existing builds
+//   node scripts/bench-wasm-node.mjs --committed  # build HEAD as committed (git archive into
+//                                                 # target/bench-committed/), not the working tree
 //   options: --passes N (6, as `ptsc bench control`), --only conic|qp|conic_dense,
 //            --rounds R (1: native then wasm; R > 1 alternates them R times and
 //            reports the median of the per-round medians, which evens out a busy machine)
@@ -27,6 +29,7 @@
 // medians are what to compare.
 
 import { spawnSync } from 'node:child_process';
+import { createHash } from 'node:crypto';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -35,21 +38,26 @@ import { fileURLToPath } from 'node:url';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..');
-const PKG = path.join(ROOT, 'target', 'wasm-node', 'pkg');
+// Where the sources, the wasm package and the native binary are (see --committed).
+let SRC = ROOT;
+let PKG = path.join(ROOT, 'target', 'wasm-node', 'pkg');
+let NATIVE = path.join(ROOT, 'target', 'release', 'ptsc');
+let BUILD_ENV = null;
 const CARGO_BIN = path.join(process.env.CARGO_HOME ?? path.join(os.homedir(), '.cargo'), 'bin');
 const ENV = { ...process.env, PATH: `${CARGO_BIN}${path.delimiter}${process.env.PATH ?? ''}` };
 const SEQUENCES = ['kick', 'balance'];
 
 function parseArgs(argv) {
-  const o = { build: true, passes: 6, only: null, rounds: 1 };
+  const o = { build: true, passes: 6, only: null, rounds: 1, committed: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     if (a === '--no-build') o.build = false;
+    else if (a === '--committed') o.committed = true;
     else if (a === '--passes') (o.passes = Number(v)), i++;
     else if (a === '--rounds') (o.rounds = Number(v)), i++;
     else if (a === '--only') (o.only = v), i++;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--passes 6] [--rounds 1] [--only conic|qp|conic_dense]');
+      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--committed] [--passes 6] [--rounds 1] [--only conic|qp|conic_dense]');
       process.exit(0);
     } else fail(`unknown argument '${a}' (see --help)`);
   }
@@ -64,9 +72,9 @@ function fail(msg) {
   process.exit(1);
 }
 
-function run(cmd, args, { capture = false, env = ENV } = {}) {
+function run(cmd, args, { capture = false, env = ENV, cwd = SRC } = {}) {
   const t0 = Date.now();
-  const r = spawnSync(cmd, args, { cwd: ROOT, env, stdio: capture ? ['ignore', 'pipe', 'inherit'] : 'inherit', encoding: 'utf8' });
+  const r = spawnSync(cmd, args, { cwd, env, stdio: capture ? ['ignore', 'pipe', 'inherit'] : 'inherit', encoding: 'utf8' });
   if (r.error) fail(`${cmd}: ${r.error.message}`);
   if (r.status !== 0) fail(`${cmd} ${args.join(' ')} exited with ${r.status}`);
   if (!capture) console.log(`    took ${((Date.now() - t0) / 1000).toFixed(0)} s: ${cmd} ${args.join(' ')}`);
@@ -84,7 +92,7 @@ const median = (xs) => medianP95(xs)[0];
 
 function native(o) {
   const env = o.only ? { ...ENV, PTSC_BENCH_ONLY: o.only } : ENV;
-  const out = run(path.join(ROOT, 'target', 'release', 'ptsc'), ['bench', 'control', '--passes', String(o.passes)], { capture: true, env });
+  const out = run(NATIVE, ['bench', 'control', '--passes', String(o.passes)], { capture: true, env });
   const res = {};
   let lastKey = null;
   for (const line of out.split('\n')) {
@@ -141,7 +149,7 @@ function demoCeiling(mod, o) {
           demo.advance(3.0);
           const wall = (performance.now() - t0) / 1000;
           const s = demo.status();
-          lines.push(`wasm_demo_${formulation}_${hz}hz_${mode} ${((demo.time - sim0) / wall).toFixed(2)}  (simulated s per wall s over 3 s, ${s.fell ? 'FELL' : 'upright'})`);
+          lines.push({ name: `wasm_demo_${formulation}_${hz}hz_${mode}`, rtf: (demo.time - sim0) / wall, note: s.fell ? 'FELL' : 'upright' });
         } finally {
           demo.free();
         }
@@ -151,24 +159,58 @@ function demoCeiling(mod, o) {
   return lines;
 }
 
+/** A fingerprint of the uncommitted source changes (tracked diff + untracked files under src/). */
+function treeState() {
+  const diff = spawnSync('git', ['diff', 'HEAD', '--', 'src', 'Cargo.toml', 'Cargo.lock', 'models'], { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 28 }).stdout ?? '';
+  const untracked = (spawnSync('git', ['ls-files', '--others', '--exclude-standard', '--', 'src'], { cwd: ROOT, encoding: 'utf8' }).stdout ?? '').split('\n').filter(Boolean);
+  const h = createHash('sha1').update(diff);
+  for (const f of untracked) h.update(f).update(fs.readFileSync(path.join(ROOT, f)));
+  return h.digest('hex');
+}
+
 function main() {
   const o = parseArgs(process.argv.slice(2));
+  let treeNote = '';
+  if (o.committed) {
+    // HEAD exactly as committed: other people's uncommitted edits in the working
+    // tree cannot end up in one build and not the other. Own target dir (kept, so
+    // a second run is incremental); the tree is exported afresh each time.
+    const base = path.join(ROOT, 'target', 'bench-committed');
+    SRC = path.join(base, 'tree');
+    const targetDir = path.join(base, 'target');
+    PKG = path.join(base, 'pkg');
+    NATIVE = path.join(targetDir, 'release', 'ptsc');
+    if (o.build) {
+      fs.rmSync(SRC, { recursive: true, force: true });
+      fs.mkdirSync(SRC, { recursive: true });
+      const tar = spawnSync('bash', ['-c', `git archive --format=tar HEAD | tar -x -C "${SRC}"`], { cwd: ROOT, stdio: 'inherit' });
+      if (tar.status !== 0) fail('git archive HEAD failed');
+    }
+    BUILD_ENV = { ...ENV, CARGO_TARGET_DIR: targetDir };
+    treeNote = ' (committed tree, target/bench-committed)';
+  }
   if (o.build) {
-    console.log('==> wasm package for Node: wasm-pack build --release --target nodejs (into target/wasm-node/pkg)');
-    run('wasm-pack', ['build', '--release', '--target', 'nodejs', '--out-dir', PKG, '--out-name', 'ptsc', '--no-pack']);
+    const before = treeState();
+    console.log(`==> wasm package for Node: wasm-pack build --release --target nodejs (into ${path.relative(ROOT, PKG)})`);
+    run('wasm-pack', ['build', '--release', '--target', 'nodejs', '--out-dir', PKG, '--out-name', 'ptsc', '--no-pack'], { env: BUILD_ENV ?? ENV });
     console.log('==> native CLI: cargo build --release --bin ptsc');
-    run('cargo', ['build', '--release', '--bin', 'ptsc']);
+    run('cargo', ['build', '--release', '--bin', 'ptsc'], { env: BUILD_ENV ?? ENV });
+    if (!o.committed && treeState() !== before) {
+      console.log('    warning: the working tree changed between the two builds (someone is editing): ' +
+        'wasm and native may differ in source; use --committed for a clean comparison');
+      treeNote = ' (working tree changed during the builds!)';
+    }
   }
   if (!fs.existsSync(path.join(PKG, 'ptsc.js'))) fail(`${PKG}/ptsc.js is missing: run without --no-build`);
-  if (!fs.existsSync(path.join(ROOT, 'target', 'release', 'ptsc'))) fail('target/release/ptsc is missing: run without --no-build');
+  if (!fs.existsSync(NATIVE)) fail(`${NATIVE} is missing: run without --no-build`);
   // --target nodejs emits CommonJS; the repo's package.json says "type": "module", so mark the dir.
   fs.writeFileSync(path.join(PKG, 'package.json'), '{ "type": "commonjs" }\n');
   const mod = createRequire(import.meta.url)(path.join(PKG, 'ptsc.js'));
   if (typeof mod.benchControl !== 'function') fail('this wasm package has no benchControl export: rebuild it (run without --no-build)');
   const wasmSize = fs.statSync(path.join(PKG, 'ptsc_bg.wasm')).size;
   const rev = spawnSync('git', ['rev-parse', '--short', 'HEAD'], { cwd: ROOT, encoding: 'utf8' }).stdout?.trim();
-  const dirty = spawnSync('git', ['status', '--porcelain', '--untracked-files=no'], { cwd: ROOT, encoding: 'utf8' }).stdout?.trim() ? ' (+ uncommitted changes)' : '';
-  console.log(`==> control step, ${o.passes} passes (first untimed), ${o.rounds} round(s); git ${rev}${dirty}; node ${process.version}; ` +
+  const dirty = o.committed ? '' : spawnSync('git', ['status', '--porcelain', '--untracked-files=no'], { cwd: ROOT, encoding: 'utf8' }).stdout?.trim() ? ' (+ uncommitted changes)' : '';
+  console.log(`==> control step, ${o.passes} passes (first untimed), ${o.rounds} round(s); git ${rev}${dirty}${treeNote}; node ${process.version}; ` +
     `${os.cpus().length} CPUs (${os.cpus()[0]?.model?.trim()}); load ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}; wasm ${(wasmSize / 1024).toFixed(0)} KiB`);
 
   const rounds = { native: [], wasm: [] };
@@ -199,8 +241,12 @@ function main() {
   for (const k of nativeKeys) console.log(`native_control_${k} ${nat[k].median.toFixed(3)} ${nat[k].p95.toFixed(3)}  (${nat[k].steps} steps, ${nat[k].notOk} not all levels solved${profile(nat[k].parts)})`);
   for (const k of keys) console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved${profile(wa[k].parts)})`);
   for (const k of keys) console.log(`ratio_control_${k} ${(wa[k].median / nat[k].median).toFixed(3)} ${(wa[k].p95 / nat[k].p95).toFixed(3)}  (wasm/native, median and p95)`);
-  console.log('NAME REAL_TIME_FACTOR  (the Demo class in Node, flat out, no drawing: the ceiling of the page\'s RTF)');
-  for (const line of demoCeiling(mod, o)) console.log(line);
+  console.log(`NAME REAL_TIME_FACTOR  (the Demo class in Node, flat out, no drawing: the ceiling of the page's RTF; median of ${o.rounds} run(s))`);
+  const ceil = Array.from({ length: o.rounds }, () => demoCeiling(mod, o));
+  for (let i = 0; i < ceil[0].length; i++) {
+    const { name, note } = ceil[0][i];
+    console.log(`${name} ${median(ceil.map((c) => c[i].rtf)).toFixed(2)}  (simulated s per wall s over 3 s, ${ceil.map((c) => c[i].rtf.toFixed(2)).join(' / ')}; ${note})`);
+  }
   for (const seq of SEQUENCES) {
     if (wa[`conic_${seq}`] && wa[`qp_${seq}`]) {
       console.log(`wasm_ratio_conic_qp_${seq} ${(wa[`conic_${seq}`].median / wa[`qp_${seq}`].median).toFixed(3)} ${(wa[`conic_${seq}`].p95 / wa[`qp_${seq}`].p95).toFixed(3)}  (conic/QP in wasm, median and p95)`);
