@@ -699,7 +699,10 @@ impl DenseIpm {
             // Predictor: d_s = −λ∘λ, full residuals.
             jordan_square(&self.pat.blocks, &self.lambda, &mut self.rhs_s);
             self.rhs_s.iter_mut().for_each(|v| *v = -*v);
-            self.newton(p, 1.0, ref_tol, st, &mut clk);
+            // The predictor only sets the step length, σ and the second-order term: it
+            // may be ten times less accurate than the corrector.
+            let pred_tol = if st.adaptive_refinement { ref_tol.max(1e-2 * (res_max + mu)) } else { ref_tol };
+            self.newton(p, 1.0, pred_tol, st, &mut clk);
             std::mem::swap(&mut self.dx, &mut self.dx_aff);
             std::mem::swap(&mut self.ds, &mut self.ds_aff);
             std::mem::swap(&mut self.dz, &mut self.dz_aff);
