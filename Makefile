@@ -73,7 +73,8 @@ test-browser: setup
 # The control step as wasm in Node beside the native one, same source tree:
 # builds target/wasm-node/pkg (wasm-pack --target nodejs; the page's www/pkg is
 # left alone) and target/release/ptsc, runs `ptsc bench control` and the wasm
-# export benchControl over the same recorded sequences. ARGS="--rounds 3" etc.
+# export benchControl over the same recorded sequences, and the Demo loop flat
+# out. ARGS="--committed --rounds 3": HEAD as committed, median of 3 rounds.
 bench-wasm:
 	node scripts/bench-wasm-node.mjs $(ARGS)
 
