@@ -4,12 +4,15 @@
 //! and summarize what the paper's figures show.
 //!
 //! Success is judged from the simulator's state only
-//! ([`crate::behavior::measure::check_balance`]): no extra contact point
-//! (hands, knees, pelvis, head) ever touched the ground, and at the end the
+//! ([`crate::behavior::measure::check_balance_with_fall`]): no extra contact
+//! point on a body other than the feet (hands, arms, knees, shanks, pelvis,
+//! head; [`World::fell`]) ever touched the ground — a foot box's edge or
+//! upper corner brushing a bump or a step edge is the foot, not a fall, as
+//! the issue lists the extra points — and at the end the
 //! robot stood balanced (CoM ground projection inside the polygon of the sole
 //! points in contact, CoM and joint speeds near zero) for `hold` seconds.
 
-use crate::behavior::measure::{check_balance, BalanceCriteria};
+use crate::behavior::measure::{check_balance_with_fall, BalanceCriteria};
 use crate::behavior::{Behavior, State};
 use crate::dynamics::{center_of_mass, forward_kinematics};
 use crate::error::Error;
@@ -86,8 +89,10 @@ pub struct LeftRight {
 pub struct RunSummary {
     pub behavior: String,
     pub success: bool,
-    /// A non-sole point touched the ground.
+    /// A point on a body other than the feet (hands, knees, pelvis, head...) touched the ground ([`World::fell`]).
     pub fell: bool,
+    /// Any non-sole point touched, foot-box corners and edges included (the simulator's latch; informative).
+    pub touched_non_sole: bool,
     pub final_state: String,
     /// The state machine reached its final Balance.
     pub completed: bool,
@@ -107,6 +112,12 @@ pub struct RunSummary {
     /// How far the torso pitches during the key phase: max − min of the pitch (deg).
     /// The squat's forward lean sets `torso_pitch_max_deg`; this is the rotation itself.
     pub torso_pitch_excursion_deg: f64,
+    /// Jump: torso pitch (deg, positive forward) over Flight: its signed extremes,
+    /// max − min, and the pitch at touchdown (the first Land row); NaN otherwise.
+    pub flight_torso_pitch_min_deg: f64,
+    pub flight_torso_pitch_max_deg: f64,
+    pub flight_torso_pitch_excursion_deg: f64,
+    pub touchdown_torso_pitch_deg: f64,
     /// Shoulder excursion (max − min of the sagittal shoulder angle) in the key phase (deg).
     pub shoulder_excursion_deg: LeftRight,
     /// The same over the whole run after the trigger (deg).
@@ -184,6 +195,9 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let (mut solve, mut peak_z) = (Vec::new(), f64::NEG_INFINITY);
     let mut key = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
     let mut total = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut flight = [f64::INFINITY, f64::NEG_INFINITY];
+    let mut touchdown_pitch = f64::NAN;
+    let (flight_state, land_state) = (State::Flight as usize as f64, State::Land as usize as f64);
     let chunk = 0.01;
     let mut prev_shoulder: [Option<f64>; 2] = [None, None];
     let mut balanced_since: Option<f64> = None;
@@ -213,6 +227,12 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
             };
             let (pitch, l, rr) = (r[6], unwrap(&mut prev_shoulder[0], r[7]), unwrap(&mut prev_shoulder[1], r[8]));
             total = [total[0].min(l), total[1].max(l), total[2].min(rr), total[3].max(rr)];
+            if r[1] == flight_state {
+                flight = [flight[0].min(pitch), flight[1].max(pitch)];
+            }
+            if r[1] == land_state && touchdown_pitch.is_nan() {
+                touchdown_pitch = pitch;
+            }
             if key_state.map_or(true, |k| r[1] == k) {
                 key = [key[0].min(pitch), key[1].max(pitch), key[2].min(l), key[3].max(l), key[4].min(rr), key[5].max(rr)];
             }
@@ -226,7 +246,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         }
         forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
         center_of_mass(&model, &mut data);
-        let check = check_balance(world.simulator(), &data, &settings.criteria);
+        let check = check_balance_with_fall(world.simulator(), &data, &settings.criteria, world.fell());
         if check.balanced && world.behavior_finished() {
             balanced_since.get_or_insert(t);
         } else {
@@ -251,6 +271,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         behavior: settings.behavior.name().to_string(),
         success: !check.fell && held >= settings.hold - 1e-9 && world.behavior_finished(),
         fell: check.fell,
+        touched_non_sole: world.touched_non_sole(),
         final_state: world.state_name().to_string(),
         completed: world.behavior_finished(),
         balanced_time_s: held,
@@ -267,6 +288,10 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         torso_pitch_min_signed_deg: key[0],
         torso_pitch_max_signed_deg: key[1],
         torso_pitch_excursion_deg: span(key[0], key[1]),
+        flight_torso_pitch_min_deg: if flight[1] >= flight[0] { flight[0] } else { f64::NAN },
+        flight_torso_pitch_max_deg: if flight[1] >= flight[0] { flight[1] } else { f64::NAN },
+        flight_torso_pitch_excursion_deg: span(flight[0], flight[1]),
+        touchdown_torso_pitch_deg: touchdown_pitch,
         shoulder_excursion_deg: LeftRight { left: span(key[2], key[3]), right: span(key[4], key[5]) },
         shoulder_excursion_total_deg: LeftRight { left: span(total[0], total[1]), right: span(total[2], total[3]) },
         solve_ms: Percentiles { median: percentile(&solve, 0.5), p95: percentile(&solve, 0.95) },

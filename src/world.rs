@@ -27,7 +27,7 @@
 pub use crate::behavior::Behavior;
 use crate::behavior::{BehaviorLayer, BehaviorSettings, Sensors, STATE_NAMES};
 use crate::control::presets::HumanoidTasks;
-use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation};
+use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
 use crate::dynamics::{center_of_mass, forward_kinematics, forward_kinematics_pose};
 use crate::error::{Error, InputError};
 use crate::model::{Data, Model};
@@ -114,6 +114,9 @@ pub struct WorldSettings {
     pub behavior: BehaviorSettings,
     /// Friction coefficient the controller plans with, μ_ctrl (dimensionless, > 0). Default 0.6.
     pub controller_friction: f64,
+    /// Which interior-point solver solves the conic levels. Default
+    /// [`ControllerSettings::default`]'s (see [`SolverBackend`]).
+    pub solver: SolverBackend,
     /// Run the PTSC controller; false leaves the robot passive (zero torques). Default true.
     pub controller: bool,
     /// Telemetry rows kept between two [`World::take_telemetry`] calls; further rows
@@ -136,6 +139,7 @@ impl Default for WorldSettings {
             arms_locked: false,
             behavior: BehaviorSettings::default(),
             controller_friction: 0.6,
+            solver: ControllerSettings::default().solver,
             controller: true,
             telemetry_capacity: 8192,
         }
@@ -301,7 +305,7 @@ pub struct WorldStatus {
     pub state_time: f64,
     /// The behavior last triggered.
     pub behavior: &'static str,
-    /// True once a non-sole point (hand, knee, pelvis, head) touched the ground.
+    /// True once a point on a body other than the feet (hand, knee, pelvis, head) touched the ground ([`World::fell`]).
     pub fell: bool,
     /// Whether a controller drives the robot (false: zero torques, a passive robot).
     pub controller: bool,
@@ -402,7 +406,12 @@ fn build_controller(
     formulation: Formulation,
     settings: &WorldSettings,
 ) -> Result<(Controller, HumanoidTasks), Error> {
-    let cs = ControllerSettings { formulation, friction_coefficient: settings.controller_friction, ..ControllerSettings::default() };
+    let cs = ControllerSettings {
+        formulation,
+        friction_coefficient: settings.controller_friction,
+        solver: settings.solver,
+        ..ControllerSettings::default()
+    };
     Ok(crate::behavior::humanoid_controller(model, cs, &behavior_settings(settings))?)
 }
 
@@ -618,6 +627,10 @@ pub struct World {
     sim_steps: u64,
     /// Simulation steps in which at least one sole point was flagged slipping by the simulator.
     sole_slip_steps: u64,
+    /// Latched: a contact point on a body other than the feet (hands, arms,
+    /// knees, shanks, pelvis, head) has touched the ground since the last
+    /// reset or teleport: the issue's fall. See [`World::fell`].
+    body_touched: bool,
     /// The state at t = 0 (see [`InitialStance`]).
     initial_q: Vec<f64>,
     zero_v: Vec<f64>,
@@ -662,6 +675,7 @@ impl World {
             control_steps: 0,
             sim_steps: 0,
             sole_slip_steps: 0,
+            body_touched: false,
             initial_q,
             zero_v,
             last_report: BrainReport::NONE,
@@ -714,9 +728,33 @@ impl World {
         self.behavior
     }
 
-    /// True once a non-sole point touched the ground since the last reset.
+    /// True once an extra contact point on a body other than the feet (hands,
+    /// arms, knees, shanks, pelvis, head: issue 5's fall) touched the ground
+    /// since the last reset or [`World::set_robot_state`]. Points on the foot
+    /// bodies that are not sole points (the foot box's upper corners, its
+    /// edges) touching a bump or a step edge are not a fall: the foot is where
+    /// the robot stands. The foot switches stay sole points only
+    /// ([`World::foot_switches`]). The simulator's stricter latch (any
+    /// non-sole point, foot bodies included) is [`World::touched_non_sole`].
     pub fn fell(&self) -> bool {
+        self.body_touched
+    }
+
+    /// True once any non-sole contact point, including points on the feet
+    /// that are not sole points, touched the ground since the last reset
+    /// (the simulator's own latch, [`Simulator::has_fallen`]).
+    pub fn touched_non_sole(&self) -> bool {
         self.sim.has_fallen()
+    }
+
+    /// Whether, in the last simulation step, a non-sole point on a body other than the feet touched.
+    fn body_point_touching(&self) -> bool {
+        let feet = self.landmarks.foot;
+        self.sim
+            .contact_points()
+            .iter()
+            .zip(&self.sim.output().contacts)
+            .any(|(p, c)| c.in_contact && p.kind != ContactKind::Sole && p.body != feet[0] && p.body != feet[1])
     }
 
     /// Whether a controller drives the robot.
@@ -776,6 +814,9 @@ impl World {
             self.sim_steps += 1;
             if self.sole_slipping() {
                 self.sole_slip_steps += 1;
+            }
+            if !self.body_touched && self.body_point_touching() {
+                self.body_touched = true;
             }
             self.phase += 1;
             if self.phase >= self.steps_per_control {
@@ -965,6 +1006,7 @@ impl World {
         self.control_steps = 0;
         self.sim_steps = 0;
         self.sole_slip_steps = 0;
+        self.body_touched = false;
         self.last_report = BrainReport::NONE;
         self.telemetry_rows = 0;
         self.telemetry_dropped = 0;
@@ -976,6 +1018,7 @@ impl World {
     /// is malformed.
     pub fn set_robot_state(&mut self, q: &[f64], v: &[f64]) -> Result<(), Error> {
         self.sim.set_state(q, v)?;
+        self.body_touched = false;
         if self.has_controller() {
             let t = self.sim.time();
             self.brain.trigger(Behavior::Balance, &self.model, self.sim.q(), self.sim.v(), t)?;
@@ -1007,7 +1050,8 @@ impl World {
             || settings.compare != self.settings.compare
             || settings.arms_locked != self.settings.arms_locked
             || settings.behavior != self.settings.behavior
-            || settings.controller_friction != self.settings.controller_friction;
+            || settings.controller_friction != self.settings.controller_friction
+            || settings.solver != self.settings.solver;
         // Build everything that can fail before changing anything.
         let initial_q = if rebuild {
             let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;
@@ -1176,7 +1220,7 @@ impl World {
             None => (None, None),
         };
         let names = self.brain.state_names();
-        let fell = self.sim.has_fallen();
+        let fell = self.body_touched;
         let message = self.brain.message();
         WorldStatus {
             time: t,

@@ -120,20 +120,44 @@ fn jump_lands_on_the_slippery_patch_slips_and_recovers_at_1_khz() {
     slippery_landing(1000.0);
 }
 
-/// Jump onto the uneven course (seeds 1-3), same controller and settings as
-/// on flat ground. Does NOT pass yet (measured at 200 Hz / 1 kHz: seed 1 fails
-/// at both, the right shank's ankle end touches a step edge in Land; seed 2
-/// fails at 200 Hz, the hips touch in Balance after a one-foot landing, and
-/// lands at 1 kHz; seed 3 fails at both, a non-sole corner of the right foot
-/// box touches a bump in Land). The robot leaves the ground pitched ~20°
-/// forward in flight on flat ground too; on the course one foot lands first on
-/// a bump or step edge and the body keeps rotating. Kept as the target.
+fn uneven(hz: f64, seed: u64) {
+    let s = jump_on(hz, ptsc::sim::TerrainKind::Uneven, seed);
+    eprintln!(
+        "uneven seed {seed} {hz} Hz: success {} fell {} (any non-sole point {}) distance {:.3} m, touchdown pitch {:.1} deg",
+        s.success, s.fell, s.touched_non_sole, s.jump_distance_m, s.touchdown_torso_pitch_deg
+    );
+    assert!(s.success && !s.fell, "uneven seed {seed} at {hz} Hz: {s:?}");
+}
+
+/// Jump onto the uneven course, same controller and settings as on flat
+/// ground: seed 2 lands and balances at both rates (it fell at 200 Hz before
+/// the thrust's backward k_G command cut the flight pitch from ~20° to ~6°).
 #[test]
-#[ignore = "jump onto the uneven course falls for seeds 1 and 3 (see the doc comment for measurements)"]
-fn jump_onto_uneven_ground_lands_and_balances() {
+fn jump_onto_uneven_ground_seed_2_at_200_hz() {
+    uneven(200.0, 2);
+}
+
+#[test]
+fn jump_onto_uneven_ground_seed_2_at_1_khz() {
+    uneven(1000.0, 2);
+}
+
+/// Seeds 1 and 3 still fall, at both rates, ~10-30 ms after touchdown in
+/// Land: the right shank's ankle-end sphere (capsule end0, radius 0.05 m,
+/// its lowest point ~0.06 m above the sole) touches the bump field at
+/// x ≈ 0.37-0.38 m (z 0.06-0.09 m) while the right foot's sole corners are
+/// still in the air or in a hollow (bumps are ±3-4.5 cm; the simulator's sole
+/// is its four corners, so a crest under the mid-foot passes through the foot
+/// box until it meets the ankle). Torso pitch at touchdown is ~1-8°, so this
+/// is not the flight rotation. A sole lattice of 3 × 3 in the simulator made
+/// all three seeds worse (falls in Balance). Measured with
+/// `TERRAIN=uneven SEED=1 HZ=200 cargo test --release --test behavior_scratch print_first_fall_contact -- --ignored --nocapture`.
+#[test]
+#[ignore = "seeds 1 and 3: the right shank's ankle sphere touches a bump at landing (see the doc comment)"]
+fn jump_onto_uneven_ground_seeds_1_and_3() {
     let mut failed = Vec::new();
     for hz in [200.0, 1000.0] {
-        for seed in 1..=3 {
+        for seed in [1, 3] {
             let s = jump_on(hz, ptsc::sim::TerrainKind::Uneven, seed);
             eprintln!("uneven seed {seed} {hz} Hz: success {} fell {} distance {:.3}", s.success, s.fell, s.jump_distance_m);
             if !s.success {

@@ -37,6 +37,7 @@ fn set(b: &mut BehaviorSettings, key: &str, x: f64) {
         "jump.thrust_vx" => &mut j.thrust_vx,
         "jump.thrust_vz" => &mut j.thrust_vz,
         "jump.thrust_kp" => &mut j.thrust_kp,
+        "jump.thrust_pitch_momentum" => &mut j.thrust_pitch_momentum,
         "jump.thrust_kd" => &mut j.thrust_kd,
         "jump.knee_threshold" => &mut j.knee_threshold,
         "jump.land_forward" => &mut j.land_forward,
@@ -67,10 +68,17 @@ fn print_run() {
     };
     let sets = std::env::var("SET").unwrap_or_default();
     let locked = std::env::var("LOCKED").is_ok();
+    let terrain = match std::env::var("TERRAIN").as_deref() {
+        Ok("uneven") => ptsc::sim::TerrainKind::Uneven,
+        Ok("slippery") => ptsc::sim::TerrainKind::Slippery,
+        _ => ptsc::sim::TerrainKind::Flat,
+    };
+    let seed: u64 = std::env::var("SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     let print = std::env::var("PRINT").is_ok();
     let rates: Vec<f64> = std::env::var("HZ").unwrap_or("200,1000".into()).split(',').map(|s| s.parse().unwrap()).collect();
     for hz in rates {
-        let mut world = WorldSettings { control_hz: hz, arms_locked: locked, ..WorldSettings::default() };
+        let mut world = WorldSettings { control_hz: hz, arms_locked: locked, terrain, terrain_seed: seed, ..WorldSettings::default() };
+        if let Ok(n) = std::env::var("LATTICE") { world.sim.contact_points.sole_lattice = n.parse().unwrap(); }
         for kv in sets.split(',').filter(|s| !s.is_empty()) {
             let (k, v) = kv.split_once('=').unwrap();
             set(&mut world.behavior, k.trim(), v.trim().parse().unwrap());
@@ -90,9 +98,9 @@ fn print_run() {
             }
         }
         eprintln!(
-            "RESULT {hz} Hz [{sets}] success={} fell={} state={} held={:.2} dist={:.3} rise={:.3} pitch_thrust={:.1} sh={:.0}/{:.0} sh_total={:.0}/{:.0} dur={:.2}",
-            sum.success, sum.fell, sum.final_state, sum.balanced_time_s, sum.jump_distance_m, sum.peak_com_rise_m,
-            sum.torso_pitch_max_deg, sum.shoulder_excursion_deg.left, sum.shoulder_excursion_deg.right,
+            "RESULT {hz} Hz seed {seed} [{sets}] success={} fell={} non_sole={} state={} held={:.2} dist={:.3} rise={:.3} flight_pitch={:.1}..{:.1} td_pitch={:.1} pitch_thrust={:.1} sh={:.0}/{:.0} sh_total={:.0}/{:.0} dur={:.2}",
+            sum.success, sum.fell, sum.touched_non_sole, sum.final_state, sum.balanced_time_s, sum.jump_distance_m, sum.peak_com_rise_m,
+            sum.flight_torso_pitch_min_deg, sum.flight_torso_pitch_max_deg, sum.touchdown_torso_pitch_deg, sum.torso_pitch_max_deg, sum.shoulder_excursion_deg.left, sum.shoulder_excursion_deg.right,
             sum.shoulder_excursion_total_deg.left, sum.shoulder_excursion_total_deg.right, sum.duration_s
         );
     }
@@ -194,13 +202,19 @@ fn print_first_fall_contact() {
     use ptsc::world::World;
     let hz: f64 = std::env::var("HZ").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let seed: u64 = std::env::var("SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
-    let mut w = World::humanoid(WorldSettings { control_hz: hz, terrain: ptsc::sim::TerrainKind::Uneven, terrain_seed: seed, ..WorldSettings::default() }).unwrap();
+    let mut ws = WorldSettings { control_hz: hz, terrain: ptsc::sim::TerrainKind::Uneven, terrain_seed: seed, ..WorldSettings::default() };
+    for kv in std::env::var("SET").unwrap_or_default().split(',').filter(|s| !s.is_empty()) {
+        let (k, v) = kv.split_once('=').unwrap();
+        set(&mut ws.behavior, k.trim(), v.trim().parse().unwrap());
+    }
+    let mut w = World::humanoid(ws).unwrap();
     w.advance(0.5).unwrap();
     w.trigger(Behavior::Jump).unwrap();
-    for _ in 0..8000 {
+    for _ in 0..40000 {
         w.step(1).unwrap();
+        if w.fell() { eprintln!("world fell at {:.4}", w.time()); }
         let sim = w.simulator();
-        let hits: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(p, c)| p.kind == ContactKind::Body && c.in_contact).map(|(p, c)| format!("{} at ({:.3},{:.3},{:.3})", p.name, c.position.x, c.position.y, c.position.z)).collect();
+        let hits: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(p, c)| p.kind == ContactKind::Body && c.in_contact && !w.model().bodies[p.body].name.contains("foot")).map(|(p, c)| format!("{} at ({:.3},{:.3},{:.3})", p.name, c.position.x, c.position.y, c.position.z)).collect();
         if !hits.is_empty() {
             let soles: Vec<String> = sim.contact_points().iter().zip(&sim.output().contacts).filter(|(p, c)| p.kind == ContactKind::Sole && c.in_contact).map(|(p, c)| format!("{} z={:.3}", p.name, c.position.z)).collect();
             eprintln!("t={:.3} state {} hits {:?} soles {:?}", sim.time(), w.state_name(), hits, soles);

@@ -569,6 +569,7 @@ impl BehaviorLayer {
                 c.com_kp = js.thrust_kp;
                 c.com_kd = js.thrust_kd;
                 c.support = switches;
+                c.angular_momentum = Vector3::new(0.0, js.thrust_pitch_momentum, 0.0);
             }
             State::Flight => {
                 let g = Vector3::new(0.0, 0.0, -GRAVITY);

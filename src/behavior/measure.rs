@@ -97,7 +97,10 @@ impl Default for BalanceCriteria {
 /// The balance verdict of one instant, from the simulator alone.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BalanceCheck {
-    /// A non-sole point (hand, knee, pelvis, head) has touched the ground since the start.
+    /// A fall: an extra contact point has touched the ground since the start
+    /// (with [`check_balance`], any non-sole point, the simulator's latch; with
+    /// [`check_balance_with_fall`], the caller's verdict, e.g. `World::fell`:
+    /// points on bodies other than the feet).
     pub fell: bool,
     /// Signed distance of the CoM ground projection to the support polygon's
     /// boundary (m, positive inside); the polygon is the hull of the sole
@@ -111,6 +114,12 @@ pub struct BalanceCheck {
 /// Judges the simulator's current state. `data` must hold the kinematics
 /// (poses, velocities, CoM) of the simulator's state.
 pub fn check_balance(sim: &Simulator, data: &Data, criteria: &BalanceCriteria) -> BalanceCheck {
+    check_balance_with_fall(sim, data, criteria, sim.has_fallen())
+}
+
+/// [`check_balance`] with the fall verdict given by the caller (the scenario
+/// passes `World::fell`: issue 5's extra points, on bodies other than the feet).
+pub fn check_balance_with_fall(sim: &Simulator, data: &Data, criteria: &BalanceCriteria, fell: bool) -> BalanceCheck {
     let mut pts = [[0.0f64; 2]; 64];
     let mut n = 0;
     for (p, c) in sim.contact_points().iter().zip(&sim.output().contacts) {
@@ -123,7 +132,6 @@ pub fn check_balance(sim: &Simulator, data: &Data, criteria: &BalanceCriteria) -
     let margin = hull_margin(&pts[..n], [com.x, com.y]);
     let com_speed = data.com_velocity.norm();
     let max_joint_speed = sim.v().iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let fell = sim.has_fallen();
     let balanced = !fell
         && margin.is_some_and(|m| m >= criteria.min_margin)
         && com_speed <= criteria.max_com_speed

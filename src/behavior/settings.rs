@@ -181,6 +181,15 @@ pub struct JumpSettings {
     pub thrust_dz: f64,
     pub thrust_vx: f64,
     pub thrust_vz: f64,
+    /// Desired centroidal angular momentum about y during thrust (N·m·s;
+    /// negative: backward), tracked with the k_G damping of eq. (27). In
+    /// flight k_G is conserved while the feet swing forward for landing, and
+    /// that tuck turns the body forward by reaction; taking off with this
+    /// backward momentum cancels most of it. Measured on flat ground (torso
+    /// pitch over Flight, 200 Hz / 1 kHz): 0 → −3.9..20.0° / 3.5..21.9°
+    /// (k_G,y at takeoff is only −0.5 N·m·s: the tuck, not the takeoff, turns
+    /// the body), −5 → −6.4..6.3° / 0.8..12.2°, −10 lands pitched back. Default −5.
+    pub thrust_pitch_momentum: f64,
     /// CoM PD during thrust (1/s², 1/s). Default 60, 8 (a softer velocity
     /// gain: the discontinuous velocity step then asks for a force the feet
     /// can give with the CoP inside the soles).
@@ -228,6 +237,7 @@ impl Default for JumpSettings {
             thrust_dz: 0.1,
             thrust_vx: 0.6,
             thrust_vz: 1.6,
+            thrust_pitch_momentum: -5.0,
             thrust_kp: 60.0,
             thrust_kd: 8.0,
             knee_threshold: 0.7,
@@ -317,6 +327,7 @@ impl BehaviorSettings {
             ("jump.thrust_dz", j.thrust_dz),
             ("jump.thrust_vx", j.thrust_vx),
             ("jump.thrust_vz", j.thrust_vz),
+            ("jump.thrust_pitch_momentum", j.thrust_pitch_momentum),
             ("jump.land_forward", j.land_forward),
             ("jump.land_lift", j.land_lift),
         ];
