@@ -101,6 +101,7 @@ class App {
     this.acc = 0;
     this.lastFrame = performance.now();
     this.stepCostMs = 0.05; // running estimate of one simulation step's wall time
+    this.drawCostMs = 3; // running estimate of a frame's work besides stepping (telemetry, drawing, plots, HUD)
     this.lastState = -1;
     this.status = null;
     this.drag = null;
@@ -377,6 +378,8 @@ class App {
 
   tick(now, wallDt) {
     const demo = this.demo;
+    const tickStart = performance.now();
+    let stepMs = 0;
     let steps = 0;
     if (!this.paused) {
       // Fixed step, clamped accumulator: never more than 0.1 s of backlog, and
@@ -384,7 +387,10 @@ class App {
       // frame (or a slow machine) makes the sim run slower, never spiral.
       this.acc = Math.min(this.acc + wallDt * this.speed, 0.1);
       steps = Math.floor(this.acc / this.simDt + 1e-9);
-      const budget = Math.max(1, Math.floor(30 / Math.max(1e-3, this.stepCostMs)));
+      // Budget: what fits in two 60 Hz frames beside the drawing, with a margin
+      // (a frame that just misses its vsync waits a whole frame more).
+      const budgetMs = Math.min(30, Math.max(4, 2000 / 60 - this.drawCostMs - 3));
+      const budget = Math.max(1, Math.floor(budgetMs / Math.max(1e-3, this.stepCostMs)));
       if (steps > budget) {
         steps = budget;
         this.acc = 0;
@@ -396,8 +402,8 @@ class App {
         }
         const t0 = performance.now();
         demo.step(steps);
-        const ms = (performance.now() - t0) / steps;
-        this.stepCostMs += (ms - this.stepCostMs) * 0.1;
+        stepMs = performance.now() - t0;
+        this.stepCostMs += (stepMs / steps - this.stepCostMs) * 0.1;
       }
     }
     this.consumeTelemetry();
@@ -428,6 +434,7 @@ class App {
       this.lastExplain = now;
       this.updateExplainer(s, contacts);
     }
+    this.drawCostMs += (performance.now() - tickStart - stepMs - this.drawCostMs) * 0.1;
   }
 
   consumeTelemetry() {
