@@ -10,7 +10,8 @@
 // JSHeapUsedSize), DOM nodes and event listeners. Prints a table and a verdict.
 //
 //   node tests/browser/memory.mjs                     # 10 minutes (make bench-memory)
-//   node tests/browser/memory.mjs --duration 30       # smoke run
+//   node tests/browser/memory.mjs --duration 30       # smoke run (under 2 min without --warmup:
+//                                                     # wasm growth reported, not judged)
 //   options: --duration S (600) --sample S (10) --warmup S (60) --action S (3)
 //            --control-hz HZ (the page's default, 200) --formulation conic|qp
 //            --json FILE (write the samples)
@@ -40,18 +41,21 @@ function parseArgs(argv) {
     };
     if (a === '--duration') o.duration = num();
     else if (a === '--sample') o.sample = num();
-    else if (a === '--warmup') o.warmup = num();
+    else if (a === '--warmup') (o.warmup = num()), (o.warmupGiven = true);
     else if (a === '--action') o.action = num();
     else if (a === '--control-hz') o.controlHz = num();
     else if (a === '--formulation') (o.formulation = v), i++;
     else if (a === '--json') (o.json = v), i++;
     else if (a === '--verbose') o.verbose = true;
     else if (a === '-h' || a === '--help') {
-      console.log(fs.readFileSync(new URL(import.meta.url), 'utf8').split('\n').slice(1, 25).map((l) => l.replace(/^\/\/ ?/, '')).join('\n'));
+      console.log(fs.readFileSync(new URL(import.meta.url), 'utf8').split('\n').slice(1, 27).map((l) => l.replace(/^\/\/ ?/, '')).join('\n'));
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
-  // A smoke run shorter than the warm-up judges from its second half.
+  // A smoke run (under 2 minutes, no --warmup) checks that the page and the
+  // script work; the wasm memory still settles in its first ~20-30 s (the first
+  // kick, jump, fall and reset), so its growth is reported, not judged.
+  o.smoke = o.duration < 120 && !o.warmupGiven;
   if (o.warmup >= o.duration) o.warmup = o.duration / 2;
   return o;
 }
@@ -170,7 +174,9 @@ async function main() {
     const wasmOk = after.length >= 2 && after.every((s) => s.wasmBytes === w0);
     console.log(`wasm memory: ${fmtBytes(samples[0].wasmBytes)} at start, ${fmtBytes(w0)} at ${after[0]?.wall.toFixed(0)} s, max ${fmtBytes(wmax)} after, ${fmtBytes(samples.at(-1).wasmBytes)} at the end`);
     const checks = [
-      { ok: wasmOk, line: `${wasmOk ? 'ok  ' : 'FAIL'} - wasm memory does not grow after ${o.warmup} s (growth ${wmax - w0} bytes over ${after.length} samples)` },
+      o.smoke
+        ? { ok: true, line: `info - smoke run: wasm memory growth after ${o.warmup} s not judged (${wmax - w0} bytes over ${after.length} samples; it settles in the first ~30 s)` }
+        : { ok: wasmOk, line: `${wasmOk ? 'ok  ' : 'FAIL'} - wasm memory does not grow after ${o.warmup} s (growth ${wmax - w0} bytes over ${after.length} samples)` },
       trendCheck('JS heap used (after GC)', ts, after.map((s) => s.jsHeapUsed), 256 * KiB, 0.02, fmtBytes),
       trendCheck('DOM nodes (after GC)', ts, after.map((s) => s.nodes), 50, 0.02, (x) => x.toFixed(0)),
       trendCheck('JS event listeners', ts, after.map((s) => s.listeners), 50, 0.02, (x) => x.toFixed(0)),
@@ -181,7 +187,7 @@ async function main() {
     const rtfs = samples.map((s) => s.rtf).filter(Number.isFinite);
     if (rtfs.length) console.log(`real-time factor over the sample intervals without a reset: min ${Math.min(...rtfs).toFixed(2)}, median ${rtfs.sort((a, b) => a - b)[rtfs.length >> 1].toFixed(2)}`);
     failed = checks.some((c) => !c.ok);
-    console.log(`verdict: ${failed ? 'FAIL' : 'PASS'} (wasm memory flat, no upward trend of JS heap, DOM nodes or listeners after ${o.warmup} s)`);
+    console.log(`verdict: ${failed ? 'FAIL' : 'PASS'} (${o.smoke ? 'smoke run: ' : 'wasm memory flat, '}no upward trend of JS heap, DOM nodes or listeners after ${o.warmup} s)`);
     if (o.json) fs.mkdirSync(path.dirname(path.resolve(o.json)), { recursive: true });
     if (o.json) fs.writeFileSync(o.json, JSON.stringify({ options: o, counts, falls, samples }, null, 1));
   } finally {
