@@ -547,3 +547,138 @@ fn persistent_and_rebuilt_solvers_agree() {
         }
     }
 }
+
+/// The schedule the stack-cache tests switch through: the kick's stacks and
+/// supports (balance, shift, lift, kick, return) and the jump's flight, twice,
+/// so the second pass finds every layout and structure cached.
+fn switching_schedule(ids: &HumanoidTasks) -> Vec<(PriorityStack, Support)> {
+    let phases = [
+        (HumanoidStack::Balance, Support::all(2), 3),
+        (HumanoidStack::Kick, Support::all(2), 2),
+        (HumanoidStack::Kick, Support::only(0), 4),
+        (HumanoidStack::Balance, Support::all(2), 2),
+        (HumanoidStack::Flight, Support(0), 3),
+        (HumanoidStack::Balance, Support::all(2), 2),
+    ];
+    let mut out = Vec::new();
+    for _pass in 0..2 {
+        for &(stack, support, steps) in &phases {
+            for _ in 0..steps {
+                out.push((humanoid_stack(ids, stack), support));
+            }
+        }
+    }
+    out
+}
+
+/// Switching back to a stack seen before reuses its cached layout and solvers;
+/// the outputs are those of a controller that rebuilds everything at every
+/// switch (set_settings drops every cache): bit for bit with the dense backend
+/// and with non-persistent Clarabel; with persistent Clarabel solvers, which keep
+/// the scaling of their first problem, to the solver's tolerance.
+#[test]
+fn cached_stack_layouts_match_a_rebuilt_controller() {
+    let model = humanoid();
+    let configs = [
+        (Formulation::Conic, SolverBackend::Dense, true, 0.0),
+        (Formulation::Conic, SolverBackend::Clarabel, false, 0.0),
+        (Formulation::Qp, SolverBackend::Clarabel, false, 0.0),
+        (Formulation::Conic, SolverBackend::Clarabel, true, 1e-9),
+        (Formulation::Qp, SolverBackend::Dense, true, 1e-9),
+    ];
+    for (form, solver, persistent, tol) in configs {
+        let settings = ControllerSettings { formulation: form, solver, persistent_solvers: persistent, ..ControllerSettings::default() };
+        let stance = stance(&model);
+        let make = || {
+            let (mut c, ids) = humanoid_controller(&model, settings.clone(), &stance, &HumanoidGains::default(), HumanoidStack::Balance).unwrap();
+            hold_current_pose(&model, &mut c, &ids, &stance, None).unwrap();
+            (c, ids)
+        };
+        let (mut cached, ids) = make();
+        let (mut rebuilt, _) = make();
+        let schedule = switching_schedule(&ids);
+        let mut switches = 0;
+        let mut worst = 0.0f64;
+        let mut dense_solves = 0u64;
+        for (i, (stack, support)) in schedule.into_iter().enumerate() {
+            if *cached.stack() != stack {
+                switches += 1;
+                rebuilt.set_settings(settings.clone()).unwrap();
+                rebuilt.set_stack(&model, stack.clone()).unwrap();
+                // Half of the switches through the borrowed-levels entry point.
+                if switches % 2 == 0 {
+                    cached.set_stack(&model, stack).unwrap();
+                } else {
+                    let levels: Vec<&[TaskId]> = stack.levels.iter().map(|l| l.as_slice()).collect();
+                    cached.set_stack_levels(&model, &levels).unwrap();
+                }
+            }
+            assert_eq!(cached.level_rows(), rebuilt.level_rows());
+            assert_eq!(cached.task_rows(), rebuilt.task_rows());
+            let (q, v) = near_stance(&model, 300 + i as u64);
+            let a = cached.step(&model, &q, &v, support).unwrap().clone();
+            let b = rebuilt.step(&model, &q, &v, support).unwrap().clone();
+            let what = format!("{form:?} {solver:?} persistent={persistent} step {i}");
+            assert_eq!(a.status, ControlStatus::Ok, "{what}");
+            assert_eq!(b.status, ControlStatus::Ok, "{what}");
+            let pairs = a.tau.iter().zip(&b.tau).chain(a.qacc.iter().zip(&b.qacc)).chain(a.task_errors.iter().zip(&b.task_errors));
+            let forces = a.forces.iter().zip(&b.forces).flat_map(|(x, y)| x.iter().zip(y.iter()));
+            for (x, y) in pairs.chain(forces) {
+                let d = (x - y).abs() / (1.0 + x.abs());
+                worst = worst.max(d);
+                if tol == 0.0 {
+                    assert_eq!(x.to_bits(), y.to_bits(), "{what}: {x} vs {y}");
+                }
+            }
+            assert_eq!(a.task_errors.len(), b.task_errors.len(), "{what}");
+            assert_eq!(a.levels.len(), b.levels.len(), "{what}");
+            dense_solves += a.levels.iter().filter(|l| l.backend == SolverBackend::Dense).count() as u64;
+            for (la, lb) in a.levels.iter().zip(&b.levels) {
+                assert_eq!((la.status, la.backend), (lb.status, lb.backend), "{what}");
+                if tol == 0.0 {
+                    assert_eq!(la.iterations, lb.iterations, "{what}");
+                }
+            }
+        }
+        assert!(worst <= tol, "{form:?} {solver:?} persistent={persistent}: relative difference {worst:e}");
+        if form == Formulation::Conic && solver == SolverBackend::Dense {
+            // Every dense solver lived through both passes: none was rebuilt at a switch.
+            assert_eq!(cached.solver_profile(false).solves, dense_solves, "the cached controller rebuilt a dense solver");
+            assert!(rebuilt.solver_profile(false).solves < dense_solves / 4);
+        }
+        eprintln!("{form:?} {solver:?} persistent={persistent}: {switches} switches, largest relative difference {worst:e}");
+    }
+}
+
+/// A parked layout whose task changed shape (a frame task moved off its body's
+/// origin) is rebuilt when its stack comes back, as a fresh controller would.
+#[test]
+fn a_cached_layout_that_no_longer_fits_its_tasks_is_rebuilt() {
+    let model = humanoid();
+    let settings = ControllerSettings { formulation: Formulation::Qp, solver: SolverBackend::Clarabel, persistent_solvers: false, ..ControllerSettings::default() };
+    let stance = stance(&model);
+    let (mut ctrl, ids) = humanoid_controller(&model, settings.clone(), &stance, &HumanoidGains::default(), HumanoidStack::Kick).unwrap();
+    hold_current_pose(&model, &mut ctrl, &ids, &stance, None).unwrap();
+    let (q, v) = near_stance(&model, 77);
+    ctrl.step(&model, &q, &v, Support::all(2)).unwrap();
+    ctrl.set_stack(&model, humanoid_stack(&ids, HumanoidStack::Balance)).unwrap();
+    ctrl.step(&model, &q, &v, Support::all(2)).unwrap();
+    // Move the left foot's task frame 1 cm off the sole's body origin: eq. (12) no longer implies its rows.
+    if let Some(TaskKind::Frame { body_from_frame, .. }) = ctrl.task_mut(ids.left_foot).map(|t| &mut t.kind) {
+        body_from_frame.translation.z -= 0.01;
+    }
+    ctrl.set_stack(&model, humanoid_stack(&ids, HumanoidStack::Kick)).unwrap();
+    let a = ctrl.step(&model, &q, &v, Support::all(2)).unwrap().clone();
+    // A fresh controller with the same tasks.
+    let (mut fresh, _) = humanoid_controller(&model, settings, &stance, &HumanoidGains::default(), HumanoidStack::Kick).unwrap();
+    for (id, task) in ctrl.tasks().iter().enumerate() {
+        *fresh.task_mut(id).unwrap() = task.clone();
+    }
+    fresh.set_stack(&model, humanoid_stack(&ids, HumanoidStack::Kick)).unwrap();
+    let b = fresh.step(&model, &q, &v, Support::all(2)).unwrap().clone();
+    assert_eq!(a.status, ControlStatus::Ok);
+    assert_eq!(b.status, ControlStatus::Ok);
+    for (x, y) in a.tau.iter().zip(&b.tau) {
+        assert_eq!(x.to_bits(), y.to_bits(), "τ {x} vs {y}");
+    }
+}

@@ -167,11 +167,72 @@ impl Actuation {
     }
 }
 
-/// Solvers and patterns for one (support, stack, settings) structure.
+/// Solvers and patterns for one (stack layout, support, settings) structure.
 struct Structure {
+    /// [`LayoutKey::id`] of the stack layout it was built for.
+    layout: u64,
     support: Support,
     generation: u64,
+    /// Tick of its last use (least recently used is evicted first).
+    last_used: u64,
     levels: Vec<LevelProblem>,
+}
+
+/// What a stack layout was derived from besides the stack itself: per task (stack
+/// order) its shape and per row what the row depends on. A cached layout is reused
+/// only if the tasks still have these (a `task_mut` may have moved a frame task).
+#[derive(Default)]
+struct LayoutKey {
+    /// Names the layout in [`Structure::layout`]; unique per controller.
+    id: u64,
+    shapes: Vec<TaskShape>,
+    row_support: Vec<tasks::RowSupport>,
+}
+
+/// The parts of a task that fix a layout's rows and its solvers' patterns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct TaskShape {
+    dim: usize,
+    /// A frame task at its body's origin: that body (the QP leaves out the rows eq. (12) implies).
+    origin_of: Option<usize>,
+}
+
+impl TaskShape {
+    fn of(task: &Task) -> TaskShape {
+        let origin_of = match &task.kind {
+            TaskKind::Frame { body, body_from_frame, .. } if *body_from_frame == Transform::IDENTITY => Some(*body),
+            _ => None,
+        };
+        TaskShape { dim: task.dim(), origin_of }
+    }
+}
+
+/// A parked stack layout: the row layout of one priority stack and every buffer
+/// sized by its rows or levels. The active layout lives in the controller's own
+/// fields (the step reads it there); [`Controller::set_stack`] swaps a parked one
+/// in, field by field, which moves no data and allocates nothing.
+#[derive(Default)]
+struct StackLayout {
+    key: LayoutKey,
+    /// Tick of its last use (least recently used is evicted first).
+    last_used: u64,
+    stack: PriorityStack,
+    level_rows: Vec<Range<usize>>,
+    task_rows: Vec<(TaskId, Range<usize>)>,
+    row_dofs: Vec<Vec<usize>>,
+    a_t: DMatrix<f64>,
+    bias: DVector<f64>,
+    rate: DVector<f64>,
+    weight: DVector<f64>,
+    lambda: DMatrix<f64>,
+    b_t: DVector<f64>,
+    e_star: DVector<f64>,
+    eps: Vec<f64>,
+    hold_scale: Vec<f64>,
+    implied: Vec<bool>,
+    wa: DMatrix<f64>,
+    task_errors: Vec<f64>,
+    levels: Vec<LevelReport>,
 }
 
 /// Buffers of a step, sized once.
@@ -239,6 +300,13 @@ pub struct Controller {
     actuation: Actuation,
     data: Data,
     ws: Workspace,
+    /// The active layout's key (its buffers are the fields above and in `ws`, `output`).
+    layout_key: LayoutKey,
+    /// Stack layouts seen before, parked (at most [`MAX_LAYOUTS`]).
+    layouts: Vec<StackLayout>,
+    next_layout_id: u64,
+    /// Use counter for the caches' eviction.
+    tick: u64,
     structures: Vec<Structure>,
     current: Option<usize>,
     generation: u64,
@@ -249,6 +317,10 @@ pub struct Controller {
 
 /// How many structures (support sets × stacks) keep their solvers.
 const MAX_STRUCTURES: usize = 16;
+
+/// How many stack layouts besides the active one are kept (the kick and the jump
+/// switch between three stacks).
+const MAX_LAYOUTS: usize = 8;
 
 impl Controller {
     /// A controller for `model` with contact `feet` (none for a robot that never touches the ground).
@@ -350,6 +422,10 @@ impl Controller {
             actuation: Actuation::new(model),
             data: Data::new(model),
             ws,
+            layout_key: LayoutKey::default(),
+            layouts: Vec::new(),
+            next_layout_id: 1,
+            tick: 0,
             structures: Vec::new(),
             current: None,
             generation: 0,
@@ -422,11 +498,95 @@ impl Controller {
     }
 
     /// Sets the priority levels (highest first). Task dimensions are fixed from here on.
+    ///
+    /// A stack seen before (same levels of the same tasks, with the same
+    /// dimensions and frames) switches back to its cached row layout and
+    /// solvers: no allocation and no solver rebuilt (the owned `stack` is only
+    /// dropped). A new stack builds its layout here and its solvers at the next
+    /// step of each support set. [`Controller::set_stack_levels`] does the same
+    /// from borrowed levels, so that a switch back allocates nothing at all.
     pub fn set_stack(&mut self, model: &Model, stack: PriorityStack) -> Result<(), ControlError> {
-        stack.validate(self.tasks.len())?;
+        if !self.switch_to_cached(&stack.levels)? {
+            self.install_layout(model, stack);
+        }
+        Ok(())
+    }
+
+    /// [`Controller::set_stack`] from borrowed levels (`&[&[TaskId]]`, `&[Vec<TaskId>]`, …).
+    pub fn set_stack_levels<L: AsRef<[TaskId]>>(&mut self, model: &Model, levels: &[L]) -> Result<(), ControlError> {
+        if !self.switch_to_cached(levels)? {
+            self.install_layout(model, PriorityStack::new(levels.iter().map(|l| l.as_ref().to_vec()).collect()));
+        }
+        Ok(())
+    }
+
+    /// Validates `levels` and makes the layout for them active if it is the active
+    /// one or a parked one that still fits the tasks (true), else does nothing (false).
+    fn switch_to_cached<L: AsRef<[TaskId]>>(&mut self, levels: &[L]) -> Result<bool, ControlError> {
+        validate_levels(levels, self.tasks.len())?;
+        self.tick += 1;
+        self.tasks_dirty = true;
+        self.current = None;
+        if same_levels(&self.stack.levels, levels) && self.layout_fits(&self.layout_key, &self.task_rows) {
+            return Ok(true);
+        }
+        let hit = self.layouts.iter().position(|l| same_levels(&l.stack.levels, levels) && self.layout_fits(&l.key, &l.task_rows));
+        if let Some(i) = hit {
+            self.swap_layout(i);
+            self.layouts[i].last_used = self.tick;
+        }
+        Ok(hit.is_some())
+    }
+
+    /// Builds the layout of a new (validated) `stack` and makes it active, parking
+    /// the active one; a layout of the same stack that no longer fits the tasks goes.
+    fn install_layout(&mut self, model: &Model, stack: PriorityStack) {
+        if let Some(i) = self.layouts.iter().position(|l| l.stack == stack) {
+            self.drop_layout(i);
+        }
+        let park = !self.stack.levels.is_empty() && self.stack != stack;
+        if !park {
+            let id = self.layout_key.id;
+            self.structures.retain(|s| s.layout != id);
+        }
+        let layout = self.build_layout(model, stack);
+        self.layouts.push(layout);
+        let i = self.layouts.len() - 1;
+        self.swap_layout(i);
+        if park {
+            self.layouts[i].last_used = self.tick;
+        } else {
+            self.layouts.pop();
+        }
+        while self.layouts.len() > MAX_LAYOUTS {
+            let lru = (0..self.layouts.len()).min_by_key(|&i| self.layouts[i].last_used).unwrap_or(0);
+            self.drop_layout(lru);
+        }
+    }
+
+    /// True if a layout built with `key` for rows `task_rows` still fits the tasks.
+    fn layout_fits(&self, key: &LayoutKey, task_rows: &[(TaskId, Range<usize>)]) -> bool {
+        key.shapes.len() == task_rows.len()
+            && task_rows.iter().zip(&key.shapes).all(|((t, rows), shape)| {
+                let task = &self.tasks[*t];
+                TaskShape::of(task) == *shape && rows.clone().enumerate().all(|(r, row)| task.row_support(r) == key.row_support[row])
+            })
+    }
+
+    /// Removes parked layout `i` and its structures.
+    fn drop_layout(&mut self, i: usize) {
+        let id = self.layouts[i].key.id;
+        self.structures.retain(|s| s.layout != id);
+        self.layouts.swap_remove(i);
+    }
+
+    /// The row layout and buffers of `stack` (validated) for the current tasks.
+    fn build_layout(&mut self, model: &Model, stack: PriorityStack) -> StackLayout {
         let mut level_rows = Vec::new();
         let mut task_rows = Vec::new();
         let mut row_dofs = Vec::new();
+        let mut shapes = Vec::new();
+        let mut row_support = Vec::new();
         let mut m = 0;
         for level in &stack.levels {
             let start = m;
@@ -434,8 +594,11 @@ impl Controller {
                 let task = &self.tasks[t];
                 let d = task.dim();
                 task_rows.push((t, m..m + d));
+                shapes.push(TaskShape::of(task));
                 for r in 0..d {
-                    row_dofs.push(match task.row_support(r) {
+                    let support = task.row_support(r);
+                    row_support.push(support);
+                    row_dofs.push(match support {
                         tasks::RowSupport::All => (0..self.nv).collect(),
                         tasks::RowSupport::Dof(d) => vec![d],
                         tasks::RowSupport::Path(body) => {
@@ -456,28 +619,55 @@ impl Controller {
             level_rows.push(start..m);
         }
         let nlevels = level_rows.len();
-        let (nv, ncols) = (self.nv, self.ws.lambda.ncols());
+        let (nv, ncols) = (self.nv, self.nu + 3 * self.points.len());
+        let id = self.next_layout_id;
+        self.next_layout_id += 1;
+        StackLayout {
+            key: LayoutKey { id, shapes, row_support },
+            last_used: self.tick,
+            stack,
+            level_rows,
+            task_rows,
+            row_dofs,
+            a_t: DMatrix::zeros(m, nv),
+            bias: DVector::zeros(m),
+            rate: DVector::zeros(m),
+            weight: DVector::zeros(m),
+            lambda: DMatrix::zeros(m, ncols),
+            b_t: DVector::zeros(m),
+            e_star: DVector::zeros(m),
+            eps: vec![0.0; nlevels],
+            hold_scale: vec![1.0; nlevels],
+            implied: vec![false; m],
+            wa: DMatrix::zeros(m, nv),
+            task_errors: vec![0.0; m],
+            levels: vec![LevelReport::default(); nlevels],
+        }
+    }
+
+    /// Swaps parked layout `i` with the active one (moves no data, allocates nothing).
+    fn swap_layout(&mut self, i: usize) {
+        use std::mem::swap;
+        let l = &mut self.layouts[i];
         let ws = &mut self.ws;
-        ws.a_t = DMatrix::zeros(m, nv);
-        ws.bias = DVector::zeros(m);
-        ws.rate = DVector::zeros(m);
-        ws.weight = DVector::zeros(m);
-        ws.lambda = DMatrix::zeros(m, ncols);
-        ws.b_t = DVector::zeros(m);
-        ws.e_star = DVector::zeros(m);
-        ws.eps = vec![0.0; nlevels];
-        ws.hold_scale = vec![1.0; nlevels];
-        ws.implied = vec![false; m];
-        ws.wa = DMatrix::zeros(m, nv);
-        self.output.task_errors = vec![0.0; m];
-        self.output.levels = vec![LevelReport::default(); nlevels];
-        self.stack = stack;
-        self.level_rows = level_rows;
-        self.task_rows = task_rows;
-        self.row_dofs = row_dofs;
-        self.tasks_dirty = true;
-        self.invalidate();
-        Ok(())
+        swap(&mut self.layout_key, &mut l.key);
+        swap(&mut self.stack, &mut l.stack);
+        swap(&mut self.level_rows, &mut l.level_rows);
+        swap(&mut self.task_rows, &mut l.task_rows);
+        swap(&mut self.row_dofs, &mut l.row_dofs);
+        swap(&mut ws.a_t, &mut l.a_t);
+        swap(&mut ws.bias, &mut l.bias);
+        swap(&mut ws.rate, &mut l.rate);
+        swap(&mut ws.weight, &mut l.weight);
+        swap(&mut ws.lambda, &mut l.lambda);
+        swap(&mut ws.b_t, &mut l.b_t);
+        swap(&mut ws.e_star, &mut l.e_star);
+        swap(&mut ws.eps, &mut l.eps);
+        swap(&mut ws.hold_scale, &mut l.hold_scale);
+        swap(&mut ws.implied, &mut l.implied);
+        swap(&mut ws.wa, &mut l.wa);
+        swap(&mut self.output.task_errors, &mut l.task_errors);
+        swap(&mut self.output.levels, &mut l.levels);
     }
 
     /// Overrides the torque limits (lower ≤ upper; ±∞ for none). Default: the model's actuators.
@@ -513,9 +703,12 @@ impl Controller {
         self.settings.formulation == Formulation::Qp || self.settings.error_variables == ErrorVariables::Accelerations
     }
 
+    /// After a change of settings or torque limits: every solver is rebuilt at
+    /// its next use and the parked stack layouts go (the active one stays).
     fn invalidate(&mut self) {
         self.generation += 1;
         self.structures.clear();
+        self.layouts.clear();
         self.current = None;
     }
 
@@ -562,6 +755,7 @@ impl Controller {
     pub fn step(&mut self, model: &Model, q: &[f64], v: &[f64], support: Support) -> Result<&ControlOutput, ControlError> {
         let t0 = Instant::now();
         self.check_step(model, q, v, support)?;
+        self.tick += 1;
         // Dynamics quantities: H, C q̇ + G, kinematics with velocities, A_G.
         let data = &mut self.data;
         crba(model, data, q);
@@ -796,11 +990,14 @@ impl Controller {
 
     /// Finds or makes the solvers for this support set; returns its index.
     fn structure_for(&mut self, model: &Model, support: Support, nc: usize) -> usize {
-        if let Some(i) = self.structures.iter().position(|s| s.support == support && s.generation == self.generation) {
+        let (layout, generation, tick) = (self.layout_key.id, self.generation, self.tick);
+        if let Some(i) = self.structures.iter().position(|s| s.layout == layout && s.support == support && s.generation == generation) {
+            self.structures[i].last_used = tick;
             return i;
         }
         if self.structures.len() >= MAX_STRUCTURES {
-            self.structures.remove(0);
+            let lru = (0..self.structures.len()).min_by_key(|&i| self.structures[i].last_used).unwrap_or(0);
+            self.structures.swap_remove(lru);
         }
         let _ = model;
         let nlevels = self.level_rows.len();
@@ -844,7 +1041,7 @@ impl Controller {
             let a = FixedCsc::from_recorder(b.len(), n, &rec);
             levels.push(LevelProblem::new(p, q, a, b, cones));
         }
-        self.structures.push(Structure { support, generation: self.generation, levels });
+        self.structures.push(Structure { layout, support, generation, last_used: tick, levels });
         self.structures.len() - 1
     }
 
@@ -1126,4 +1323,33 @@ fn validate_settings(s: &ControllerSettings) -> Result<(), ControlError> {
         }
     }
     Ok(())
+}
+
+/// [`PriorityStack::validate`] on borrowed levels, without allocating (unless it fails).
+fn validate_levels<L: AsRef<[TaskId]>>(levels: &[L], ntasks: usize) -> Result<(), ControlError> {
+    if levels.is_empty() {
+        return Err(ControlError::Stack("needs at least one level".into()));
+    }
+    for (k, level) in levels.iter().enumerate() {
+        let level = level.as_ref();
+        if level.is_empty() {
+            return Err(ControlError::Stack(format!("level {} has no task", k + 1)));
+        }
+        for (i, &t) in level.iter().enumerate() {
+            if t >= ntasks {
+                return Err(ControlError::Stack(format!("level {} names task {t}, but there are {ntasks} tasks", k + 1)));
+            }
+            // Stacks are a handful of tasks: look back rather than keep a set.
+            let earlier = levels[..k].iter().any(|l| l.as_ref().contains(&t)) || level[..i].contains(&t);
+            if earlier {
+                return Err(ControlError::Stack(format!("task {t} appears twice")));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// True if the stack `a` has exactly the levels `b`.
+fn same_levels<L: AsRef<[TaskId]>>(a: &[Vec<TaskId>], b: &[L]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.as_slice() == y.as_ref())
 }
