@@ -30,6 +30,15 @@ pub enum FormulationArg {
     Qp,
 }
 
+/// Which interior-point solver solves the conic levels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SolverArg {
+    /// Clarabel (sparse KKT), the reference.
+    Clarabel,
+    /// The crate's dense interior-point method (`ptsc::control::dense_ipm`).
+    Dense,
+}
+
 #[derive(Args, Debug)]
 pub struct RunArgs {
     #[arg(long, value_enum, default_value = "passive")]
@@ -44,6 +53,9 @@ pub struct RunArgs {
     pub arms_locked: bool,
     #[arg(long, value_enum, default_value = "conic")]
     pub formulation: FormulationArg,
+    /// Solver of the conic levels (the QP's levels always use Clarabel).
+    #[arg(long, value_enum, default_value = "clarabel")]
+    pub solver: SolverArg,
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
     pub control_hz: f64,
@@ -104,6 +116,10 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         formulation: match args.formulation {
             FormulationArg::Conic => ptsc::control::Formulation::Conic,
             FormulationArg::Qp => ptsc::control::Formulation::Qp,
+        },
+        solver: match args.solver {
+            SolverArg::Clarabel => ptsc::control::SolverBackend::Clarabel,
+            SolverArg::Dense => ptsc::control::SolverBackend::Dense,
         },
         control_hz: args.control_hz,
         ground_friction: args.ground_friction.unwrap_or(ptsc::sim::NOMINAL_FRICTION),
