@@ -43,9 +43,14 @@
 //!   N-sided pyramids inscribed in the cones and the same torque limits; see
 //!   the `qp` module for its layout. Both use the same Clarabel settings.
 //!
-//! Both keep one Clarabel solver per (support set, level), created at the
+//! Both keep one Clarabel solver per (stack, support set, level), created at the
 //! first step that needs it and updated in place afterwards (fixed sparsity
 //! patterns written by one assembly function, explicit zeros kept, presolve off).
+//! Each stack given to [`Controller::set_stack`] keeps its row layout and the
+//! buffers sized by it (up to 8 stacks besides the active one, 16 structures,
+//! least recently used evicted), so that a behavior switching back and forth
+//! between its stacks allocates nothing and rebuilds no solver; a change of
+//! settings or torque limits drops them all.
 //!
 //! # Eq. (22)
 //!
