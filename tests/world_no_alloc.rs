@@ -2,7 +2,7 @@
 //! the controller balancing and without it, in both formulations and in compare
 //! mode: the loop the page runs every frame.
 
-use ptsc::control::Formulation;
+use ptsc::control::{Formulation, SolverBackend};
 use ptsc::world::{World, WorldSettings};
 mod alloc_counter;
 
@@ -22,25 +22,34 @@ fn allocations_in(world: &mut World, steps: usize) -> usize {
 
 fn check(name: &str, settings: WorldSettings) {
     let mut world = World::humanoid(settings).unwrap();
-    // Warm up: the controller builds its solvers at the first step of each support set.
-    world.step(50).unwrap();
+    // Warm up: the controller builds its solvers at the first step of each
+    // support set, and the robot settles onto both feet from the neutral pose.
+    world.step(2000).unwrap();
     world.take_telemetry();
     let n = allocations_in(&mut world, 200);
     assert_eq!(n, 0, "{name}: {n} allocations in 200 steps (0.1 s)");
 }
 
-/// The world's own loop: simulator, telemetry, views (no controller).
+/// The world's own loop: simulator, telemetry, views (no controller); then
+/// the whole loop balancing with the controller on the dense backend, which
+/// allocates nothing per solve. One test: the counter is process-wide.
+///
+/// Not asserted: a whole kick. Switching between stacks and support sets the
+/// controller has seen allocates nothing (tests/control_stack_switch_no_alloc.rs),
+/// but in a closed-loop kick the dense solver ends about twice in a numerical
+/// error and that level falls back to Clarabel, whose first use builds a
+/// solver (measured: 266 allocations each time).
 #[test]
 fn world_step_does_not_allocate() {
     check("passive", WorldSettings { controller: false, ..WorldSettings::default() });
+    check("conic, dense", WorldSettings { solver: SolverBackend::Dense, control_hz: 200.0, ..WorldSettings::default() });
 }
 
-/// The same with the controller. Measured here: 4 allocations per control step,
-/// all inside `Controller::step` (the same count with the controller stepped
-/// alone), none in the world. Enable once the controller is allocation-free.
+/// With Clarabel: measured 4 allocations per control step, all inside
+/// Clarabel's own solve (its timers), none in the world or the controller glue.
 #[test]
-#[ignore = "Controller::step allocates 4 times per step (controller issue); the world adds none"]
-fn world_step_with_the_controller_does_not_allocate() {
+#[ignore = "Clarabel allocates inside its solve (timers); the world and the controller add none"]
+fn world_step_with_clarabel_does_not_allocate() {
     check("conic", WorldSettings::default());
     check("qp", WorldSettings { formulation: Formulation::Qp, ..WorldSettings::default() });
     check("conic + shadow qp", WorldSettings { compare: true, ..WorldSettings::default() });

@@ -30,7 +30,7 @@ pub use machine::BehaviorLayer;
 pub use settings::{BehaviorSettings, JumpSettings, KickSettings, Side};
 
 use crate::control::presets::{self, HumanoidGains, HumanoidStack, HumanoidTasks};
-use crate::control::{Controller, ControllerSettings, FrameTarget, PriorityStack, Support, TaskKind};
+use crate::control::{Controller, ControllerSettings, FrameTarget, Support, TaskKind};
 use crate::error::{ControlError, InputError};
 use crate::model::Model;
 use crate::spatial::Vector3;
@@ -167,28 +167,25 @@ pub fn humanoid_controller(
     Ok((c, ids))
 }
 
-fn stack_is(current: &PriorityStack, ids: &HumanoidTasks, stack: HumanoidStack) -> bool {
-    let feet = [ids.left_foot, ids.right_foot];
-    let want: &[&[usize]] = match stack {
-        HumanoidStack::Balance => &[&feet, &[ids.angular_momentum, ids.linear_momentum], &[ids.pose]],
-        HumanoidStack::Kick => &[&feet, &[ids.linear_momentum], &[ids.pose, ids.angular_momentum]],
-        HumanoidStack::Flight => &[&feet, &[ids.pose]],
-    };
-    current.levels.len() == want.len() && current.levels.iter().zip(want).all(|(a, b)| a.as_slice() == *b)
-}
 
 /// Writes `commands` into the controller's foot, momentum tasks and stack
-/// (the pose task is never touched). Changes the stack only when it differs
-/// (a change rebuilds the controller's solvers at its next step).
+/// (the pose task is never touched). Changes the stack only when it differs;
+/// a stack the controller has seen before is switched to without allocating.
 pub fn apply_commands(
     model: &Model,
     controller: &mut Controller,
     ids: &HumanoidTasks,
     commands: &Commands,
 ) -> Result<(), ControlError> {
-    if !stack_is(controller.stack(), ids, commands.stack) {
-        controller.set_stack(model, presets::humanoid_stack(ids, commands.stack))?;
-    }
+    presets::with_humanoid_stack_levels(ids, commands.stack, |want| {
+        let current = &controller.stack().levels;
+        let same = current.len() == want.len() && current.iter().zip(want).all(|(a, b)| a.as_slice() == *b);
+        if same {
+            Ok(())
+        } else {
+            controller.set_stack_levels(model, want)
+        }
+    })?;
     for (k, id) in [ids.left_foot, ids.right_foot].into_iter().enumerate() {
         let Some(task) = controller.task_mut(id) else { continue };
         match commands.feet[k] {

@@ -90,12 +90,19 @@ pub fn humanoid_controller(
 
 /// The priority levels of `stack` over the humanoid's tasks.
 pub fn humanoid_stack(ids: &HumanoidTasks, stack: HumanoidStack) -> PriorityStack {
-    let feet = vec![ids.left_foot, ids.right_foot];
-    PriorityStack::new(match stack {
-        HumanoidStack::Balance => vec![feet, vec![ids.angular_momentum, ids.linear_momentum], vec![ids.pose]],
-        HumanoidStack::Kick => vec![feet, vec![ids.linear_momentum], vec![ids.pose, ids.angular_momentum]],
-        HumanoidStack::Flight => vec![feet, vec![ids.pose]],
-    })
+    with_humanoid_stack_levels(ids, stack, |levels| PriorityStack::new(levels.iter().map(|l| l.to_vec()).collect()))
+}
+
+/// Calls `f` with the levels of `stack` (highest priority first) as borrowed
+/// slices, without allocating: for [`Controller::set_stack_levels`] and for
+/// comparing with the current stack in the control loop.
+pub fn with_humanoid_stack_levels<R>(ids: &HumanoidTasks, stack: HumanoidStack, f: impl FnOnce(&[&[TaskId]]) -> R) -> R {
+    let feet = [ids.left_foot, ids.right_foot];
+    match stack {
+        HumanoidStack::Balance => f(&[&feet, &[ids.angular_momentum, ids.linear_momentum], &[ids.pose]]),
+        HumanoidStack::Kick => f(&[&feet, &[ids.linear_momentum], &[ids.pose, ids.angular_momentum]]),
+        HumanoidStack::Flight => f(&[&feet, &[ids.pose]]),
+    }
 }
 
 /// Aims the foot tasks at the feet's current poses with zero velocity, and the
