@@ -9,7 +9,7 @@
 
 use crate::model::{BallSolve, Data, FreeSolve, HingeSolve, JointKind, Model};
 use crate::spatial::{ArticulatedInertia, Force, Matrix3, Motion, Vector3};
-use nalgebra::DVector;
+use nalgebra::{DVector, SMatrix, SVector};
 
 /// q̈ = H⁻¹(τ − C q̇ − G) (armature included, damping not), left in `data.qacc`.
 pub fn aba<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> &'a DVector<f64> {
@@ -78,11 +78,9 @@ pub fn aba_accelerations<'a>(model: &Model, data: &'a mut Data, tau: &[f64], f_e
                 if b.parent == 0 {
                     continue;
                 }
-                // Rank 1: Iᵃ = Iᴬ − U Uᵀ/D, pᵃ = pᴬ + Iᵃ c + U u/D.
-                let (ua, ul) = (u_ang * d_inv, u_lin * d_inv);
-                let r = ArticulatedInertia { a: ia.a - ua * u_ang.transpose(), b: ia.b - ua * u_lin.transpose(), c: ia.c - ul * u_lin.transpose() };
-                let p = pa + r.mul_motion(&data.velocity_product[i]) + Force::new(ua * u, ul * u);
-                (r, p)
+                // Rank 1.
+                let one = |x: f64| SMatrix::<f64, 1, 1>::new(x);
+                reduce(&ia, &pa, &data.velocity_product[i], &u_ang, &u_lin, &one(d_inv), &one(u))
             }
             JointKind::Ball => {
                 let mut d = ia.a;
@@ -96,11 +94,8 @@ pub fn aba_accelerations<'a>(model: &Model, data: &'a mut Data, tau: &[f64], f_e
                 if b.parent == 0 {
                     continue;
                 }
-                // Rank 3: Iᵃ = Iᴬ − U D⁻¹ Uᵀ, pᵃ = pᴬ + Iᵃ c + U D⁻¹ u.
-                let (ua, ul) = (u_ang * d_inv, u_lin * d_inv);
-                let r = ArticulatedInertia { a: ia.a - ua * u_ang.transpose(), b: ia.b - ua * u_lin.transpose(), c: ia.c - ul * u_lin.transpose() };
-                let p = pa + r.mul_motion(&data.velocity_product[i]) + Force::new(ua * u, ul * u);
-                (r, p)
+                // Rank 3.
+                reduce(&ia, &pa, &data.velocity_product[i], &u_ang, &u_lin, &d_inv, &u)
             }
             JointKind::Free => {
                 let mut armature = [0.0; 6];
@@ -150,6 +145,25 @@ pub fn aba_accelerations<'a>(model: &Model, data: &'a mut Data, tau: &[f64], f_e
         data.acceleration[i] = a;
     }
     &data.qacc
+}
+
+/// The articulated inertia and bias force a body passes to its parent through a
+/// joint of C dofs (RBDA eq. 7.43-7.44): Iᵃ = Iᴬ − U D⁻¹ Uᵀ and
+/// pᵃ = pᴬ + Iᵃ c + U D⁻¹ u, with U = [u_ang; u_lin] (6 × C) in blocks.
+#[inline]
+fn reduce<const C: usize>(
+    ia: &ArticulatedInertia,
+    pa: &Force,
+    c: &Motion,
+    u_ang: &SMatrix<f64, 3, C>,
+    u_lin: &SMatrix<f64, 3, C>,
+    d_inv: &SMatrix<f64, C, C>,
+    u: &SVector<f64, C>,
+) -> (ArticulatedInertia, Force) {
+    let (ua, ul) = (u_ang * d_inv, u_lin * d_inv);
+    let r = ArticulatedInertia { a: ia.a - ua * u_ang.transpose(), b: ia.b - ua * u_lin.transpose(), c: ia.c - ul * u_lin.transpose() };
+    let p = *pa + r.mul_motion(c) + Force::new(ua * u, ul * u);
+    (r, p)
 }
 
 /// Solves (Iᴬ + diag(armature)) x = rhs for a free joint by 3×3 blocks
