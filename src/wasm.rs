@@ -14,7 +14,7 @@
 
 use crate::error::Error;
 use crate::world::{
-    formulation_from_name, formulation_name, terrain_kind_from_name, terrain_kind_name, Behavior, World, WorldSettings,
+    formulation_from_name, formulation_name, solver_from_name, solver_name, terrain_kind_from_name, terrain_kind_name, Behavior, World, WorldSettings,
     CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE, TELEMETRY_FIELDS,
 };
 use crate::model::GeomShape;
@@ -34,7 +34,7 @@ fn serde_err(e: serde_wasm_bindgen::Error) -> String {
 }
 
 /// The keys `DemoOptions` accepts (serde-wasm-bindgen ignores unknown keys, so they are checked by hand).
-const OPTION_NAMES: [&str; 13] = [
+const OPTION_NAMES: [&str; 14] = [
     "mjcf",
     "controller",
     "terrain",
@@ -44,6 +44,7 @@ const OPTION_NAMES: [&str; 13] = [
     "controlHz",
     "simTimestep",
     "formulation",
+    "solver",
     "compare",
     "armsLocked",
     "behavior",
@@ -93,6 +94,8 @@ export interface DemoOptions {
   simTimestep?: number;
   /** "conic" (eq. 20) or "qp" (eq. 10). Default "conic". */
   formulation?: "conic" | "qp";
+  /** Solver of the conic levels: "clarabel" (sparse, the reference) or "dense" (the crate's dense interior-point method, faster). Default "clarabel". */
+  solver?: "clarabel" | "dense";
   /** Also solve the other formulation every control step, without applying it. Default false. */
   compare?: boolean;
   /** Pin the arms to their nominal pose. Default false. */
@@ -182,6 +185,7 @@ struct DemoOptions {
     control_hz: Option<f64>,
     sim_timestep: Option<f64>,
     formulation: Option<String>,
+    solver: Option<String>,
     compare: Option<bool>,
     arms_locked: Option<bool>,
     behavior: Option<String>,
@@ -236,6 +240,9 @@ impl DemoOptions {
         }
         if let Some(f) = &self.formulation {
             s.formulation = formulation_from_name(f)?;
+        }
+        if let Some(f) = &self.solver {
+            s.solver = solver_from_name(f)?;
         }
         if let Some(b) = self.compare {
             s.compare = b;
@@ -354,6 +361,7 @@ struct OptionsOut {
     control_hz: f64,
     sim_timestep: f64,
     formulation: &'static str,
+    solver: &'static str,
     compare: bool,
     arms_locked: bool,
     behavior: &'static str,
@@ -624,6 +632,7 @@ impl Demo {
             control_hz: s.control_hz,
             sim_timestep: s.sim.timestep,
             formulation: formulation_name(s.formulation),
+            solver: solver_name(s.solver),
             compare: s.compare,
             arms_locked: s.arms_locked,
             behavior: self.world.behavior().name(),

@@ -52,6 +52,23 @@ pub fn formulation_from_name(name: &str) -> Result<Formulation, InputError> {
     }
 }
 
+/// "clarabel" or "dense".
+pub fn solver_name(s: SolverBackend) -> &'static str {
+    match s {
+        SolverBackend::Clarabel => "clarabel",
+        SolverBackend::Dense => "dense",
+    }
+}
+
+/// Parses "clarabel" or "dense".
+pub fn solver_from_name(name: &str) -> Result<SolverBackend, InputError> {
+    match name {
+        "clarabel" => Ok(SolverBackend::Clarabel),
+        "dense" => Ok(SolverBackend::Dense),
+        _ => Err(InputError::Invalid(format!("unknown solver '{name}': expected clarabel or dense"))),
+    }
+}
+
 /// Parses "flat", "uneven" or "slippery".
 pub fn terrain_kind_from_name(name: &str) -> Result<TerrainKind, InputError> {
     match name {

@@ -74,6 +74,7 @@ function readOptions() {
   return {
     terrain: $('opt-terrain').value,
     formulation: $('opt-formulation').value,
+    solver: $('opt-solver').value,
     compare: $('opt-compare').checked,
     armsLocked: $('opt-arms-locked').checked,
     controlHz: Number($('opt-control-hz').value),
@@ -196,6 +197,7 @@ class App {
       });
     option('opt-terrain', 'terrain', (el) => el.value);
     option('opt-formulation', 'formulation', (el) => el.value);
+    option('opt-solver', 'solver', (el) => el.value);
     option('opt-compare', 'compare', (el) => el.checked);
     option('opt-arms-locked', 'armsLocked', (el) => el.checked);
     option('opt-control-hz', 'controlHz', (el) => Number(el.value));
