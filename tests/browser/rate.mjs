@@ -22,26 +22,28 @@
 import { openPage, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
-  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
+  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['clarabel'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     if (a === '--hz') (o.hz = v.split(',').map(Number)), i++;
     else if (a === '--formulation') (o.formulation = v.split(',')), i++;
+    else if (a === '--solver') (o.solver = v.split(',')), i++;
     else if (a === '--modes') (o.modes = v.split(',')), i++;
     else if (a === '--warmup') (o.warmup = Number(v)), i++;
     else if (a === '--window') (o.window = Number(v)), i++;
     else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
     else if (a === '--verbose') o.verbose = true;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
+      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
   return o;
 }
 
-async function measure(page, o, hz, formulation, mode) {
+async function measure(page, o, hz, formulation, solver, mode) {
   await page.selectOption('#opt-formulation', formulation);
+  await page.selectOption('#opt-solver', solver);
   await page.selectOption('#opt-control-hz', String(hz));
   await page.click('#btn-reset');
   if (mode !== 'balance') {
@@ -129,9 +131,10 @@ async function main() {
     console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  DRAW_MS  SOLVE_MS p50/p95/max  (steps)  FELL');
     for (const hz of o.hz) {
       for (const f of o.formulation) {
+        for (const solver of f === 'conic' ? o.solver : ['clarabel'])
         for (const mode of o.modes) {
-          const r = await measure(page, o, hz, f, mode);
-          const name = `page_${f}_${hz}hz_${mode}`;
+          const r = await measure(page, o, hz, f, solver, mode);
+          const name = `page_${f}${solver === 'clarabel' ? '' : '_' + solver}_${hz}hz_${mode}`;
           const s = r.solve;
           console.log(
             `${name.padEnd(27)} ${r.rtf.toFixed(2).padStart(5)} ${r.control.toFixed(0).padStart(11)} ${r.fps.toFixed(0).padStart(5)} ${r.stepUs.toFixed(0).padStart(8)} ` +
