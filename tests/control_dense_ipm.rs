@@ -81,11 +81,23 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
     assert!(compared > 3000);
 }
 
-/// Debug aid: `DENSE_FILE=/tmp/x.json DENSE_TRACE=1 cargo test --release --test control_dense_ipm replay -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn replay_dumped_problem() {
-    let Ok(path) = std::env::var("DENSE_FILE") else { return };
+/// A level problem read back from a `StandardForm` JSON dump (`PTSC_DENSE_DUMP`, `ptsc control --dump`).
+struct Dumped {
+    n: usize,
+    m: usize,
+    p_colptr: Vec<usize>,
+    p_rowval: Vec<usize>,
+    p: Vec<f64>,
+    q: Vec<f64>,
+    a_colptr: Vec<usize>,
+    a_rowval: Vec<usize>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    cones: Vec<ConeJson>,
+    x: Vec<f64>,
+}
+
+fn read_dump(path: &std::path::Path) -> Dumped {
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let us = |x: &serde_json::Value| -> Vec<usize> { x.as_array().unwrap().iter().map(|y| y.as_u64().unwrap() as usize).collect() };
     let fs = |x: &serde_json::Value| -> Vec<f64> { x.as_array().unwrap().iter().map(|y| y.as_f64().unwrap()).collect() };
@@ -104,23 +116,151 @@ fn replay_dumped_problem() {
         })
         .collect();
     let (a, p) = (&v["A"], &v["P"]);
-    let n = a["n"].as_u64().unwrap() as usize;
-    let m = a["m"].as_u64().unwrap() as usize;
-    let mut ipm = DenseIpm::new(n, m, &us(&p["colptr"]), &us(&p["rowval"]), &us(&a["colptr"]), &us(&a["rowval"]), &cones).unwrap();
-    let mut settings = DenseIpmSettings::default();
+    Dumped {
+        n: a["n"].as_u64().unwrap() as usize,
+        m: a["m"].as_u64().unwrap() as usize,
+        p_colptr: us(&p["colptr"]),
+        p_rowval: us(&p["rowval"]),
+        p: fs(&p["nzval"]),
+        q: fs(&v["q"]),
+        a_colptr: us(&a["colptr"]),
+        a_rowval: us(&a["rowval"]),
+        a: fs(&a["nzval"]),
+        b: fs(&v["b"]),
+        cones,
+        x: fs(&v["x"]),
+    }
+}
+
+impl Dumped {
+    fn dense(&self) -> DenseIpm {
+        DenseIpm::new(self.n, self.m, &self.p_colptr, &self.p_rowval, &self.a_colptr, &self.a_rowval, &self.cones).unwrap()
+    }
+    /// Clarabel with the controller's settings: (status, iterations, x).
+    fn clarabel(&self) -> (clarabel::solver::SolverStatus, u32, Vec<f64>) {
+        use clarabel::algebra::CscMatrix;
+        use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SupportedConeT};
+        let cs = ControllerSettings::default();
+        let settings = DefaultSettings {
+            verbose: false,
+            max_iter: cs.max_iter,
+            tol_gap_abs: cs.tol_gap,
+            tol_gap_rel: cs.tol_gap,
+            tol_feas: cs.tol_feas,
+            equilibrate_enable: cs.equilibrate,
+            iterative_refinement_enable: cs.iterative_refinement,
+            static_regularization_constant: cs.static_regularization,
+            presolve_enable: false,
+            input_sparse_dropzeros: false,
+            ..DefaultSettings::default()
+        };
+        let p = CscMatrix::new(self.n, self.n, self.p_colptr.clone(), self.p_rowval.clone(), self.p.clone());
+        let a = CscMatrix::new(self.m, self.n, self.a_colptr.clone(), self.a_rowval.clone(), self.a.clone());
+        let cones: Vec<SupportedConeT<f64>> = self
+            .cones
+            .iter()
+            .map(|c| match *c {
+                ConeJson::Zero(k) => SupportedConeT::ZeroConeT(k),
+                ConeJson::Nonneg(k) => SupportedConeT::NonnegativeConeT(k),
+                ConeJson::Soc(k) => SupportedConeT::SecondOrderConeT(k),
+            })
+            .collect();
+        let mut s = DefaultSolver::new(&p, &self.q, &a, &self.b, &cones, settings).unwrap();
+        s.solve();
+        (s.solution.status, s.solution.iterations, s.solution.x.clone())
+    }
+}
+
+fn dense_settings_from_env() -> DenseIpmSettings {
+    let mut settings = DenseIpmSettings { trace: std::env::var("DENSE_TRACE").is_ok(), ..DenseIpmSettings::default() };
     if let Ok(r) = std::env::var("DENSE_REFINE") {
         settings.refinement_steps = r.parse().unwrap();
     }
-    let (pn, qv, an, bv) = (fs(&p["nzval"]), fs(&v["q"]), fs(&a["nzval"]), fs(&v["b"]));
-    let st = ipm.solve(&pn, &qv, &an, &bv, &settings);
+    settings
+}
+
+/// Debug aid: `DENSE_FILE=/tmp/x.json DENSE_TRACE=1 cargo test --release --test control_dense_ipm replay -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn replay_dumped_problem() {
+    let Ok(path) = std::env::var("DENSE_FILE") else { return };
+    let d = read_dump(std::path::Path::new(&path));
+    let mut ipm = d.dense();
+    let mut settings = dense_settings_from_env();
+    let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+    settings.trace = false;
     let t0 = std::time::Instant::now();
     for _ in 0..1000 {
-        ipm.solve(&pn, &qv, &an, &bv, &settings);
+        ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
     }
     println!("{} factorizations", ipm.factorizations());
     println!("{:.1} µs per solve, {:.2} µs per iteration", t0.elapsed().as_secs_f64() * 1e3, t0.elapsed().as_secs_f64() * 1e3 / ipm.iterations() as f64);
-    let x = fs(&v["x"]);
-    println!("{st:?} after {} its: z dense {:.9e}, Clarabel {:.9e}; cones {:?}", ipm.iterations(), ipm.x()[n - 1], x[n - 1], cones);
+    let (cst, cit, cx) = d.clarabel();
+    let n = d.n;
+    println!("{st:?} after {} its: z dense {:.9e}; Clarabel {cst:?} after {cit} its, z {:.9e}; previous step's z {:.9e}", ipm.iterations(), ipm.x()[n - 1], cx[n - 1], d.x[n - 1]);
+}
+
+/// Debug aid: every dump in `DENSE_DIR`, dense and Clarabel statuses counted.
+#[test]
+#[ignore]
+fn replay_dumped_directory() {
+    let Ok(dir) = std::env::var("DENSE_DIR") else { return };
+    let settings = dense_settings_from_env();
+    let mut counts = std::collections::BTreeMap::new();
+    let (mut its_d, mut its_c) = (0u64, 0u64);
+    for e in std::fs::read_dir(dir).unwrap() {
+        let path = e.unwrap().path();
+        let d = read_dump(&path);
+        let mut ipm = d.dense();
+        let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+        let (cst, cit, _) = d.clarabel();
+        its_d += ipm.iterations() as u64;
+        its_c += cit as u64;
+        if st != SolveStatus::Solved {
+            println!("{}: dense {st:?} after {} its, Clarabel {cst:?} after {cit}", path.display(), ipm.iterations());
+        }
+        *counts.entry(format!("dense {st:?} / Clarabel {cst:?}")).or_insert(0) += 1;
+    }
+    println!("{counts:#?}\niterations dense {its_d}, Clarabel {its_c}");
+}
+
+/// The level problems the dense solver failed on in closed loop (kick and jump at
+/// 200 Hz and 1 kHz, `PTSC_DENSE_DUMP`), stored under tests/fixtures/dense_closed_loop:
+/// each must now end in a status the controller accepts where Clarabel solves it, with
+/// the same optimum z* (to 1e-4 relative), and in a failure where Clarabel fails.
+#[test]
+fn closed_loop_failures_now_solve() {
+    // DENSE_FIXTURES=<dir> checks another set of dumps (`PTSC_DENSE_DUMP`) the same way.
+    let dir = std::env::var_os("DENSE_FIXTURES")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/dense_closed_loop"));
+    let settings = DenseIpmSettings::default();
+    let mut paths: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    paths.sort();
+    assert!(!paths.is_empty());
+    let mut bad = Vec::new();
+    let mut solved = 0;
+    for path in &paths {
+        let d = read_dump(path);
+        let mut ipm = d.dense();
+        let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+        let (cst, _, cx) = d.clarabel();
+        // The dense solver may end AlmostSolved where Clarabel is Solved (it stops when the
+        // gap that is left is the residual part its directions no longer reduce), so it is
+        // held to z* instead; where Clarabel fails, the dense solver must not claim a solution.
+        let ok = match cst {
+            clarabel::solver::SolverStatus::Solved | clarabel::solver::SolverStatus::AlmostSolved => st.is_solved(),
+            _ => !st.is_solved(),
+        };
+        solved += (st == SolveStatus::Solved) as usize;
+        let n = d.n;
+        let same = !st.is_solved() || (ipm.x()[n - 1] - cx[n - 1]).abs() <= 1e-4 * cx[n - 1].abs().max(1.0);
+        if !(ok && same) {
+            bad.push(format!("{}: dense {st:?} z {:.6e}, Clarabel {cst:?} z {:.6e}", path.display(), ipm.x()[n - 1], cx[n - 1]));
+        }
+    }
+    println!("{solved} of {} Solved (the rest AlmostSolved or failed as Clarabel fails)", paths.len());
+    assert!(bad.is_empty(), "{} of {} closed-loop problems:\n{}", bad.len(), paths.len(), bad.join("\n"));
 }
 
 /// Two controllers, Clarabel and Dense, on the same states: same statuses, the same

@@ -86,6 +86,8 @@ pub struct DenseIpmSettings {
     pub adaptive_refinement: bool,
     /// Accumulate [`DenseIpmProfile`] timers (a clock read per part and iteration). Default false.
     pub profile: bool,
+    /// Debug aid: print each iteration's residuals, gap, μ and step to stderr. Default false.
+    pub trace: bool,
 }
 
 /// Where a [`DenseIpm`]'s time goes, summed over solves since the last reset (seconds;
@@ -176,6 +178,7 @@ impl Default for DenseIpmSettings {
             step_fraction: 0.99,
             adaptive_refinement: true,
             profile: false,
+            trace: false,
         }
     }
 }
@@ -343,6 +346,10 @@ pub struct DenseIpm {
     /// NT scaling point: w̄ per SOC, sqrt(s/z) per nonnegative row.
     w: Vec<f64>,
     lambda: Vec<f64>,
+    /// The last iterate that met the reduced tolerances (restored when a later one fails).
+    x_prev: Vec<f64>,
+    s_prev: Vec<f64>,
+    z_prev: Vec<f64>,
     rx: Vec<f64>,
     rz: Vec<f64>,
     dx: Vec<f64>,
@@ -494,6 +501,9 @@ impl DenseIpm {
             z: vec![0.0; m],
             w: vec![0.0; m],
             lambda: vec![0.0; m],
+            x_prev: vec![0.0; n],
+            s_prev: vec![0.0; m],
+            z_prev: vec![0.0; m],
             rx: vec![0.0; n],
             rz: vec![0.0; m],
             dx: vec![0.0; n],
@@ -618,6 +628,24 @@ impl DenseIpm {
         self.profile.start += clk.lap();
 
         let mut stalls = 0;
+        // Whether x_prev, s_prev, z_prev hold an iterate that met the reduced tolerances.
+        let mut have_almost = false;
+        // A failure after an almost-solved iterate ends there (as Clarabel, which restores
+        // its previous iterate on a numerical failure or insufficient progress).
+        macro_rules! fail {
+            ($almost:expr, $status:expr) => {{
+                if $almost {
+                    return SolveStatus::AlmostSolved;
+                }
+                if have_almost {
+                    self.x.copy_from_slice(&self.x_prev);
+                    self.s.copy_from_slice(&self.s_prev);
+                    self.z.copy_from_slice(&self.z_prev);
+                    return SolveStatus::AlmostSolved;
+                }
+                return $status;
+            }};
+        }
         loop {
             // Residuals rx = Px + q + Aᵀz, rz = Ax + s − b.
             sym_upper_mul(&self.p_colptr, &self.p_rowval, p, &self.x, &mut self.px);
@@ -641,7 +669,12 @@ impl DenseIpm {
             let gap_abs = (pcost - dcost).abs();
             let gap_rel = gap_abs / pcost.abs().min(dcost.abs()).max(1.0);
             if !(res_p.is_finite() && res_d.is_finite() && gap_abs.is_finite()) {
-                return SolveStatus::NumericalError;
+                fail!(false, SolveStatus::NumericalError);
+            }
+            if st.trace {
+                let (ri, rv) = self.rx.iter().enumerate().fold((0, 0.0f64), |a, (i, v)| if v.abs() > a.1 { (i, v.abs()) } else { a });
+                eprintln!("      max |rx| = {rv:.2e} at {ri} (x {:.3e}); |rz|max {:.2e}; ‖z‖ {nz:.2e} ‖x‖ {nx:.2e}", self.x[ri], self.rz.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+                eprintln!("it {:2} pcost {pcost:+.9e} dcost {dcost:+.9e} gap {gap_abs:.2e} rel {gap_rel:.2e} res_p {res_p:.2e} res_d {res_d:.2e}", self.iterations);
             }
             let gap_ok = |tol_abs: f64, tol_rel: f64| gap_abs < tol_abs || gap_rel < tol_rel;
             if gap_ok(st.tol_gap_abs, st.tol_gap_rel) && res_p < st.tol_feas && res_d < st.tol_feas {
@@ -671,12 +704,24 @@ impl DenseIpm {
                 }
             }
             let almost = gap_ok(st.reduced_tol_gap, st.reduced_tol_gap) && res_p < st.reduced_tol_feas && res_d < st.reduced_tol_feas;
-            let fail = |s: SolveStatus| if almost { SolveStatus::AlmostSolved } else { s };
+            if almost {
+                self.x_prev.copy_from_slice(&self.x);
+                self.s_prev.copy_from_slice(&self.s);
+                self.z_prev.copy_from_slice(&self.z);
+                have_almost = true;
+                // The gap is pcost − dcost = sᵀz + xᵀrx − zᵀrz: once sᵀz is a hundredth of it,
+                // what is left is the residual part, which the Newton directions no longer
+                // reduce here (N's condition grows like 1/μ and the iterates then degrade);
+                // seen on closed-loop kick and jump problems (tests/fixtures/dense_closed_loop).
+                if dot(&self.s, &self.z) < 1e-2 * gap_abs {
+                    return SolveStatus::AlmostSolved;
+                }
+            }
             if stalls >= 3 {
-                return fail(SolveStatus::InsufficientProgress);
+                fail!(almost, SolveStatus::InsufficientProgress);
             }
             if self.iterations >= st.max_iter {
-                return fail(SolveStatus::IterationLimit);
+                fail!(almost, SolveStatus::IterationLimit);
             }
             self.iterations += 1;
             let res_max = self.rx.iter().chain(&self.rz).fold(0.0f64, |acc, v| acc.max(v.abs()));
@@ -684,7 +729,10 @@ impl DenseIpm {
 
             // NT scaling, λ = W z, N = P + AᵀW⁻²A.
             if !self.compute_scaling() {
-                return fail(SolveStatus::NumericalError);
+                if st.trace {
+                    eprintln!("scaling failed");
+                }
+                fail!(almost, SolveStatus::NumericalError);
             }
             let mu = dot(&self.s, &self.z) / self.degree.max(1.0);
             self.profile.scaling += clk.lap();
@@ -694,7 +742,10 @@ impl DenseIpm {
             let floor = 1e-5 * st.tol_feas.min(st.tol_gap_rel) * (norm_b + norm_q + nx + ns + nz).max(1.0);
             let ref_tol = if st.adaptive_refinement { floor.max(1e-3 * (res_max + mu)) } else { floor };
             if !self.factor(p, st, &mut clk) {
-                return fail(SolveStatus::NumericalError);
+                if st.trace {
+                    eprintln!("factorization failed");
+                }
+                fail!(almost, SolveStatus::NumericalError);
             }
             // Predictor: d_s = −λ∘λ, full residuals.
             jordan_square(&self.pat.blocks, &self.lambda, &mut self.rhs_s);
@@ -729,7 +780,10 @@ impl DenseIpm {
             let alpha_max = max_step(&self.pat.blocks, &self.s, &self.ds).min(max_step(&self.pat.blocks, &self.z, &self.dz));
             let alpha = (st.step_fraction * alpha_max).min(1.0);
             if !(alpha.is_finite() && alpha >= 0.0) {
-                return fail(SolveStatus::NumericalError);
+                fail!(almost, SolveStatus::NumericalError);
+            }
+            if st.trace {
+                eprintln!("      mu {mu:.2e} alpha_aff {alpha_aff:.3e} sigma {sigma:.2e} alpha {alpha:.3e} ref_tol {ref_tol:.1e}");
             }
             stalls = if alpha < 1e-8 { stalls + 1 } else { 0 };
             for i in 0..n {

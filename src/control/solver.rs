@@ -260,7 +260,7 @@ impl LevelProblem {
 
     /// Solves with the current values, with the backend of `settings.solver`.
     /// Dense: the level's [`DenseIpm`] (made at the first solve); if the level has
-    /// equality rows, or the dense solver does not end in `Solved`, Clarabel
+    /// equality rows, or the dense solver does not end in `Solved` or `AlmostSolved`, Clarabel
     /// solves it (the latter reported as `retried`; `backend` says which solver's
     /// result this is). Clarabel: reuses the solver (values updated in place) when
     /// `settings.persistent_solvers`, else rebuilds it.
@@ -292,7 +292,9 @@ impl LevelProblem {
                     ..DenseIpmSettings::default()
                 };
                 let status = d.solve(&self.p.nzval, &self.q, &self.a.nzval, &self.b, &st);
-                if status == SolveStatus::Solved {
+                // AlmostSolved (reduced tolerances, after the full ones could not be met) is
+                // accepted as the controller accepts Clarabel's AlmostSolved.
+                if status.is_solved() {
                     self.x.copy_from_slice(d.x());
                     self.iterations = d.iterations();
                     self.status = status;
@@ -302,6 +304,7 @@ impl LevelProblem {
                 }
                 dense_iterations = d.iterations();
                 attempted = true;
+                self.dump_dense_failure(status, dense_iterations);
             }
             let status = self.solve_clarabel(settings);
             self.iterations += dense_iterations;
@@ -310,6 +313,25 @@ impl LevelProblem {
         }
         self.solve_clarabel(settings)
     }
+
+    /// Debug aid: with `PTSC_DENSE_DUMP=<dir>` (native only), a level problem the dense
+    /// solver did not solve is written to `<dir>/dense_fail_<k>.json` in the
+    /// [`StandardForm`] format (`status` = the dense status, `x` = the last x before
+    /// this solve). Reads the environment only on a failure (which falls back to Clarabel).
+    #[cfg(not(target_arch = "wasm32"))]
+    fn dump_dense_failure(&self, status: SolveStatus, iterations: u32) {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        static COUNT: AtomicUsize = AtomicUsize::new(0);
+        let Some(dir) = std::env::var_os("PTSC_DENSE_DUMP") else { return };
+        let k = COUNT.fetch_add(1, Ordering::Relaxed);
+        let mut f = self.standard_form();
+        f.status = format!("{status:?} after {iterations} iterations");
+        if let Ok(text) = serde_json::to_string(&f) {
+            let _ = std::fs::write(std::path::Path::new(&dir).join(format!("dense_fail_{k}.json")), text);
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    fn dump_dense_failure(&self, _status: SolveStatus, _iterations: u32) {}
 
     fn solve_clarabel(&mut self, settings: &ControllerSettings) -> SolveStatus {
         self.backend = SolverBackend::Clarabel;
