@@ -149,6 +149,11 @@ pub struct ControllerSettings {
     /// of a level is a set — internal forces between the contact points do not
     /// change q̈ — and the dense solver stops at a different point of it: τ and the
     /// forces differ by up to ~20 % where q̈ agrees to 4e-4), so Dense is not the default yet.
+    /// Measured again with Dense as the default (after the dense solver's closed-loop
+    /// numerical failures were fixed, tests/fixtures/dense_closed_loop): behavior_kick
+    /// passes, behavior_balance's standing test slips (352 slip steps in the settle at
+    /// 200 Hz, limit 40) and five behavior_jump tests do not balance after landing
+    /// (hundreds to thousands of slip steps); all pass with Clarabel.
     pub solver: SolverBackend,
     /// Conic formulation with eliminated or explicit errors: weight ρ of ρ‖F_sp‖²
     /// added inside the *last* level's objective cone, z ≥ ‖(W_k e_k, √ρ F_sp)‖
