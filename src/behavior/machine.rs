@@ -38,6 +38,8 @@ struct Memory {
     /// A CoM spline (Shift, Squat) and the CoM it ends at (held in Lift/Kick/Return).
     com_spline: Cubic3,
     com_hold: Vector3<f64>,
+    /// Kick: the stance foot's sole rotation at Shift entry (its support orientation).
+    stance_rot: Matrix3<f64>,
     /// Kick: the foot's place on the ground at Lift entry, its rotation, the
     /// lift spline, the arc centre (hip at kick entry), radius, angle splines.
     foot_home: Vector3<f64>,
@@ -73,6 +75,9 @@ pub struct BehaviorLayer {
     behavior: Behavior,
     /// The behavior has run its course and balances.
     done: bool,
+    /// A jump has landed since `start`: the feet now stand on ground of unknown
+    /// slope, so Balance no longer turns them level (see `level_kp`).
+    landed: bool,
     state: State,
     state_start: f64,
     mem: Memory,
@@ -121,6 +126,7 @@ impl BehaviorLayer {
             blend_start: 0.0,
             com_spline: rest3(z),
             com_hold: z,
+            stance_rot: Matrix3::identity(),
             foot_home: z,
             foot_home_rot: Matrix3::identity(),
             foot_spline: rest3(z),
@@ -159,6 +165,7 @@ impl BehaviorLayer {
             nominal_foot_rot,
             behavior: Behavior::Balance,
             done: true,
+            landed: false,
             state: State::Balance,
             state_start: 0.0,
             mem,
@@ -198,6 +205,7 @@ impl BehaviorLayer {
         self.kinematics(model, sensors);
         self.behavior = behavior;
         self.done = behavior == Behavior::Balance;
+        self.landed = false;
         self.commands.stack = match behavior {
             Behavior::Kick => HumanoidStack::Kick,
             _ => HumanoidStack::Balance,
@@ -263,13 +271,14 @@ impl BehaviorLayer {
                 self.mem.candidate_since = t;
                 self.mem.blend_start = t;
             }
-            State::Land => {}
+            State::Land => self.landed = true,
             State::Shift => {
                 let (_, stance) = self.kick_feet();
                 let middle = self.balance_goal([true, true], 0.0);
                 let mut only = [false; 2];
                 only[stance] = true;
                 let foot = self.support_middle(only);
+                self.mem.stance_rot = self.data.world_from_body[self.body.feet[stance]].rotation;
                 let mut target = middle + ks.shift_fraction * (foot - middle);
                 target.z = middle.z;
                 // From the desired CoM's position and velocity now, so the
@@ -477,6 +486,25 @@ impl BehaviorLayer {
                 }
                 c.stack = if self.behavior == Behavior::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
                 if !land {
+                    // A foot on the ground is turned level (about the horizontal
+                    // axis that tilts its sole's normal to vertical; its yaw is
+                    // kept): a foot left tilted by the start (perturbed joint
+                    // angles) or by a push stands on an edge, and held with zero
+                    // acceleration it would stay there.
+                    for k in 0..2 {
+                        if self.behavior == Behavior::Kick && s.foot_contact[k] && !self.landed && st.level_kp > 0.0 {
+                            let r = self.data.world_from_body[self.body.feet[k]].rotation;
+                            let n: Vector3<f64> = r.column(2).into();
+                            let axis = n.cross(&Vector3::z());
+                            let sin = axis.norm();
+                            let excess = sin.atan2(n.z) - st.level_tilt;
+                            if sin > 1e-9 && excess > 0.0 {
+                                // Toward the edge of the dead band, so the command is continuous.
+                                let rotation = axis_angle_rotation(&(axis / sin), excess) * r;
+                                self.commands.feet[k] = FootCommand::Support { rotation, kp: st.level_kp, kd: st.level_kd };
+                            }
+                        }
+                    }
                     // A foot in the air (the kick's foot that brushed the ground
                     // and bounced, a foot lifted by a push) is lowered, flat,
                     // until its switch closes, rather than held where it is.
@@ -500,6 +528,9 @@ impl BehaviorLayer {
                 c.com_velocity = v;
                 c.com_acceleration = a;
                 c.support = if self.state == State::Shift { Support::all(2) } else { switches };
+                if self.state == State::Shift {
+                    c.feet[stance] = FootCommand::Support { rotation: self.mem.stance_rot, kp: st.support_kp, kd: st.support_kd };
+                }
             }
             State::Lift | State::Kick | State::Return => {
                 let hold = self.mem.com_hold;
@@ -553,6 +584,7 @@ impl BehaviorLayer {
                 c.com_acceleration = z;
                 c.support = Support::only(stance);
                 c.feet[kick] = cmd;
+                c.feet[stance] = FootCommand::Support { rotation: self.mem.stance_rot, kp: st.support_kp, kd: st.support_kd };
                 if self.state == State::Kick {
                     // k_G,des = [0, γ I_yy,0 θ̇_d, 0] with a leg swinging forward turning about −y.
                     c.angular_momentum = Vector3::new(0.0, -ks.gamma * iyy * theta_dot, 0.0);

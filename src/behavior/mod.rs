@@ -33,7 +33,7 @@ use crate::control::presets::{self, HumanoidGains, HumanoidStack, HumanoidTasks}
 use crate::control::{Controller, ControllerSettings, FrameTarget, Support, TaskKind};
 use crate::error::{ControlError, InputError};
 use crate::model::Model;
-use crate::spatial::Vector3;
+use crate::spatial::{Matrix3, Vector3};
 
 /// The behaviors of the paper (section IV).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,6 +104,14 @@ pub enum FootCommand {
     /// Follow a trajectory: PD (eqs. 24-25) to `target` plus the feed-forward
     /// accelerations `[ω̇_d; p̈_d]` (world axes).
     Track { target: FrameTarget, feedforward: [f64; 6], kp: f64, kd: f64 },
+    /// A foot in support whose sole is kept at `rotation` (world axes): zero
+    /// linear acceleration, as [`FootCommand::Hold`], plus an orientation PD
+    /// (gains `kp` 1/s², `kd` 1/s) to `rotation`. Holding a support foot with
+    /// zero acceleration alone has no restoring term: a foot that begins to
+    /// roll onto its edge (the penalty contact is compliant; the controller's
+    /// contact model is rigid) keeps the tilt it reached, and the CoM over it
+    /// then lies outside the edge the foot stands on.
+    Support { rotation: Matrix3<f64>, kp: f64, kd: f64 },
 }
 
 /// Commanded task dynamics of one control step.
@@ -192,6 +200,15 @@ pub fn apply_commands(
             FootCommand::Hold => {
                 task.kp.iter_mut().for_each(|x| *x = 0.0);
                 task.kd.iter_mut().for_each(|x| *x = 0.0);
+                task.feedforward.iter_mut().for_each(|x| *x = 0.0);
+            }
+            FootCommand::Support { rotation, kp, kd } => {
+                let z = Vector3::zeros();
+                task.set_frame_target(FrameTarget { rotation, position: z, angular_velocity: z, linear_velocity: z });
+                for r in 0..6 {
+                    task.kp[r] = if r < 3 { kp } else { 0.0 };
+                    task.kd[r] = if r < 3 { kd } else { 0.0 };
+                }
                 task.feedforward.iter_mut().for_each(|x| *x = 0.0);
             }
             FootCommand::Track { target, feedforward, kp, kd } => {

@@ -70,6 +70,25 @@ pub struct BehaviorSettings {
     /// kept flat, until its switch closes, instead of being held in the air.
     /// Default 0.15.
     pub touchdown_speed: f64,
+    /// Orientation PD of a support foot toward its sole rotation latched when
+    /// it became the only support (the kick's stance foot, from Shift to the
+    /// end of Return) (1/s², 1/s): see [`super::FootCommand::Support`]. 0, 0
+    /// is a plain zero-acceleration hold. Default 100, 20.
+    pub support_kp: f64,
+    pub support_kd: f64,
+    /// In the kick's Balance states, orientation PD of each foot whose switch is closed toward
+    /// level (its sole's normal vertical, its yaw kept) (1/s², 1/s); 0, 0
+    /// holds it as it is. Kick only: after a jump's landing the feet stand on
+    /// ground of unknown slope (the uneven course's tilted block) and keep the
+    /// rotation they landed with; and the jump's 200 Hz runs on flat and uneven
+    /// ground are sensitive enough to change outcome with it (the
+    /// locked-vs-free torso comparison flips, uneven seed 2 stops settling), so
+    /// balance and the jump hold their feet as before. Default 30, 10.
+    pub level_kp: f64,
+    pub level_kd: f64,
+    /// Dead band of that levelling (rad): a foot tilted less is held as it is,
+    /// one tilted more is turned back to this tilt. Default 0.026 (1.5°).
+    pub level_tilt: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
 }
@@ -93,6 +112,11 @@ impl Default for BehaviorSettings {
             settle_time: 0.8,
             contact_debounce: 0.05,
             touchdown_speed: 0.15,
+            support_kp: 100.0,
+            support_kd: 20.0,
+            level_kp: 30.0,
+            level_kd: 10.0,
+            level_tilt: 0.026,
             kick: KickSettings::default(),
             jump: JumpSettings::default(),
         }
@@ -276,6 +300,11 @@ impl BehaviorSettings {
             ("swing_kd", self.swing_kd),
             ("contact_debounce", self.contact_debounce),
             ("touchdown_speed", self.touchdown_speed),
+            ("support_kp", self.support_kp),
+            ("support_kd", self.support_kd),
+            ("level_kp", self.level_kp),
+            ("level_kd", self.level_kd),
+            ("level_tilt", self.level_tilt),
             ("kick.balance_time", k.balance_time),
             ("kick.settle_speed", k.settle_speed),
             ("kick.settle_timeout", k.settle_timeout),

@@ -44,6 +44,13 @@ pub struct RobustnessArgs {
     pub gain_fraction: f64,
     #[arg(long, default_value_t = 0.1)]
     pub friction_delta: f64,
+    /// Run only this run index (the perturbations of the earlier runs are still
+    /// drawn, so run k is the same as in the full sweep) and print its summary.
+    #[arg(long)]
+    pub only: Option<usize>,
+    /// With `--only`: write that run's telemetry as CSV (the `ptsc run --out` columns).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
 }
 
 /// Every gain of the behaviors, each scaled by its own factor in [1 − f, 1 + f].
@@ -122,6 +129,9 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
             let mu = ptsc::sim::NOMINAL_FRICTION + rng.random_range(-args.friction_delta..=args.friction_delta);
             let course = rng.random_range(1..=1_000_000u64);
             let q = perturbed_q(&model, args.joint_deg, &mut rng)?;
+            if args.only.is_some_and(|o| o != k) {
+                continue;
+            }
             let world = WorldSettings {
                 control_hz: args.control_hz,
                 terrain: args.terrain.into(),
@@ -130,8 +140,22 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
                 behavior: b,
                 ..WorldSettings::default()
             };
-            let s = ScenarioSettings { world, behavior, initial_q: Some(q), ..ScenarioSettings::default() };
-            let sum = run_scenario(&s)?.0;
+            let record = args.only.is_some() && args.out.is_some();
+            let s = ScenarioSettings { world, behavior, initial_q: Some(q), record, ..ScenarioSettings::default() };
+            let (sum, rows, _) = run_scenario(&s)?;
+            if args.only.is_some() {
+                println!("{}", serde_json::to_string_pretty(&sum)?);
+                if let Some(path) = &args.out {
+                    use std::io::Write;
+                    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+                    writeln!(f, "{},state_name", ptsc::world::TELEMETRY_FIELDS.join(","))?;
+                    for r in rows.chunks_exact(ptsc::world::TELEMETRY_STRIDE) {
+                        let vals: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
+                        let name = ptsc::behavior::STATE_NAMES.get(r[1] as usize).copied().unwrap_or("?");
+                        writeln!(f, "{},{name}", vals.join(","))?;
+                    }
+                }
+            }
             if sum.success {
                 ok += 1;
             } else {
@@ -145,11 +169,11 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
                 );
             }
         }
+        let runs = if args.only.is_some() { 1 } else { args.runs };
         println!(
-            "robustness {}: {ok}/{} succeeded ({:.1}%), {fell} falls; {} Hz, terrain {:?}, joints ±{}°, gains ±{:.0}%, μ_sim ±{}, seed {} ({:.0} s)",
+            "robustness {}: {ok}/{runs} succeeded ({:.1}%), {fell} falls; {} Hz, terrain {:?}, joints ±{}°, gains ±{:.0}%, μ_sim ±{}, seed {} ({:.0} s)",
             behavior.name(),
-            args.runs,
-            100.0 * ok as f64 / args.runs as f64,
+            100.0 * ok as f64 / runs as f64,
             args.control_hz,
             args.terrain,
             args.joint_deg,
