@@ -35,7 +35,7 @@ fn switching_back_to_a_cached_stack_does_not_allocate() {
         (flight, Support(0)),
         (balance, Support::all(2)),
     ];
-    let mut pass = |ctrl: &mut ptsc::control::Controller| {
+    let pass = |ctrl: &mut ptsc::control::Controller| {
         let mut ok = 0;
         for &(stack, support) in &schedule {
             ctrl.set_stack_levels(&model, &levels[stack]).unwrap();
