@@ -36,9 +36,10 @@ fn check(name: &str, settings: WorldSettings) {
 ///
 /// Not asserted: a whole kick. Switching between stacks and support sets the
 /// controller has seen allocates nothing (tests/control_stack_switch_no_alloc.rs),
-/// but in a closed-loop kick the dense solver ends about twice in a numerical
-/// error and that level falls back to Clarabel, whose first use builds a
-/// solver (measured: 266 allocations each time).
+/// but in a closed-loop kick or jump the dense solver now and then (measured:
+/// 0–2 times a run) ends a level without a solution and that level falls back
+/// to Clarabel, whose first use builds a solver (266 allocations) and which
+/// allocates in every solve.
 #[test]
 fn world_step_does_not_allocate() {
     check("passive", WorldSettings { controller: false, ..WorldSettings::default() });
