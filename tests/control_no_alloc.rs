@@ -63,8 +63,10 @@ fn control_steps_do_not_allocate() {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
             let out = ctrl.step(&model, &s.q, &s.v, s.support).unwrap();
             ok += (out.status == ControlStatus::Ok) as usize;
-            solves += out.levels.iter().filter(|l| l.status != ptsc::control::SolveStatus::NotRun).count();
-            clarabel_solves += out.levels.iter().filter(|l| l.status != ptsc::control::SolveStatus::NotRun && l.backend == SolverBackend::Clarabel).count();
+            // Levels skipped as exact (ControllerSettings::skip_achieved_levels) are not solves.
+            let solved = |l: &&ptsc::control::LevelReport| l.status != ptsc::control::SolveStatus::NotRun && !l.skipped;
+            solves += out.levels.iter().filter(solved).count();
+            clarabel_solves += out.levels.iter().filter(solved).filter(|l| l.backend == SolverBackend::Clarabel).count();
         }
         let allocations = alloc_counter::allocations() - before;
         assert_eq!(ok, seq.len(), "{form:?} {solver:?}: every step should solve");

@@ -587,7 +587,9 @@ fn cached_stack_layouts_match_a_rebuilt_controller() {
         (Formulation::Qp, SolverBackend::Dense, true, 1e-9),
     ];
     for (form, solver, persistent, tol) in configs {
-        let settings = ControllerSettings { formulation: form, solver, persistent_solvers: persistent, ..ControllerSettings::default() };
+        // Level skipping depends on the structure's history, which a rebuild forgets.
+        let settings =
+            ControllerSettings { formulation: form, solver, persistent_solvers: persistent, skip_achieved_levels: false, ..ControllerSettings::default() };
         let stance = stance(&model);
         let make = || {
             let (mut c, ids) = humanoid_controller(&model, settings.clone(), &stance, &HumanoidGains::default(), HumanoidStack::Balance).unwrap();

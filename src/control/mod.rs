@@ -181,6 +181,8 @@ struct Structure {
     /// Tick of its last use (least recently used is evicted first).
     last_used: u64,
     levels: Vec<LevelProblem>,
+    /// Per level: its last solve found it exact (z* ≤ ε/10), so the next step may skip it.
+    exact: Vec<bool>,
 }
 
 /// What a stack layout was derived from besides the stack itself: per task (stack
@@ -889,19 +891,81 @@ impl Controller {
         for l in self.output.levels.iter_mut() {
             *l = LevelReport::default();
         }
-        let mut solved = 0;
-        if operational_ok {
-            for k in 0..self.level_rows.len() {
-                let ok = if self.uses_accelerations() { self.solve_qp_level(structure, k, nc) } else { self.solve_conic_level(structure, k, nc) };
-                if !ok {
-                    break;
-                }
-                solved += 1;
-            }
+        let solved = if operational_ok { self.solve_levels(structure, nc) } else { 0 };
+        let relaxed = matches!(self.settings.priority_hold, PriorityHold::Relaxed { .. });
+        for (report, &eps) in self.output.levels.iter_mut().zip(&self.ws.eps) {
+            report.hold_epsilon = if relaxed { eps } else { 0.0 };
         }
         self.finish(model, q, v, nc, solved, operational_ok);
         self.output.timing.total = t0.elapsed().as_secs_f64();
         Ok(&self.output)
+    }
+
+    /// Solves the levels in order, skipping those found exact at the last step
+    /// (see [`ControllerSettings::skip_achieved_levels`]); returns how many levels
+    /// hold (solved, or skipped and proven by a later solve).
+    fn solve_levels(&mut self, s: usize, nc: usize) -> usize {
+        let nlevels = self.level_rows.len();
+        let skip = self.settings.skip_achieved_levels && matches!(self.settings.priority_hold, PriorityHold::Relaxed { .. });
+        // First skipped level not yet proven by a solve.
+        let mut pending: Option<usize> = None;
+        let mut k = 0;
+        while k < nlevels {
+            if skip && k + 1 < nlevels && self.structures[s].exact[k] {
+                for r in self.level_rows[k].clone() {
+                    self.ws.e_star[r] = 0.0;
+                }
+                pending.get_or_insert(k);
+                k += 1;
+                continue;
+            }
+            let ok = if self.uses_accelerations() { self.solve_qp_level(s, k, nc) } else { self.solve_conic_level(s, k, nc) };
+            if !ok {
+                match pending.take() {
+                    // The guess was wrong: solve the skipped levels after all.
+                    Some(first) => {
+                        self.structures[s].exact[first..k].iter_mut().for_each(|e| *e = false);
+                        k = first;
+                        continue;
+                    }
+                    None => return k,
+                }
+            }
+            self.structures[s].exact[k] = self.output.levels[k].error_norm <= 0.1 * self.ws.eps[k];
+            if let Some(first) = pending.take() {
+                for j in first..k {
+                    let error_norm = self.level_error_norm(j, nc);
+                    let LevelReport { status, backend, .. } = self.output.levels[k];
+                    self.output.levels[j] = LevelReport { status, backend, error_norm, skipped: true, ..LevelReport::default() };
+                }
+            }
+            k += 1;
+        }
+        nlevels
+    }
+
+    /// ‖W_j e_j‖ of level j at the current solution (conic: ws.sol; QP: ws.qdd).
+    fn level_error_norm(&self, j: usize, nc: usize) -> f64 {
+        let ws = &self.ws;
+        let nx = self.nu + 3 * nc;
+        let mut z = 0.0;
+        for r in self.level_rows[j].clone() {
+            let e = if self.uses_accelerations() {
+                let mut acc = ws.bias[r];
+                for c in 0..self.nv {
+                    acc += ws.a_t[(r, c)] * ws.qdd[c];
+                }
+                ws.rate[r] - acc
+            } else {
+                let mut e = ws.b_t[r];
+                for c in 0..nx {
+                    e -= ws.lambda[(r, c)] * ws.sol[c];
+                }
+                e
+            };
+            z += (ws.weight[r] * e).powi(2);
+        }
+        z.sqrt()
     }
 
     fn check_step(&mut self, model: &Model, q: &[f64], v: &[f64], support: Support) -> Result<(), ControlError> {
@@ -1046,7 +1110,7 @@ impl Controller {
             let a = FixedCsc::from_recorder(b.len(), n, &rec);
             levels.push(LevelProblem::new(p, q, a, b, cones));
         }
-        self.structures.push(Structure { layout, support, generation, last_used: tick, levels });
+        self.structures.push(Structure { layout, support, generation, last_used: tick, exact: vec![false; nlevels], levels });
         self.structures.len() - 1
     }
 

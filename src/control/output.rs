@@ -66,11 +66,17 @@ pub struct LevelReport {
     /// The solver whose result this is (with [`SolverBackend::Dense`] selected, a level
     /// with equality rows or one the dense solver failed on is Clarabel's).
     pub backend: SolverBackend,
+    /// Not solved on its own: it was exact at the previous step and the next solved
+    /// level held it at zero error (see [`super::ControllerSettings::skip_achieved_levels`]).
+    pub skipped: bool,
+    /// ε_k of eq. (22): how far the levels below may move this level's errors,
+    /// ‖W_k(e_k − e*_k)‖ ≤ ε_k (0 with exact holds), in its weighted units.
+    pub hold_epsilon: f64,
 }
 
 impl Default for LevelReport {
     fn default() -> Self {
-        LevelReport { status: SolveStatus::NotRun, iterations: 0, error_norm: 0.0, solve_time: 0.0, retried: false, backend: SolverBackend::Clarabel }
+        LevelReport { status: SolveStatus::NotRun, iterations: 0, error_norm: 0.0, solve_time: 0.0, retried: false, backend: SolverBackend::Clarabel, skipped: false, hold_epsilon: 0.0 }
     }
 }
 

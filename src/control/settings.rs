@@ -170,6 +170,19 @@ pub struct ControllerSettings {
     /// level fail (numerical errors, iteration limits, for the dense solver and for
     /// Clarabel after it) in about 1 step in 10, so the remedy is not usable as is.
     pub force_regularization: f64,
+    /// Skip the solve of a level that the previous step with the same stack and
+    /// support set solved to zero error (z*_k ≤ ε_k / 10, an exactly achievable
+    /// level such as the feet in support or the momentum in double support):
+    /// its rows are held at zero error, ‖W_k e_k‖ ≤ ε_k, by the next level that
+    /// is solved, and that level's feasibility proves the skipped level's optimum
+    /// is within ε_k of zero. This is the guarantee of [`PriorityHold::Relaxed`]
+    /// (‖W_k e_k‖ ≤ z*_k + ε_k) or a tighter one. If that solve fails, the skipped
+    /// levels are solved after all and it is solved again, and they are not
+    /// skipped again until a solve finds them exact. The last level is always
+    /// solved; skipped levels report 0 iterations and [`super::LevelReport::skipped`].
+    /// Applies to both formulations (the QP holds the commanded task rates
+    /// instead of the achieved ones), with relaxed holds only. Default true.
+    pub skip_achieved_levels: bool,
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.
     pub solver_profile: bool,
@@ -194,6 +207,7 @@ impl Default for ControllerSettings {
             persistent_solvers: true,
             solver: SolverBackend::Clarabel,
             force_regularization: 0.0,
+            skip_achieved_levels: true,
             solver_profile: false,
         }
     }

@@ -1,0 +1,126 @@
+//! Skipping levels found exact at the previous step
+//! (`ControllerSettings::skip_achieved_levels`): the skipped levels stay within
+//! their hold ε of zero error, the solved levels agree with a controller that
+//! solves every level, and a wrong guess is caught and solved after all.
+
+use ptsc::control::presets::{
+    apply_sequence_targets, crouched_stance, hold_current_pose, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack,
+    SequenceKind,
+};
+use ptsc::control::{ControlOutput, ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend, Support};
+use ptsc::model::{Data, Model};
+
+fn humanoid() -> Model {
+    ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap()
+}
+
+const CONFIGS: [(Formulation, SolverBackend); 3] =
+    [(Formulation::Conic, SolverBackend::Clarabel), (Formulation::Conic, SolverBackend::Dense), (Formulation::Qp, SolverBackend::Clarabel)];
+
+fn settings(form: Formulation, solver: SolverBackend, skip: bool) -> ControllerSettings {
+    ControllerSettings { formulation: form, solver, skip_achieved_levels: skip, ..ControllerSettings::default() }
+}
+
+/// Every guarantee of the relaxed hold, on the recorded kick and balance sequences.
+#[test]
+fn skipped_levels_keep_the_priority_guarantees() {
+    let model = humanoid();
+    for kind in [SequenceKind::Kick, SequenceKind::Balance] {
+        let seq = reference_sequence(&model, kind, 0.01).unwrap();
+        let stack = if kind == SequenceKind::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
+        for (form, solver) in CONFIGS {
+            let gains = HumanoidGains::default();
+            let make = |skip| humanoid_controller(&model, settings(form, solver, skip), &seq[0].q, &gains, stack).unwrap();
+            let (mut skipping, ids) = make(true);
+            let (mut solving, _) = make(false);
+            let mut data = Data::new(&model);
+            let mut skipped = 0;
+            let mut worst_last = 0.0f64;
+            for (i, s) in seq.iter().enumerate() {
+                let what = format!("{kind:?} {form:?} {solver:?} step {i}");
+                apply_sequence_targets(&model, &mut skipping, &ids, &gains, s, &mut data).unwrap();
+                apply_sequence_targets(&model, &mut solving, &ids, &gains, s, &mut data).unwrap();
+                let a = skipping.step(&model, &s.q, &s.v, s.support).unwrap().clone();
+                let b = solving.step(&model, &s.q, &s.v, s.support).unwrap().clone();
+                assert_eq!(a.status, ControlStatus::Ok, "{what}: {:?}", a.levels);
+                assert_eq!(b.status, ControlStatus::Ok, "{what}: {:?}", b.levels);
+                let last = a.levels.len() - 1;
+                assert!(!a.levels[last].skipped, "{what}: the last level is always solved");
+                for (k, (la, lb)) in a.levels.iter().zip(&b.levels).enumerate() {
+                    assert!(!lb.skipped, "{what}: level {k} skipped with skipping off");
+                    if la.skipped {
+                        skipped += 1;
+                        assert_eq!(la.iterations, 0, "{what}");
+                        // Held at zero error within ε_k (plus the solver's feasibility tolerance,
+                        // tol_feas · S_j = ε_k / 100) …
+                        // The QP holds each row in a box |w_r e_r| ≤ ε_k (√m_k ε_k in norm), and its
+                        // rows that eq. (12) fixes (the support feet) are not held but the same either way.
+                        let bound = match form {
+                            Formulation::Conic => la.hold_epsilon * 1.02,
+                            Formulation::Qp => lb.error_norm + (skipping.level_rows()[k].len() as f64).sqrt() * la.hold_epsilon * 1.02,
+                        };
+                        assert!(la.error_norm <= bound, "{what}: level {k} error {} > {bound} (ε {})", la.error_norm, la.hold_epsilon);
+                        // … which is what solving it gives: z*_k ≤ ε_k / 10 (it was exact), moved by at most ε_k.
+                        assert!(lb.error_norm <= 1.1 * lb.hold_epsilon + 1e-9, "{what}: level {k} was skipped but its optimum is {}", lb.error_norm);
+                    }
+                }
+                // The last level's optimum over feasible sets that differ by ε: equal to within a fraction of it.
+                let (za, zb) = (a.levels[last].error_norm, b.levels[last].error_norm);
+                let rel = (za - zb).abs() / (1.0 + zb);
+                worst_last = worst_last.max(rel);
+                assert!(rel < 1e-2, "{what}: last level's optimum {za} with skipping vs {zb}");
+            }
+            // Every level above the last is exact on these sequences (the feet, and the momentum
+            // where it is a level of its own): all but the first step skip them.
+            let nlevels = skipping.level_rows().len();
+            assert!(skipped >= (seq.len() - 2) * (nlevels - 1) / 2, "{kind:?} {form:?} {solver:?}: only {skipped} levels skipped in {} steps", seq.len());
+            eprintln!("{kind:?} {form:?} {solver:?}: {skipped} levels skipped in {} steps; last level's optimum within {worst_last:.1e} (relative)", seq.len());
+        }
+    }
+}
+
+fn balance(model: &Model, form: Formulation, solver: SolverBackend, skip: bool) -> (Controller, ptsc::control::presets::HumanoidTasks, Vec<f64>) {
+    let q = crouched_stance(model, 0.6).unwrap();
+    let (mut c, ids) = humanoid_controller(model, settings(form, solver, skip), &q, &HumanoidGains::default(), HumanoidStack::Balance).unwrap();
+    hold_current_pose(model, &mut c, &ids, &q, None).unwrap();
+    (c, ids, q)
+}
+
+/// A level exact at one step and not at the next (a CoM acceleration beyond μg
+/// appears): the level below fails with the level held at zero, so the skipped
+/// level is solved after all, the step ends as with skipping off, and the level
+/// is not skipped again while it is not exact.
+#[test]
+fn a_wrong_guess_is_solved_after_all() {
+    let model = humanoid();
+    for (form, solver) in CONFIGS {
+        let (mut skipping, ids, q) = balance(&model, form, solver, true);
+        let (mut solving, _, _) = balance(&model, form, solver, false);
+        let v = vec![0.0; model.nv];
+        let both = Support::all(2);
+        let step = |c: &mut Controller| -> ControlOutput { c.step(&model, &q, &v, both).unwrap().clone() };
+        step(&mut skipping);
+        let second = step(&mut skipping);
+        let what = format!("{form:?} {solver:?}");
+        assert!(second.levels[0].skipped && second.levels[1].skipped, "{what}: the feet and the momentum should be skipped in a quiet stance: {:?}", second.levels);
+        for c in [&mut skipping, &mut solving] {
+            c.task_mut(ids.linear_momentum).unwrap().feedforward = vec![0.0, model.total_mass * 12.0, 0.0];
+        }
+        for round in 0..2 {
+            let a = step(&mut skipping);
+            let b = step(&mut solving);
+            let what = format!("{what} round {round}");
+            assert_eq!(a.status, b.status, "{what}: {:?} vs {:?}", a.levels, b.levels);
+            assert_eq!(a.status, ControlStatus::Ok, "{what}: {:?}", a.levels);
+            assert!(!a.levels[1].skipped && a.levels[1].iterations > 0, "{what}: the momentum level must be solved: {:?}", a.levels[1]);
+            assert!(a.levels[1].error_norm > 1.0, "{what}: the CoM command should be out of reach, z* = {}", a.levels[1].error_norm);
+            for k in 1..a.levels.len() {
+                let (za, zb) = (a.levels[k].error_norm, b.levels[k].error_norm);
+                assert!((za - zb).abs() <= 1e-3 * (1.0 + zb), "{what}: level {} error {za} vs {zb}", k + 1);
+            }
+            for (x, y) in a.qacc.iter().zip(&b.qacc) {
+                assert!((x - y).abs() <= 1e-2 * (1.0 + y.abs()), "{what}: q̈ {x} vs {y}");
+            }
+        }
+    }
+}
