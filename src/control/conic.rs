@@ -1,5 +1,6 @@
 //! The conic formulation of one priority level (eqs. 20-23, Table I), in
-//! Clarabel's standard form `Ax + s = b, s ∈ K` with `q = [0 … 0 1]`, `P = 0`.
+//! Clarabel's standard form `Ax + s = b, s ∈ K` with `q = [0 … 0 1]` and `P = 0`
+//! (the last level: ρ on F_sp's diagonal, see [`super::ControllerSettings::force_regularization`]).
 //!
 //! Variables, in this order:
 //!
@@ -60,6 +61,13 @@ impl ConicContext<'_> {
             ErrorVariables::Eliminated | ErrorVariables::Accelerations => base,
             ErrorVariables::Explicit => base + self.level_rows[k].end,
         }
+    }
+
+    /// P of level k: ½ρ‖F_sp‖² on the last level (diagonal (col, ρ) entries), none elsewhere.
+    pub fn p_diagonal(&self, k: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let on = k + 1 == self.level_rows.len() && self.force_regularization > 0.0;
+        let cols = if on { self.nu..self.nu + 3 * self.nc } else { 0..0 };
+        cols.map(move |c| (c, self.force_regularization))
     }
 
     /// Column of z.
@@ -135,15 +143,7 @@ impl ConicContext<'_> {
             self.error_row(a, b, row, r, explicit, nx, 0.0, 1.0);
             row += 1;
         }
-        // The last level also holds √ρ F_sp: its optimum is then unique (least-norm forces).
-        let reg_rows = if k + 1 == self.level_rows.len() && self.force_regularization > 0.0 { 3 * self.nc } else { 0 };
-        let sr = self.force_regularization.sqrt();
-        for i in 0..reg_rows {
-            a.entry(row, self.nu + i, -sr);
-            b.push(0.0);
-            row += 1;
-        }
-        cones.push(Cone::Soc(1 + self.level_rows[k].len() + reg_rows));
+        cones.push(Cone::Soc(1 + self.level_rows[k].len()));
         // Earlier levels, each within ε_j of its own optimum.
         if !exact {
             for j in 0..k {

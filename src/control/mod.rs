@@ -1090,7 +1090,11 @@ impl Controller {
                     let ctx = self.conic_context(nc);
                     ctx.assemble(k, &mut rec, &mut b, &mut cones);
                     n = ctx.nvars(k);
-                    p = FixedCsc::from_recorder(n, n, &PatternRecorder::default());
+                    let mut prec = PatternRecorder::default();
+                    for (c, rho) in ctx.p_diagonal(k) {
+                        solver::Sink::entry(&mut prec, c, c, rho);
+                    }
+                    p = FixedCsc::from_recorder(n, n, &prec);
                     let mut qv = vec![0.0; n];
                     qv[ctx.z_col(k)] = 1.0;
                     q = qv;

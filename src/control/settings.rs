@@ -155,20 +155,18 @@ pub struct ControllerSettings {
     /// 200 Hz, limit 40) and five behavior_jump tests do not balance after landing
     /// (hundreds to thousands of slip steps); all pass with Clarabel.
     pub solver: SolverBackend,
-    /// Conic formulation with eliminated or explicit errors: weight ρ of ρ‖F_sp‖²
-    /// added inside the *last* level's objective cone, z ≥ ‖(W_k e_k, √ρ F_sp)‖
-    /// ((task units)²/N², relative to the task rows' squared weighted units).
-    /// Why: in double support a level's optimum is a set (internal forces between
-    /// the contact points, with the torques that balance them, do not change q̈),
-    /// and where in that set an interior-point solver stops depends on its path,
-    /// so the forces — and their margins to the friction cones — differed by solver.
-    /// ρ > 0 makes the last level's optimum unique: the least-norm forces, which
-    /// carry no internal squeeze. It biases the last level's task errors by
-    /// O(ρ‖F‖²/‖W_k e_k‖) (checked in tests/control_dense_ipm.rs to stay within the
-    /// priority hold's relaxation); 0 is the paper's problem. Default 0: measured on
-    /// the balance reference sequence, ρ = 1e-8, 1e-6 and 1e-4 all made the third
-    /// level fail (numerical errors, iteration limits, for the dense solver and for
-    /// Clarabel after it) in about 1 step in 10, so the remedy is not usable as is.
+    /// Conic formulation (eliminated or explicit errors): ½ρ‖F_sp‖² added to the *last* level's objective
+    /// (ρ in (objective units)/N²; the objective z is the level's weighted task
+    /// error norm), a tie-break. Why: in double support a level's optimum is a set
+    /// (internal forces between the contact points, with the torques that balance
+    /// them, do not change q̈), and where in it an interior-point method stops
+    /// depends on its path: Clarabel and the dense solver planned forces up to
+    /// 43 N apart on the balance sequence, and the dense solver's choice squeezed
+    /// points to their friction limits (the simulator flagged slips). ρ > 0 makes
+    /// the optimum unique, the least-norm forces of the optimal set: the two
+    /// solvers then agree to ~2 N and no level's error moves beyond its hold ε
+    /// (tests/control_force_tiebreak.rs). ρ = 0 is the paper's problem. The earlier
+    /// levels are unchanged. Default 1e-6.
     pub force_regularization: f64,
     /// Skip the solve of a level that the previous step with the same stack and
     /// support set solved to zero error (z*_k ≤ ε_k / 10, an exactly achievable
@@ -206,7 +204,7 @@ impl Default for ControllerSettings {
             qp_regularization: 0.0,
             persistent_solvers: true,
             solver: SolverBackend::Clarabel,
-            force_regularization: 0.0,
+            force_regularization: 1e-6,
             skip_achieved_levels: true,
             solver_profile: false,
         }

@@ -39,6 +39,9 @@ pub enum BenchTarget {
         /// Control rate (Hz).
         #[arg(long, default_value_t = 200.0)]
         control_hz: f64,
+        /// Solver of the conic levels: clarabel or dense (the QP is always Clarabel's).
+        #[arg(long, default_value = "clarabel")]
+        solver: String,
     },
     /// One simulator step of the humanoid standing on both feet (all sole corners in contact).
     Sim {
@@ -62,7 +65,10 @@ pub fn run(target: BenchTarget) -> Result<(), Box<dyn std::error::Error>> {
             };
             crate::control_cmd::bench(&model, passes, &settings)?;
         }
-        BenchTarget::ClosedLoop { control_hz } => crate::closed_loop::bench(control_hz)?,
+        BenchTarget::ClosedLoop { control_hz, solver } => {
+            let solver = ptsc::world::solver_from_name(&solver)?;
+            crate::closed_loop::bench(control_hz, solver)?
+        }
         BenchTarget::Sim { model } => {
             let model = ptsc::mjcf::load_file(&model)?;
             crate::sim_cmd::bench(&model, |name, f| report(name, f))?;

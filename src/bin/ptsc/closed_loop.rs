@@ -7,6 +7,7 @@
 
 use crate::control_cmd::median_p95;
 use ptsc::behavior::Behavior;
+use ptsc::control::SolverBackend;
 use ptsc::world::{World, WorldSettings, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 
 /// Column of a telemetry field.
@@ -16,8 +17,14 @@ fn column(name: &str) -> usize {
 
 /// Per-step conic and QP times (µs) over one behavior, from trigger to its end
 /// (at most `max_time` s after the trigger), after `warmup` s of balance.
-fn record(behavior: Behavior, control_hz: f64, warmup: f64, max_time: f64) -> Result<(Vec<f64>, Vec<f64>, bool), Box<dyn std::error::Error>> {
-    let settings = WorldSettings { control_hz, compare: true, ..WorldSettings::default() };
+fn record(
+    behavior: Behavior,
+    control_hz: f64,
+    solver: SolverBackend,
+    warmup: f64,
+    max_time: f64,
+) -> Result<(Vec<f64>, Vec<f64>, bool), Box<dyn std::error::Error>> {
+    let settings = WorldSettings { control_hz, compare: true, solver, ..WorldSettings::default() };
     let mut world = World::humanoid(settings)?;
     world.advance(warmup)?;
     world.take_telemetry();
@@ -41,14 +48,15 @@ fn record(behavior: Behavior, control_hz: f64, warmup: f64, max_time: f64) -> Re
 }
 
 /// Prints `NAME MEDIAN_US P95_US` for conic and QP and their ratio, per behavior.
-pub fn bench(control_hz: f64) -> Result<(), Box<dyn std::error::Error>> {
+/// `solver` solves the conic levels (the QP has equality rows: always Clarabel).
+pub fn bench(control_hz: f64, solver: SolverBackend) -> Result<(), Box<dyn std::error::Error>> {
     for (name, behavior, max_time) in [("kick", Behavior::Kick, 8.0), ("jump", Behavior::Jump, 8.0), ("balance", Behavior::Balance, 2.0)] {
-        let (mut conic, mut qp, fell) = record(behavior, control_hz, 0.5, max_time)?;
+        let (mut conic, mut qp, fell) = record(behavior, control_hz, solver, 0.5, max_time)?;
         let steps = conic.len();
         let (cm, cp) = median_p95(&mut conic);
         let (qm, qp95) = median_p95(&mut qp);
         let note = if fell { ", the robot fell" } else { "" };
-        println!("closed_loop_conic_{name} {cm:.3} {cp:.3}  ({steps} control steps at {control_hz} Hz{note})");
+        println!("closed_loop_conic_{name} {cm:.3} {cp:.3}  ({steps} control steps at {control_hz} Hz, {solver:?}{note})");
         println!("closed_loop_qp_{name} {qm:.3} {qp95:.3}  (same states, in the shadow)");
         println!("closed_loop_ratio_{name} {:.3} {:.3}  (conic/QP, median and p95)", cm / qm, cp / qp95);
     }
