@@ -265,17 +265,17 @@ fn closed_loop_failures_now_solve() {
 
 /// Two controllers, Clarabel and Dense, on the same states: same statuses, the same
 /// accelerations q̈ and task errors e (what the stack determines), and the dense
-/// backend solves every level itself (no fallback to Clarabel). τ and the contact
-/// forces are compared and reported but not required to agree closely: in double
-/// support the internal forces between the contact points (and the torques that go
-/// with them) do not change q̈, so each level's optimum is a set, and two interior-point
-/// solvers stop at different points of it.
+/// backend solves every level itself (no fallback to Clarabel). In double support the
+/// internal forces between the contact points (and the torques that go with them) do
+/// not change q̈, so each level's optimum is a set; the last level's tie-break ½ρ‖F‖²
+/// picks one point of it, and the forces agree to what ρ resolves (τ is reported).
 #[test]
 fn dense_controller_matches_clarabel_controller() {
     let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap();
     let gains = HumanoidGains::default();
     let (mut max_dtau, mut max_df, mut max_dqdd, mut max_de, mut steps, mut fallbacks) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0, 0);
     let (mut max_dtau_single, mut single) = (0.0f64, 0);
+    let mut almost = [0usize; 2];
     // (min, sum, count, count below 0.1) of the relative friction margins, Clarabel then Dense.
     let mut margins = [(f64::INFINITY, 0.0f64, 0usize, 0usize); 2];
     for kind in [SequenceKind::Kick, SequenceKind::Balance] {
@@ -295,7 +295,11 @@ fn dense_controller_matches_clarabel_controller() {
             assert_eq!(a.status, ControlStatus::Ok, "{kind:?} t={}", s.t);
             assert_eq!(b.status, a.status, "{kind:?} t={}", s.t);
             for (la, lb) in a.levels.iter().zip(&b.levels) {
-                assert_eq!(la.status, lb.status);
+                // Solved or AlmostSolved alike (both are used); counted.
+                assert_eq!(la.status.is_solved(), lb.status.is_solved(), "{kind:?} t={}: {:?} vs {:?}", s.t, la.status, lb.status);
+                almost[0] += (la.status == SolveStatus::AlmostSolved) as usize;
+                almost[1] += (lb.status == SolveStatus::AlmostSolved) as usize;
+                assert_eq!(la.skipped, lb.skipped, "{kind:?} t={}", s.t);
                 assert_eq!(la.backend, SolverBackend::Clarabel);
                 fallbacks += (lb.backend != SolverBackend::Dense) as usize;
             }
@@ -331,7 +335,8 @@ fn dense_controller_matches_clarabel_controller() {
     }
     println!(
         "{steps} steps ({single} single support): max |Δq̈|∞/‖q̈‖∞ = {max_dqdd:.3e}, max |Δe|∞/max(1,‖e‖∞) = {max_de:.3e}, \
-         max |Δτ|∞/‖τ‖∞ = {max_dtau:.3e} (single support {max_dtau_single:.3e}), max |ΔF|/max |F| = {max_df:.3e}, {fallbacks} level fallbacks"
+         max |Δτ|∞/‖τ‖∞ = {max_dtau:.3e} (single support {max_dtau_single:.3e}), max |ΔF|/max |F| = {max_df:.3e}, {fallbacks} level fallbacks; AlmostSolved levels: Clarabel {}, Dense {}",
+        almost[0], almost[1]
     );
     for (name, m) in ["Clarabel", "Dense"].iter().zip(&margins) {
         println!(
@@ -349,6 +354,9 @@ fn dense_controller_matches_clarabel_controller() {
     assert!(max_dqdd < 2e-3 && max_de < 5e-3, "q̈ {max_dqdd:.3e}, e {max_de:.3e}");
     // On one foot the optimum is unique: τ agrees too.
     assert!(max_dtau_single < 2e-3, "single-support τ {max_dtau_single:.3e}");
+    // The last level's tie-break (force_regularization) makes the planned forces unique:
+    // they agree to a few percent of the largest (17 % apart without it).
+    assert!(max_df < 5e-2, "forces {max_df:.3e}");
 }
 
 /// Deterministic xorshift generator (seeded).

@@ -163,6 +163,10 @@ fn lower_levels_do_not_disturb_higher_ones() {
             let (q, v) = near_stance(&model, 3);
             let run = |with_lower: bool| -> (Vec<f64>, f64) {
                 let (mut ctrl, ids) = controller(&model, form, HumanoidStack::Balance);
+                // Without the last level's force tie-break, which the one-level stack would
+                // give level 1 and the two-level stack not (tests/control_force_tiebreak.rs).
+                let settings = ControllerSettings { force_regularization: 0.0, ..ctrl.settings().clone() };
+                ctrl.set_settings(settings).unwrap();
                 // Level 1: a sideways CoM acceleration of 12 m/s², beyond μ g: not achievable.
                 let lin = ctrl.task_mut(ids.linear_momentum).unwrap();
                 lin.feedforward = vec![0.0, model.total_mass * 12.0, 0.0];

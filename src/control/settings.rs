@@ -144,16 +144,14 @@ pub struct ControllerSettings {
     /// every step (the slow reference path). Default true.
     pub persistent_solvers: bool,
     /// Which solver solves the levels (the tolerances and `max_iter` apply to both;
-    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Clarabel`]:
-    /// with Dense the closed-loop balance test slips (in double support the optimum
-    /// of a level is a set — internal forces between the contact points do not
-    /// change q̈ — and the dense solver stops at a different point of it: τ and the
-    /// forces differ by up to ~20 % where q̈ agrees to 4e-4), so Dense is not the default yet.
-    /// Measured again with Dense as the default (after the dense solver's closed-loop
-    /// numerical failures were fixed, tests/fixtures/dense_closed_loop): behavior_kick
-    /// passes, behavior_balance's standing test slips (352 slip steps in the settle at
-    /// 200 Hz, limit 40) and five behavior_jump tests do not balance after landing
-    /// (hundreds to thousands of slip steps); all pass with Clarabel.
+    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Dense`]: about
+    /// 1.8× faster than Clarabel on the recorded sequences (`ptsc bench control`), and,
+    /// since the last level's tie-break (`force_regularization`) makes the planned
+    /// forces unique, the behaviors run alike with either (before it, the two solvers
+    /// stopped at different points of a double-support optimum and the dense one's
+    /// squeezed sole points to their friction limits). Clarabel stays the reference:
+    /// it solves every level the dense solver does not (equality rows, or a failed
+    /// dense solve), and the conic/QP ratio is measured with Clarabel on both sides.
     pub solver: SolverBackend,
     /// Conic formulation (eliminated or explicit errors): ½ρ‖F_sp‖² added to the *last* level's objective
     /// (ρ in (objective units)/N²; the objective z is the level's weighted task
@@ -203,7 +201,7 @@ impl Default for ControllerSettings {
             fallback: Fallback::HoldLastTorques,
             qp_regularization: 0.0,
             persistent_solvers: true,
-            solver: SolverBackend::Clarabel,
+            solver: SolverBackend::Dense,
             force_regularization: 1e-6,
             skip_achieved_levels: true,
             solver_profile: false,

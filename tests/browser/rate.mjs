@@ -22,7 +22,7 @@
 import { openPage, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
-  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['clarabel'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
+  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['dense'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     if (a === '--hz') (o.hz = v.split(',').map(Number)), i++;

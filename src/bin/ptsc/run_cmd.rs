@@ -54,7 +54,7 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value = "conic")]
     pub formulation: FormulationArg,
     /// Solver of the conic levels (the QP's levels always use Clarabel).
-    #[arg(long, value_enum, default_value = "clarabel")]
+    #[arg(long, value_enum, default_value = "dense")]
     pub solver: SolverArg,
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
