@@ -750,6 +750,29 @@ impl Controller {
         total
     }
 
+    /// Builds the current stack's problems and solvers for each of `supports` ahead
+    /// of the steps that will need them, so that those steps allocate nothing (wasm
+    /// memory never shrinks: a solver built late shows as growth). At most
+    /// 16 (stack, support set) structures are kept; preparing more evicts the least
+    /// recently used. The problems' values come from the last step (zero before any).
+    pub fn prebuild(&mut self, model: &Model, supports: &[Support]) -> Result<(), ControlError> {
+        if self.level_rows.is_empty() {
+            return Err(ControlError::Stack("no stack set (call set_stack)".into()));
+        }
+        let nfeet = self.feet.len();
+        for &support in supports {
+            if nfeet < 32 && support.0 >> nfeet != 0 {
+                return Err(ControlError::Step(format!("support {:#b} names a foot beyond the {nfeet} feet", support.0)));
+            }
+            let nc = self.points.iter().filter(|(f, _)| support.contains(*f)).count();
+            let s = self.structure_for(model, support, nc);
+            for level in &mut self.structures[s].levels {
+                level.prepare(&self.settings);
+            }
+        }
+        Ok(())
+    }
+
     /// Every level's problem of the last step in Clarabel's standard form, with its solution.
     pub fn standard_forms(&self) -> Vec<StandardForm> {
         match self.current {
@@ -1114,6 +1137,11 @@ impl Controller {
             let a = FixedCsc::from_recorder(b.len(), n, &rec);
             levels.push(LevelProblem::new(p, q, a, b, cones));
         }
+        // The assembly's scratch (b, cones) grows to the largest level once, here.
+        let (rows, ncones) = levels.iter().fold((0, 0), |(r, c), l| (r.max(l.b.len()), c.max(l.cones.len())));
+        let ws = &mut self.ws;
+        ws.b_scratch.reserve(rows.saturating_sub(ws.b_scratch.len()));
+        ws.cones_scratch.reserve(ncones.saturating_sub(ws.cones_scratch.len()));
         self.structures.push(Structure { layout, support, generation, last_used: tick, exact: vec![false; nlevels], levels });
         self.structures.len() - 1
     }

@@ -264,6 +264,26 @@ impl LevelProblem {
     /// solves it (the latter reported as `retried`; `backend` says which solver's
     /// result this is). Clarabel: reuses the solver (values updated in place) when
     /// `settings.persistent_solvers`, else rebuilds it.
+    /// Builds this level's solvers ahead of its first solve, so that the first
+    /// step on this structure allocates nothing: the dense solver (with
+    /// [`SolverBackend::Dense`]) and the Clarabel solver, which is the dense one's
+    /// fallback, factored once on the data assembled at construction. Data that
+    /// Clarabel rejects leave it to be built at the first solve that needs it.
+    pub fn prepare(&mut self, settings: &ControllerSettings) {
+        if settings.solver == SolverBackend::Dense && matches!(self.dense, DenseState::Untried) {
+            let cones: Vec<ConeJson> = self.cones.iter().map(|c| c.json()).collect();
+            self.dense = match DenseIpm::new(self.a.n, self.a.m, &self.p.colptr, &self.p.rowval, &self.a.colptr, &self.a.rowval, &cones) {
+                Ok(d) => DenseState::Ready(Box::new(d)),
+                Err(_) => DenseState::Unsupported,
+            };
+        }
+        let finite = self.a.nzval.iter().chain(&self.b).chain(&self.p.nzval).chain(&self.q).all(|x| x.is_finite());
+        if settings.persistent_solvers && self.solver.is_none() && finite {
+            let cones: Vec<SupportedConeT<f64>> = self.cones.iter().map(|c| c.clarabel()).collect();
+            self.solver = DefaultSolver::new(&self.p.to_clarabel(), &self.q, &self.a.to_clarabel(), &self.b, &cones, clarabel_settings(settings)).ok();
+        }
+    }
+
     pub fn solve(&mut self, settings: &ControllerSettings) -> SolveStatus {
         if settings.solver == SolverBackend::Dense {
             if !(self.a.nzval.iter().chain(&self.b).chain(&self.p.nzval).chain(&self.q).all(|x| x.is_finite())) {
