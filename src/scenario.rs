@@ -14,7 +14,7 @@
 
 use crate::behavior::measure::{check_balance_with_fall, BalanceCriteria};
 use crate::behavior::{Behavior, State};
-use crate::dynamics::{center_of_mass, forward_kinematics};
+use crate::dynamics::{ccrba, center_of_mass, forward_kinematics};
 use crate::error::Error;
 use crate::model::Data;
 use crate::world::{World, WorldSettings, TELEMETRY_STRIDE};
@@ -91,6 +91,19 @@ pub struct RunSummary {
     pub success: bool,
     /// A point on a body other than the feet (hands, knees, pelvis, head...) touched the ground ([`World::fell`]).
     pub fell: bool,
+    /// The first touch that made `fell` true ([`World::first_fall`]): time after
+    /// the trigger (s; negative: during the warm-up), the contact point's name,
+    /// the state then; NaN and empty strings when it did not fall.
+    pub fall_time_s: f64,
+    pub fall_point: String,
+    pub fall_state: String,
+    /// Jump: the centroidal angular momentum k_G (N·m·s, world axes) in flight,
+    /// sampled at the first 10 ms check with no foot switch closed (it is
+    /// conserved until touchdown); NaN otherwise. Its y part sets how far the
+    /// body pitches before landing.
+    pub flight_angular_momentum: [f64; 3],
+    /// Jump: time of the first touchdown (the first Land row) after the trigger (s); NaN otherwise.
+    pub touchdown_time_s: f64,
     /// Any non-sole point touched, foot-box corners and edges included (the simulator's latch; informative).
     pub touched_non_sole: bool,
     pub final_state: String,
@@ -197,6 +210,8 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let mut total = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
     let mut flight = [f64::INFINITY, f64::NEG_INFINITY];
     let mut touchdown_pitch = f64::NAN;
+    let mut touchdown_time = f64::NAN;
+    let mut flight_k = [f64::NAN; 3];
     let (flight_state, land_state) = (State::Flight as usize as f64, State::Land as usize as f64);
     let chunk = 0.01;
     let mut prev_shoulder: [Option<f64>; 2] = [None, None];
@@ -232,6 +247,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
             }
             if r[1] == land_state && touchdown_pitch.is_nan() {
                 touchdown_pitch = pitch;
+                touchdown_time = r[0] - t0;
             }
             if key_state.map_or(true, |k| r[1] == k) {
                 key = [key[0].min(pitch), key[1].max(pitch), key[2].min(l), key[3].max(l), key[4].min(rr), key[5].max(rr)];
@@ -241,6 +257,11 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
             }
         }
         let t = world.time();
+        if flight_k[0].is_nan() && world.state_name() == State::Flight.name() && world.foot_switches() == [false, false] {
+            ccrba(&model, &mut data, world.simulator().q(), world.simulator().v());
+            let k = data.centroidal_momentum.angular;
+            flight_k = [k.x, k.y, k.z];
+        }
         if touchdown_slip0.is_none() && world.state_name() == State::Land.name() {
             touchdown_slip0 = Some(world.sole_slip_steps());
         }
@@ -267,10 +288,16 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     solve.sort_by(f64::total_cmp);
     let span = |lo: f64, hi: f64| if hi >= lo { hi - lo } else { f64::NAN };
     let ws = world.settings().clone();
+    let first_fall = world.first_fall();
     let summary = RunSummary {
         behavior: settings.behavior.name().to_string(),
         success: !check.fell && held >= settings.hold - 1e-9 && world.behavior_finished(),
         fell: check.fell,
+        fall_time_s: first_fall.map_or(f64::NAN, |f| f.time - t0),
+        fall_point: first_fall.map_or(String::new(), |f| world.simulator().contact_points()[f.point].name.clone()),
+        touchdown_time_s: touchdown_time,
+        flight_angular_momentum: flight_k,
+        fall_state: first_fall.map_or(String::new(), |f| world.state_names().get(f.state).copied().unwrap_or("?").to_string()),
         touched_non_sole: world.touched_non_sole(),
         final_state: world.state_name().to_string(),
         completed: world.behavior_finished(),

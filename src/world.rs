@@ -624,6 +624,20 @@ impl Landmarks {
     }
 }
 
+/// The first touch of a body other than the feet (a fall): see [`World::first_fall`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FallRecord {
+    /// Simulated time of the step (s).
+    pub time: f64,
+    /// The contact point (index into [`Simulator::contact_points`]) and its body.
+    pub point: usize,
+    pub body: usize,
+    /// The state machine's state then (index into [`World::state_names`]).
+    pub state: usize,
+    /// Where it touched (m, world).
+    pub position: [f64; 3],
+}
+
 /// The whole loop: model, simulator, control layer, telemetry.
 #[derive(Debug)]
 pub struct World {
@@ -648,6 +662,8 @@ pub struct World {
     /// knees, shanks, pelvis, head) has touched the ground since the last
     /// reset or teleport: the fall. See [`World::fell`].
     body_touched: bool,
+    /// The first such touch: see [`World::first_fall`].
+    first_fall: Option<FallRecord>,
     /// The state at t = 0 (see [`InitialStance`]).
     initial_q: Vec<f64>,
     zero_v: Vec<f64>,
@@ -693,6 +709,7 @@ impl World {
             sim_steps: 0,
             sole_slip_steps: 0,
             body_touched: false,
+            first_fall: None,
             initial_q,
             zero_v,
             last_report: BrainReport::NONE,
@@ -764,14 +781,22 @@ impl World {
         self.sim.has_fallen()
     }
 
-    /// Whether, in the last simulation step, a non-sole point on a body other than the feet touched.
-    fn body_point_touching(&self) -> bool {
+    /// The first touch of a point on a body other than the feet since the last
+    /// reset or [`World::set_robot_state`] (what made [`World::fell`] true), for
+    /// reports that say what failed, when and in which state.
+    pub fn first_fall(&self) -> Option<FallRecord> {
+        self.first_fall
+    }
+
+    /// The first contact point (index into the simulator's points) on a body
+    /// other than the feet that touched in the last simulation step, if any.
+    fn body_point_touching(&self) -> Option<usize> {
         let feet = self.landmarks.foot;
         self.sim
             .contact_points()
             .iter()
             .zip(&self.sim.output().contacts)
-            .any(|(p, c)| c.in_contact && p.kind != ContactKind::Sole && p.body != feet[0] && p.body != feet[1])
+            .position(|(p, c)| c.in_contact && p.kind != ContactKind::Sole && p.body != feet[0] && p.body != feet[1])
     }
 
     /// Whether a controller drives the robot.
@@ -832,8 +857,18 @@ impl World {
             if self.sole_slipping() {
                 self.sole_slip_steps += 1;
             }
-            if !self.body_touched && self.body_point_touching() {
-                self.body_touched = true;
+            if !self.body_touched {
+                if let Some(point) = self.body_point_touching() {
+                    self.body_touched = true;
+                    let c = &self.sim.output().contacts[point];
+                    self.first_fall = Some(FallRecord {
+                        time: self.sim.time(),
+                        point,
+                        body: self.sim.contact_points()[point].body,
+                        state: self.brain.state(),
+                        position: [c.position.x, c.position.y, c.position.z],
+                    });
+                }
             }
             self.phase += 1;
             if self.phase >= self.steps_per_control {
@@ -1024,6 +1059,7 @@ impl World {
         self.sim_steps = 0;
         self.sole_slip_steps = 0;
         self.body_touched = false;
+        self.first_fall = None;
         self.last_report = BrainReport::NONE;
         self.telemetry_rows = 0;
         self.telemetry_dropped = 0;
@@ -1036,6 +1072,7 @@ impl World {
     pub fn set_robot_state(&mut self, q: &[f64], v: &[f64]) -> Result<(), Error> {
         self.sim.set_state(q, v)?;
         self.body_touched = false;
+        self.first_fall = None;
         if self.has_controller() {
             let t = self.sim.time();
             self.brain.trigger(Behavior::Balance, &self.model, self.sim.q(), self.sim.v(), t)?;

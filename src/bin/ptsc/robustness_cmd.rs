@@ -51,6 +51,111 @@ pub struct RobustnessArgs {
     /// With `--only`: write that run's telemetry as CSV (the `ptsc run --out` columns).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
+    /// Write every run's summary (the `ptsc run --summary-json` fields plus
+    /// `run`, `mu_sim`, `course_seed`) to this file, one JSON object per line,
+    /// for sorting the failures into categories.
+    #[arg(long)]
+    pub summaries: Option<std::path::PathBuf>,
+    /// Write every run's telemetry as CSV to `DIR/<behavior>_<run>.csv` (the `--out` columns).
+    #[arg(long)]
+    pub csv_dir: Option<std::path::PathBuf>,
+    /// Override a behavior setting before the perturbations, e.g.
+    /// `--set jump.land_kp=20 --set angular_momentum_weight=30` (repeatable;
+    /// the names are the `BehaviorSettings` fields, `jump.`/`kick.` for the nested ones).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// The `f64` field of `BehaviorSettings` named `name` (see `--set`).
+fn setting<'a>(b: &'a mut BehaviorSettings, name: &str) -> Option<&'a mut f64> {
+    let (k, j) = (&mut b.kick, &mut b.jump);
+    Some(match name {
+        "nominal_knee" => &mut b.nominal_knee,
+        "nominal_elbow" => &mut b.nominal_elbow,
+        "com_kp" => &mut b.com_kp,
+        "com_kd" => &mut b.com_kd,
+        "angular_momentum_kd" => &mut b.angular_momentum_kd,
+        "angular_momentum_weight" => &mut b.angular_momentum_weight,
+        "pose_kp" => &mut b.pose_kp,
+        "pose_kd" => &mut b.pose_kd,
+        "arm_weight" => &mut b.arm_weight,
+        "locked_arm_weight" => &mut b.locked_arm_weight,
+        "swing_kp" => &mut b.swing_kp,
+        "swing_kd" => &mut b.swing_kd,
+        "settle_time" => &mut b.settle_time,
+        "contact_debounce" => &mut b.contact_debounce,
+        "touchdown_speed" => &mut b.touchdown_speed,
+        "support_kp" => &mut b.support_kp,
+        "support_kd" => &mut b.support_kd,
+        "level_kp" => &mut b.level_kp,
+        "level_kd" => &mut b.level_kd,
+        "level_tilt" => &mut b.level_tilt,
+        "kick.balance_time" => &mut k.balance_time,
+        "kick.settle_speed" => &mut k.settle_speed,
+        "kick.settle_timeout" => &mut k.settle_timeout,
+        "kick.shift_time" => &mut k.shift_time,
+        "kick.shift_fraction" => &mut k.shift_fraction,
+        "kick.lift_time" => &mut k.lift_time,
+        "kick.lift_height" => &mut k.lift_height,
+        "kick.lift_back" => &mut k.lift_back,
+        "kick.theta_back" => &mut k.theta_back,
+        "kick.theta_forward" => &mut k.theta_forward,
+        "kick.windup_time" => &mut k.windup_time,
+        "kick.swing_time" => &mut k.swing_time,
+        "kick.recover_time" => &mut k.recover_time,
+        "kick.gamma" => &mut k.gamma,
+        "kick.return_time" => &mut k.return_time,
+        "kick.return_timeout" => &mut k.return_timeout,
+        "jump.balance_time" => &mut j.balance_time,
+        "jump.squat_time" => &mut j.squat_time,
+        "jump.squat_depth" => &mut j.squat_depth,
+        "jump.squat_back" => &mut j.squat_back,
+        "jump.thrust_dx" => &mut j.thrust_dx,
+        "jump.thrust_dz" => &mut j.thrust_dz,
+        "jump.thrust_vx" => &mut j.thrust_vx,
+        "jump.thrust_vz" => &mut j.thrust_vz,
+        "jump.thrust_pitch_momentum" => &mut j.thrust_pitch_momentum,
+        "jump.thrust_kp" => &mut j.thrust_kp,
+        "jump.thrust_kd" => &mut j.thrust_kd,
+        "jump.knee_threshold" => &mut j.knee_threshold,
+        "jump.thrust_timeout" => &mut j.thrust_timeout,
+        "jump.land_forward" => &mut j.land_forward,
+        "jump.land_lift" => &mut j.land_lift,
+        "jump.tuck_fraction" => &mut j.tuck_fraction,
+        "jump.flight_kp" => &mut j.flight_kp,
+        "jump.flight_kd" => &mut j.flight_kd,
+        "jump.min_flight_time" => &mut j.min_flight_time,
+        "jump.land_kp" => &mut j.land_kp,
+        "jump.land_kd" => &mut j.land_kd,
+        "jump.land_time" => &mut j.land_time,
+        "jump.land_depth" => &mut j.land_depth,
+        _ => return None,
+    })
+}
+
+/// The default behavior settings with the `--set` overrides, validated.
+fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::error::Error>> {
+    let mut b = BehaviorSettings::default();
+    for kv in sets {
+        let (name, value) = kv.split_once('=').ok_or_else(|| format!("--set {kv}: expected NAME=VALUE"))?;
+        let value: f64 = value.trim().parse().map_err(|_| format!("--set {kv}: '{}' is not a number", value.trim()))?;
+        let slot = setting(&mut b, name.trim()).ok_or_else(|| format!("--set {kv}: unknown setting '{}'", name.trim()))?;
+        *slot = value;
+    }
+    b.validate()?;
+    Ok(b)
+}
+
+fn write_csv(path: &std::path::Path, rows: &[f64]) -> Result<(), Box<dyn std::error::Error>> {
+    use std::io::Write;
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(f, "{},state_name", ptsc::world::TELEMETRY_FIELDS.join(","))?;
+    for r in rows.chunks_exact(ptsc::world::TELEMETRY_STRIDE) {
+        let vals: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
+        let name = ptsc::behavior::STATE_NAMES.get(r[1] as usize).copied().unwrap_or("?");
+        writeln!(f, "{},{name}", vals.join(","))?;
+    }
+    Ok(())
 }
 
 /// Every gain of the behaviors, each scaled by its own factor in [1 − f, 1 + f].
@@ -117,14 +222,19 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
         Which::Jump => &[Behavior::Jump],
         Which::Both => &[Behavior::Kick, Behavior::Jump],
     };
+    let base = base_settings(&args.set)?;
     let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml")?;
+    let mut summaries = match &args.summaries {
+        Some(path) => Some(std::io::BufWriter::new(std::fs::File::create(path)?)),
+        None => None,
+    };
     for &behavior in behaviors {
         let mut rng = SmallRng::seed_from_u64(args.seed ^ (behavior as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
         let mut ok = 0;
         let mut fell = 0;
         let started = std::time::Instant::now();
         for k in 0..args.runs {
-            let mut b = BehaviorSettings::default();
+            let mut b = base.clone();
             perturb_gains(&mut b, args.gain_fraction, &mut rng);
             let mu = ptsc::sim::NOMINAL_FRICTION + rng.random_range(-args.friction_delta..=args.friction_delta);
             let course = rng.random_range(1..=1_000_000u64);
@@ -140,32 +250,48 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
                 behavior: b,
                 ..WorldSettings::default()
             };
-            let record = args.only.is_some() && args.out.is_some();
+            let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
             let s = ScenarioSettings { world, behavior, initial_q: Some(q), record, ..ScenarioSettings::default() };
             let (sum, rows, _) = run_scenario(&s)?;
             if args.only.is_some() {
                 println!("{}", serde_json::to_string_pretty(&sum)?);
                 if let Some(path) = &args.out {
-                    use std::io::Write;
-                    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-                    writeln!(f, "{},state_name", ptsc::world::TELEMETRY_FIELDS.join(","))?;
-                    for r in rows.chunks_exact(ptsc::world::TELEMETRY_STRIDE) {
-                        let vals: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
-                        let name = ptsc::behavior::STATE_NAMES.get(r[1] as usize).copied().unwrap_or("?");
-                        writeln!(f, "{},{name}", vals.join(","))?;
-                    }
+                    write_csv(path, &rows)?;
                 }
+            }
+            if let Some(dir) = &args.csv_dir {
+                std::fs::create_dir_all(dir)?;
+                write_csv(&dir.join(format!("{}_{k}.csv", behavior.name())), &rows)?;
+            }
+            if let Some(f) = summaries.as_mut() {
+                use std::io::Write;
+                let mut j = serde_json::to_value(&sum)?;
+                if let Some(o) = j.as_object_mut() {
+                    o.insert("run".into(), k.into());
+                    o.insert("mu_sim".into(), mu.into());
+                    o.insert("course_seed".into(), course.into());
+                }
+                writeln!(f, "{j}")?;
             }
             if sum.success {
                 ok += 1;
             } else {
                 fell += usize::from(sum.fell);
+                let how = if sum.fell {
+                    format!("fell: {} touched at {:.3} s in {}", sum.fall_point, sum.fall_time_s, sum.fall_state)
+                } else {
+                    format!(
+                        "not balanced: margin {:.3} m, CoM speed {:.3} m/s, joint speed {:.3} rad/s",
+                        sum.final_margin_m, sum.final_com_speed, sum.final_max_joint_speed
+                    )
+                };
                 println!(
-                    "{} run {k}: FAILED (fell {}, final state {}, balanced {:.2} s; mu {mu:.3}, course seed {course})",
+                    "{} run {k}: FAILED ({how}; final state {}, balanced {:.2} s, touchdown {:.3} s, slip steps {}; mu {mu:.3}, course seed {course})",
                     behavior.name(),
-                    sum.fell,
                     sum.final_state,
-                    sum.balanced_time_s
+                    sum.balanced_time_s,
+                    sum.touchdown_time_s,
+                    sum.slip_steps,
                 );
             }
         }
