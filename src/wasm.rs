@@ -94,7 +94,7 @@ export interface DemoOptions {
   simTimestep?: number;
   /** "conic" (eq. 20) or "qp" (eq. 10). Default "conic". */
   formulation?: "conic" | "qp";
-  /** Solver of the conic levels: "clarabel" (sparse, the reference) or "dense" (the crate's dense interior-point method, faster). Default "clarabel". */
+  /** Solver of the conic levels: "dense" (the crate's dense interior-point method, the default, faster) or "clarabel" (sparse, the reference; it also solves what the dense one does not). */
   solver?: "clarabel" | "dense";
   /** Also solve the other formulation every control step, without applying it. Default false. */
   compare?: boolean;

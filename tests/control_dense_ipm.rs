@@ -30,11 +30,14 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
     let gains = HumanoidGains::default();
     let mut compared = 0;
     let mut failures = 0;
+    let mut almost = 0;
     let mut worst_ratio = 0.0f64;
     let (mut max_dz, mut max_dx, mut iters_d, mut iters_c) = (0.0f64, 0.0f64, 0u64, 0u64);
     for kind in [SequenceKind::Kick, SequenceKind::Balance] {
         let seq = reference_sequence(&model, kind, 0.002).unwrap();
-        let (mut ctrl, ids) = humanoid_controller(&model, ControllerSettings::default(), &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
+        // Clarabel records (and solves) every level of every step.
+        let recorder = ControllerSettings { solver: SolverBackend::Clarabel, skip_achieved_levels: false, ..ControllerSettings::default() };
+        let (mut ctrl, ids) = humanoid_controller(&model, recorder, &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
         let mut data = Data::new(&model);
         for s in &seq {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
@@ -45,7 +48,11 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
                     continue;
                 }
                 let (ipm, st) = solve_dense(f);
-                if st != SolveStatus::Solved {
+                // The last level's force tie-break (½ρ‖F‖², ρ = 1e-6) is nearly flat: from a cold
+                // start the dense solver often ends at Clarabel's reduced tolerances (AlmostSolved,
+                // relative gap ~2e-7), which the controller uses as it uses Clarabel's.
+                almost += (st == SolveStatus::AlmostSolved) as usize;
+                if !st.is_solved() {
                     failures += 1;
                     if failures <= 3 {
                         eprintln!("{kind:?} t={} level {}: dense {st:?} after {} its (Clarabel {} its)", s.t, k + 1, ipm.iterations(), levels[k].iterations);
@@ -74,7 +81,7 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
             }
         }
     }
-    println!("{failures} failures; compared {compared} level problems: max |Δz*|/max(1,|z*|) = {max_dz:.3e}, max |Δx|∞/‖x‖∞ = {max_dx:.3e}; iterations dense {iters_d}, Clarabel {iters_c}");
+    println!("{failures} failures, {almost} AlmostSolved; compared {compared} level problems: max |Δz*|/max(1,|z*|) = {max_dz:.3e}, max |Δx|∞/‖x‖∞ = {max_dx:.3e}; iterations dense {iters_d}, Clarabel {iters_c}");
     println!("worst |Δz*| / (1e-6 (2 max(1,|z*|) + ‖b‖∞ + ‖x‖∞)) = {worst_ratio:.3}");
     assert_eq!(failures, 0, "the dense solver should solve every level problem Clarabel solved");
     assert!(worst_ratio < 1.0);

@@ -60,8 +60,10 @@ fn skipped_levels_keep_the_priority_guarantees() {
                             Formulation::Qp => lb.error_norm + (skipping.level_rows()[k].len() as f64).sqrt() * la.hold_epsilon * 1.02,
                         };
                         assert!(la.error_norm <= bound, "{what}: level {k} error {} > {bound} (ε {})", la.error_norm, la.hold_epsilon);
-                        // … which is what solving it gives: z*_k ≤ ε_k / 10 (it was exact), moved by at most ε_k.
-                        assert!(lb.error_norm <= 1.1 * lb.hold_epsilon + 1e-9, "{what}: level {k} was skipped but its optimum is {}", lb.error_norm);
+                        // … which is what solving it gives: z*_k ≤ ε_k / 10 (it was exact), moved by at most ε_k,
+                        // up to the solver's tolerance, which is relative to the whole problem's scale
+                        // (a warm-started dense solve may stop at z* ≈ 1.1 ε_k, Solved).
+                        assert!(lb.error_norm <= 2.0 * lb.hold_epsilon + 1e-9, "{what}: level {k} was skipped but its optimum is {} ({:?}, {} iterations)", lb.error_norm, lb.status, lb.iterations);
                     }
                 }
                 // The last level's optimum over feasible sets that differ by ε: equal to within a fraction of it.

@@ -84,6 +84,10 @@ pub struct DenseIpmSettings {
     /// with the fixed floor of `refinement_steps`' tolerance below it. False refines
     /// every direction to that floor. Default true.
     pub adaptive_refinement: bool,
+    /// Start from the previous solve's solution (x, z; s = b − Ax), each cone's s and z
+    /// pushed into the interior by `warm_start` × its own size, when the previous solve
+    /// succeeded; 0 starts cold (the least-squares point) every time. Default 0.
+    pub warm_start: f64,
     /// Accumulate [`DenseIpmProfile`] timers (a clock read per part and iteration). Default false.
     pub profile: bool,
     /// Debug aid: print each iteration's residuals, gap, μ and step to stderr. Default false.
@@ -177,6 +181,7 @@ impl Default for DenseIpmSettings {
             refinement_steps: 3,
             step_fraction: 0.99,
             adaptive_refinement: true,
+            warm_start: 0.0,
             profile: false,
             trace: false,
         }
@@ -376,6 +381,10 @@ pub struct DenseIpm {
     status: SolveStatus,
     objective: f64,
     profile: DenseIpmProfile,
+    /// The last solve succeeded: x, z hold its solution (a warm start may use them).
+    warm: bool,
+    /// The start point was set (false: N did not factor at the cold start).
+    started: bool,
 }
 
 impl DenseIpm {
@@ -528,6 +537,8 @@ impl DenseIpm {
             status: SolveStatus::NotRun,
             objective: f64::NAN,
             profile: DenseIpmProfile::default(),
+            warm: false,
+            started: false,
         })
     }
 
@@ -589,6 +600,7 @@ impl DenseIpm {
         if self.status.is_solved() && !self.x.iter().all(|v| v.is_finite()) {
             self.status = SolveStatus::NonFiniteSolution;
         }
+        self.warm = self.status.is_solved();
         self.status
     }
 
@@ -606,26 +618,23 @@ impl DenseIpm {
         let norm_b = b.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
         let norm_q = q.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
 
-        // Start: [P Aᵀ; A −I][x; z] = [−q; b], s = b − Ax, z = Ax − b (CVXOPT's
-        // coneqp), each shifted into the interior of K.
-        self.set_identity_scaling();
-        if !self.factor(p, st, &mut clk) {
+        if st.warm_start > 0.0 && self.warm {
+            // The last solution, its s made consistent with the new data, s and z
+            // pushed off the cones' boundaries.
+            self.pat.a_mul(&self.x, &mut self.tm, &mut self.loc);
+            for i in 0..m {
+                self.s[i] = b[i] - self.tm[i];
+            }
+            push_into_cone(&self.pat.blocks, &mut self.s, st.warm_start);
+            push_into_cone(&self.pat.blocks, &mut self.z, st.warm_start);
+            self.started = true;
+            self.profile.start += clk.lap();
+        } else {
+            self.cold_start(p, q, b, st, &mut clk);
+        }
+        if !self.started {
             return SolveStatus::NumericalError;
         }
-        for i in 0..n {
-            self.tn[i] = -q[i];
-        }
-        self.pat.a_t_mul_add(b, 1.0, &mut self.tn, &mut self.loc);
-        self.solve_normal(p, st);
-        self.x.copy_from_slice(&self.dx);
-        self.pat.a_mul(&self.x, &mut self.tm, &mut self.loc);
-        for i in 0..m {
-            self.s[i] = b[i] - self.tm[i];
-            self.z[i] = -self.s[i];
-        }
-        shift_into_cone(&self.pat.blocks, &mut self.s);
-        shift_into_cone(&self.pat.blocks, &mut self.z);
-        self.profile.start += clk.lap();
 
         let mut stalls = 0;
         // Whether x_prev, s_prev, z_prev hold an iterate that met the reduced tolerances.
@@ -795,6 +804,31 @@ impl DenseIpm {
             }
             self.profile.step += clk.lap();
         }
+    }
+
+    /// The cold start: [P Aᵀ; A −I][x; z] = [−q; b], s = b − Ax, z = Ax − b (CVXOPT's
+    /// coneqp), each shifted into the interior of K. Sets `started` (false: N did not factor).
+    fn cold_start(&mut self, p: &[f64], q: &[f64], b: &[f64], st: &DenseIpmSettings, clk: &mut Clock) {
+        let (n, m) = (self.n, self.m);
+        self.set_identity_scaling();
+        self.started = self.factor(p, st, clk);
+        if !self.started {
+            return;
+        }
+        for i in 0..n {
+            self.tn[i] = -q[i];
+        }
+        self.pat.a_t_mul_add(b, 1.0, &mut self.tn, &mut self.loc);
+        self.solve_normal(p, st);
+        self.x.copy_from_slice(&self.dx);
+        self.pat.a_mul(&self.x, &mut self.tm, &mut self.loc);
+        for i in 0..m {
+            self.s[i] = b[i] - self.tm[i];
+            self.z[i] = -self.s[i];
+        }
+        shift_into_cone(&self.pat.blocks, &mut self.s);
+        shift_into_cone(&self.pat.blocks, &mut self.z);
+        self.profile.start += clk.lap();
     }
 
     /// Copies A's values into the row-ordered and the dense SOC storage, and forms
@@ -1288,6 +1322,27 @@ fn max_step(blocks: &[Block], v: &[f64], d: &[f64]) -> f64 {
         0.0
     } else {
         alpha
+    }
+}
+
+/// Per cone, v moved off the boundary to at least κ × the cone's own size: a nonnegative
+/// block's rows to κ·max|v|, an SOC's first entry to ‖v₁‖ + κ‖v‖ (sizes floored at 1e-6).
+fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64) {
+    for blk in blocks {
+        let v = &mut v[blk.start..blk.start + blk.dim];
+        match blk.kind {
+            Kind::Nonneg => {
+                let t = kappa * v.iter().fold(1e-6f64, |m, x| m.max(x.abs()));
+                v.iter_mut().for_each(|x| *x = x.max(t));
+            }
+            Kind::Soc => {
+                let t = kappa * norm2(v).max(1e-6);
+                let r = norm2(&v[1..]);
+                if v[0] < r + t {
+                    v[0] = r + t;
+                }
+            }
+        }
     }
 }
 

@@ -764,7 +764,20 @@ impl Controller {
             if nfeet < 32 && support.0 >> nfeet != 0 {
                 return Err(ControlError::Step(format!("support {:#b} names a foot beyond the {nfeet} feet", support.0)));
             }
-            let nc = self.points.iter().filter(|(f, _)| support.contains(*f)).count();
+            // What the assembly reads of the support set (values are the last step's).
+            let ws = &mut self.ws;
+            ws.support_feet.clear();
+            ws.support_feet.extend((0..nfeet).filter(|&f| support.contains(f)));
+            ws.active_points.clear();
+            ws.point_foot.clear();
+            for (p, &(f, _)) in self.points.iter().enumerate() {
+                if support.contains(f) {
+                    ws.active_points.push(p);
+                    ws.point_foot.push(f);
+                }
+            }
+            self.mark_implied_rows(support);
+            let nc = self.ws.active_points.len();
             let s = self.structure_for(model, support, nc);
             for level in &mut self.structures[s].levels {
                 level.prepare(&self.settings);
@@ -896,19 +909,7 @@ impl Controller {
                 }
             }
         }
-        // Rows that eq. (12) fixes (QP): 6-D tasks at the origin of a support foot.
-        for &(t, ref rows) in &self.task_rows {
-            let implied = match &self.tasks[t].kind {
-                TaskKind::Frame { body, body_from_frame, .. } => {
-                    *body_from_frame == Transform::IDENTITY
-                        && self.feet.iter().enumerate().any(|(f, foot)| foot.body == *body && support.contains(f))
-                }
-                _ => false,
-            };
-            for r in rows.clone() {
-                self.ws.implied[r] = implied;
-            }
-        }
+        self.mark_implied_rows(support);
         let structure = self.structure_for(model, support, nc);
         self.current = Some(structure);
         for l in self.output.levels.iter_mut() {
@@ -922,6 +923,22 @@ impl Controller {
         self.finish(model, q, v, nc, solved, operational_ok);
         self.output.timing.total = t0.elapsed().as_secs_f64();
         Ok(&self.output)
+    }
+
+    /// Rows that eq. (12) fixes (QP): 6-D tasks at the origin of a support foot.
+    fn mark_implied_rows(&mut self, support: Support) {
+        for &(t, ref rows) in &self.task_rows {
+            let implied = match &self.tasks[t].kind {
+                TaskKind::Frame { body, body_from_frame, .. } => {
+                    *body_from_frame == Transform::IDENTITY
+                        && self.feet.iter().enumerate().any(|(f, foot)| foot.body == *body && support.contains(f))
+                }
+                _ => false,
+            };
+            for r in rows.clone() {
+                self.ws.implied[r] = implied;
+            }
+        }
     }
 
     /// Solves the levels in order, skipping those found exact at the last step
@@ -1155,7 +1172,7 @@ impl Controller {
         self.ws.cones_scratch = cones;
         let t1 = Instant::now();
         self.output.timing.assembly += (t1 - t0).as_secs_f64();
-        let status = level.solve(&self.settings);
+        let status = level.solve(&self.settings, self.tick);
         let solve_time = t1.elapsed().as_secs_f64();
         self.output.timing.solve += solve_time;
         let report = &mut self.output.levels[k];
@@ -1411,6 +1428,9 @@ fn validate_settings(s: &ControllerSettings) -> Result<(), ControlError> {
     }
     if !(s.static_regularization.is_finite() && s.static_regularization >= 0.0 && s.qp_regularization.is_finite() && s.qp_regularization >= 0.0) {
         return bad("static_regularization/qp_regularization", "must be finite and non-negative");
+    }
+    if !(s.dense_warm_start >= 0.0 && s.dense_warm_start < 1.0) {
+        return bad("dense_warm_start", "must be in [0, 1)");
     }
     if !(s.force_regularization.is_finite() && s.force_regularization >= 0.0) {
         return bad("force_regularization", "must be finite and non-negative");

@@ -179,6 +179,14 @@ pub struct ControllerSettings {
     /// Applies to both formulations (the QP holds the commanded task rates
     /// instead of the achieved ones), with relaxed holds only. Default true.
     pub skip_achieved_levels: bool,
+    /// Dense solver only: start each level's solve from that level's solution at the
+    /// previous step (the problems change little from one control step to the next),
+    /// with every cone's s and z pushed off its boundary by this fraction of its own
+    /// size; 0 starts cold (the least-squares point) every time. A warm start that
+    /// fails falls back to Clarabel like any dense failure. Measured (`ptsc bench
+    /// control`): 0.3 cuts the last level's iterations from ~12.6 to 4.7 on the kick
+    /// sequence and to 9.3 on balance; 0.1 and below fail more often. Default 0.3.
+    pub dense_warm_start: f64,
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.
     pub solver_profile: bool,
@@ -204,6 +212,7 @@ impl Default for ControllerSettings {
             solver: SolverBackend::Dense,
             force_regularization: 1e-6,
             skip_achieved_levels: true,
+            dense_warm_start: 0.3,
             solver_profile: false,
         }
     }

@@ -210,6 +210,8 @@ pub(crate) struct LevelProblem {
     pub retried: bool,
     /// The solver that produced the last result.
     pub backend: SolverBackend,
+    /// Control tick of the last dense solve that succeeded (a warm start needs the previous tick's).
+    dense_solved_at: u64,
 }
 
 /// Whether a level has a dense solver.
@@ -236,6 +238,7 @@ impl LevelProblem {
             iterations: 0,
             retried: false,
             backend: SolverBackend::Clarabel,
+            dense_solved_at: 0,
         }
     }
 
@@ -255,6 +258,7 @@ impl LevelProblem {
             iterations: 0,
             retried: false,
             backend: SolverBackend::Clarabel,
+            dense_solved_at: 0,
         }
     }
 
@@ -284,7 +288,9 @@ impl LevelProblem {
         }
     }
 
-    pub fn solve(&mut self, settings: &ControllerSettings) -> SolveStatus {
+    /// `tick` numbers the control steps: the dense solver warm-starts only from the
+    /// solution of the step just before (see [`ControllerSettings::dense_warm_start`]).
+    pub fn solve(&mut self, settings: &ControllerSettings, tick: u64) -> SolveStatus {
         if settings.solver == SolverBackend::Dense {
             if !(self.a.nzval.iter().chain(&self.b).chain(&self.p.nzval).chain(&self.q).all(|x| x.is_finite())) {
                 self.status = SolveStatus::NonFiniteData;
@@ -309,12 +315,14 @@ impl LevelProblem {
                     tol_feas: settings.tol_feas,
                     max_iter: settings.max_iter,
                     profile: settings.solver_profile,
+                    warm_start: if self.dense_solved_at + 1 == tick { settings.dense_warm_start } else { 0.0 },
                     ..DenseIpmSettings::default()
                 };
                 let status = d.solve(&self.p.nzval, &self.q, &self.a.nzval, &self.b, &st);
                 // AlmostSolved (reduced tolerances, after the full ones could not be met) is
                 // accepted as the controller accepts Clarabel's AlmostSolved.
                 if status.is_solved() {
+                    self.dense_solved_at = tick;
                     self.x.copy_from_slice(d.x());
                     self.iterations = d.iterations();
                     self.status = status;
