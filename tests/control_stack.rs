@@ -688,3 +688,28 @@ fn a_cached_layout_that_no_longer_fits_its_tasks_is_rebuilt() {
         assert_eq!(x.to_bits(), y.to_bits(), "τ {x} vs {y}");
     }
 }
+
+/// `Controller::prebuild` for every stack and support set, in both formulations and
+/// with both solvers, before any step: no panic, and the steps that follow solve.
+#[test]
+fn prebuild_covers_every_formulation_and_support() {
+    let model = humanoid();
+    let supports = [Support::all(2), Support::only(0), Support::only(1), Support(0)];
+    for (form, solver) in [(Formulation::Conic, SolverBackend::Dense), (Formulation::Conic, SolverBackend::Clarabel), (Formulation::Qp, SolverBackend::Clarabel)] {
+        let settings = ControllerSettings { formulation: form, solver, ..ControllerSettings::default() };
+        let stance = stance(&model);
+        let (mut c, ids) = humanoid_controller(&model, settings, &stance, &HumanoidGains::default(), HumanoidStack::Balance).unwrap();
+        hold_current_pose(&model, &mut c, &ids, &stance, None).unwrap();
+        for stack in [HumanoidStack::Kick, HumanoidStack::Flight, HumanoidStack::Balance] {
+            c.set_stack(&model, ptsc::control::presets::humanoid_stack(&ids, stack)).unwrap();
+            c.prebuild(&model, &supports).unwrap();
+        }
+        assert!(c.prebuild(&model, &[Support(0b100)]).is_err(), "a support set naming a third foot");
+        let v = vec![0.0; model.nv];
+        for support in [Support::all(2), Support::only(0)] {
+            let out = c.step(&model, &stance, &v, support).unwrap();
+            assert_ne!(out.status, ControlStatus::NotRun, "{form:?} {solver:?} {support:?}");
+            assert!(!matches!(out.status, ControlStatus::Fallback { .. }), "{form:?} {solver:?} {support:?}: {:?}", out.levels);
+        }
+    }
+}
