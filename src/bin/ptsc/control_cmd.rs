@@ -247,6 +247,10 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             if let Some(r) = std::env::var("PTSC_FORCE_REG").ok().and_then(|v| v.parse().ok()) {
                 base.force_regularization = r;
             }
+            // PTSC_WARM=κ overrides ControllerSettings::dense_warm_start.
+            if let Some(w) = std::env::var("PTSC_WARM").ok().and_then(|v| v.parse().ok()) {
+                base.dense_warm_start = w;
+            }
             let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, &base)?;
             let (median, p95) = median_p95(&mut samples);
             println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved; {backend:?})", samples.len());
