@@ -166,7 +166,8 @@ export interface DemoStatus {
   pelvisHeight: number;
   footContact: [boolean, boolean];
   contactsActive: number; soleContactsActive: number;
-  levels: { priority: number; tasks: { name: string; error: number }[] }[];
+  /** Per priority level: its tasks' errors, and its last solve (iterations; skipped = exact at the previous step, held at zero error by the next level; solver "dense" or "clarabel"). */
+  levels: { priority: number; tasks: { name: string; error: number }[]; iterations: number; skipped: boolean; solver: string }[];
   controlHz: number; formulation: string; lastSolveMs: number;
   controlSteps: number; simSteps: number; telemetryDropped: number;
 }
@@ -380,6 +381,9 @@ struct TaskOut<'a> {
 struct LevelOut<'a> {
     priority: usize,
     tasks: Vec<TaskOut<'a>>,
+    iterations: u32,
+    skipped: bool,
+    solver: &'static str,
 }
 
 #[derive(Serialize)]
@@ -777,6 +781,9 @@ impl Demo {
             .map(|l| LevelOut {
                 priority: l.priority,
                 tasks: l.tasks.iter().map(|t| TaskOut { name: &t.name, error: t.error }).collect(),
+                iterations: l.iterations,
+                skipped: l.skipped,
+                solver: l.solver,
             })
             .collect();
         to_js(&StatusOut {

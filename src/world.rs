@@ -311,6 +311,13 @@ pub struct TaskReport {
 pub struct LevelSummary {
     pub priority: usize,
     pub tasks: Vec<TaskReport>,
+    /// The last step's solve of this level: interior-point iterations, and whether it
+    /// was skipped as exact (held at zero error by a lower level, see
+    /// [`crate::control::ControllerSettings::skip_achieved_levels`]).
+    pub iterations: u32,
+    pub skipped: bool,
+    /// The solver that solved it ("dense" or "clarabel").
+    pub solver: &'static str,
 }
 
 /// A snapshot for the page's HUD and explainer (built on request, at frame rate; it allocates).
@@ -560,6 +567,9 @@ impl Brain {
             .enumerate()
             .map(|(k, level)| LevelSummary {
                 priority: k + 1,
+                iterations: c.output().levels.get(k).map_or(0, |l| l.iterations),
+                skipped: c.output().levels.get(k).is_some_and(|l| l.skipped),
+                solver: solver_name(c.output().levels.get(k).map_or(c.settings().solver, |l| l.backend)),
                 tasks: level
                     .iter()
                     .map(|&id| {

@@ -172,7 +172,28 @@ pub fn humanoid_controller(
     if let Some(task) = c.task_mut(ids.angular_momentum) {
         task.weights.iter_mut().for_each(|w| *w = settings.angular_momentum_weight);
     }
+    // Every stack the behaviors use, with every support set, is built now, so that no
+    // step allocates later (wasm memory never shrinks); the balance stack is left on.
+    let supports = [Support::all(2), Support::only(0), Support::only(1), Support::NONE];
+    for stack in [HumanoidStack::Kick, HumanoidStack::Flight, HumanoidStack::Balance] {
+        set_stack(model, &mut c, &ids, stack)?;
+        c.prebuild(model, &supports)?;
+    }
     Ok((c, ids))
+}
+
+/// Switches `controller` to `stack` unless it is on it already; no allocation
+/// for a stack seen before.
+fn set_stack(model: &Model, controller: &mut Controller, ids: &HumanoidTasks, stack: HumanoidStack) -> Result<(), ControlError> {
+    presets::with_humanoid_stack_levels(ids, stack, |want| {
+        let current = &controller.stack().levels;
+        let same = current.len() == want.len() && current.iter().zip(want).all(|(a, b)| a.as_slice() == *b);
+        if same {
+            Ok(())
+        } else {
+            controller.set_stack_levels(model, want)
+        }
+    })
 }
 
 
@@ -185,15 +206,7 @@ pub fn apply_commands(
     ids: &HumanoidTasks,
     commands: &Commands,
 ) -> Result<(), ControlError> {
-    presets::with_humanoid_stack_levels(ids, commands.stack, |want| {
-        let current = &controller.stack().levels;
-        let same = current.len() == want.len() && current.iter().zip(want).all(|(a, b)| a.as_slice() == *b);
-        if same {
-            Ok(())
-        } else {
-            controller.set_stack_levels(model, want)
-        }
-    })?;
+    set_stack(model, controller, ids, commands.stack)?;
     for (k, id) in [ids.left_foot, ids.right_foot].into_iter().enumerate() {
         let Some(task) = controller.task_mut(id) else { continue };
         match commands.feet[k] {

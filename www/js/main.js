@@ -535,7 +535,12 @@ class App {
           return `<div>${fmtErr(t.error)}<span class="bar" style="width:${w.toFixed(0)}px"></span></div>`;
         })
         .join('');
-      rows.push(`<tr><td class="prio">${lvl.priority}</td><td>${tasks}</td><td class="err">${errs}</td></tr>`);
+      // How the level was settled at the last step: an exact level is held at zero error
+      // by the next one instead of being solved (ControllerSettings::skip_achieved_levels).
+      const how = lvl.skipped
+        ? '<div class="muted" title="Exact at the previous step: not solved, held at zero error (within its ε) by the next level, whose solve proves it">exact, held</div>'
+        : `<div class="muted" title="Interior-point iterations of this level's solve (${escapeHtml(lvl.solver)})">${lvl.iterations} it</div>`;
+      rows.push(`<tr><td class="prio">${lvl.priority}${how}</td><td>${tasks}</td><td class="err">${errs}</td></tr>`);
     }
     tbody.innerHTML = rows.join('');
 
