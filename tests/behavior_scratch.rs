@@ -41,6 +41,7 @@ fn set(b: &mut BehaviorSettings, key: &str, x: f64) {
         "jump.thrust_kd" => &mut j.thrust_kd,
         "jump.knee_threshold" => &mut j.knee_threshold,
         "jump.land_forward" => &mut j.land_forward,
+        "jump.land_velocity_gain" => &mut j.land_velocity_gain,
         "jump.land_lift" => &mut j.land_lift,
         "jump.tuck_fraction" => &mut j.tuck_fraction,
         "jump.land_kp" => &mut j.land_kp,

@@ -52,6 +52,8 @@ struct Memory {
     iyy0: f64,
     /// Jump: thrust's desired CoM at entry; takeoff CoM, velocity; foot offset splines.
     thrust_com: Vector3<f64>,
+    /// Thrust: the knee angles at its entry (rad).
+    thrust_knees: [f64; 2],
     takeoff_com: Vector3<f64>,
     takeoff_velocity: Vector3<f64>,
     offsets: [Cubic3; 2],
@@ -136,6 +138,7 @@ impl BehaviorLayer {
             theta: [Cubic::rest_to_rest(0.0, 0.0, 1.0); 3],
             iyy0: 0.0,
             thrust_com: z,
+            thrust_knees: [0.0; 2],
             takeoff_com: z,
             takeoff_velocity: z,
             offsets: [rest3(z); 2],
@@ -327,6 +330,7 @@ impl BehaviorLayer {
             }
             State::Thrust => {
                 self.mem.thrust_com = self.mem.com_hold + Vector3::new(js.thrust_dx, 0.0, js.thrust_dz);
+                self.mem.thrust_knees = self.body.knee_q.map(|i| s.q[i]);
             }
             State::Flight => {
                 let c0 = self.data.com;
@@ -346,7 +350,8 @@ impl BehaviorLayer {
                     // the landing offset.
                     let o0 = self.foot_pos(k) - c0;
                     let od0 = point_velocity(&self.data, self.body.feet[k], &Transform::IDENTITY).linear - v0;
-                    let o1 = self.nominal_foot_offset[k] + Vector3::new(js.land_forward, 0.0, js.land_lift);
+                    let forward = js.land_forward + js.land_velocity_gain * v0.x;
+                    let o1 = self.nominal_foot_offset[k] + Vector3::new(forward, 0.0, js.land_lift);
                     self.mem.offsets[k] = Cubic3::new(o0, od0, o1, Vector3::zeros(), js.tuck_fraction * tf);
                     // The sole turns smoothly from its takeoff rotation (often on
                     // the toes) to flat: snapping it flat while the toes still
@@ -406,7 +411,13 @@ impl BehaviorLayer {
             }
             (_, State::Squat) if tau >= js.squat_time => Some(State::Thrust),
             (_, State::Thrust) => {
-                let knees = self.body.knee_q.iter().all(|&i| s.q[i] < js.knee_threshold);
+                // Straighter than the threshold, and extended by the minimum since
+                // the squat (a squat that bent the knees less than the threshold
+                // would otherwise end Thrust in its first step).
+                let knees = (0..2).all(|k| {
+                    let q = s.q[self.body.knee_q[k]];
+                    q < js.knee_threshold && q < self.mem.thrust_knees[k] - js.thrust_min_extension
+                });
                 let airborne = !s.foot_contact[0] && !s.foot_contact[1];
                 (knees || airborne || tau >= js.thrust_timeout).then_some(State::Flight)
             }
@@ -633,7 +644,11 @@ impl BehaviorLayer {
             }
         }
         if self.state != State::Flight && self.behavior == Behavior::Jump {
-            self.commands.stack = HumanoidStack::Balance;
+            // The stance states (Squat, Thrust, Land) and the Balance before the
+            // squat: (1) feet, (2) centroidal momentum, (3) pose (Fig. 8); the
+            // Balance after a landing: `jump.landed_stack`.
+            let landed = self.state == State::Balance && self.landed;
+            self.commands.stack = if landed { js.landed_stack } else { HumanoidStack::Balance };
         }
     }
 

@@ -2,6 +2,8 @@
 //! with `Default`. The defaults are the ones that reproduce the paper's
 //! behaviors on `models/humanoid26.xml` (see the tests `tests/behavior_*.rs`).
 
+use crate::control::presets::HumanoidStack;
+
 /// Which foot does something (the kicking foot).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
@@ -220,18 +222,45 @@ pub struct JumpSettings {
     pub thrust_kp: f64,
     pub thrust_kd: f64,
     /// Flight begins when both knees are straighter than this (rad), or both
-    /// switches open, or after `thrust_timeout` s. Default 0.7 rad, 0.5 s.
+    /// switches open, or after `thrust_timeout` s. Default 0.9 rad, 0.5 s.
     /// A nearly straight knee (0.25 rad) lets the legs snap into their limit
     /// and singularity while still pushing; their momentum then whips the free
-    /// arms through whole turns and the body tumbles in flight. At 0.65–0.8
-    /// the jump lands and balances at 200 Hz and 1 kHz alike.
+    /// arms through whole turns and the body tumbles in flight. At 0.7 the
+    /// unperturbed jump lands, but under the robustness sweep's perturbations
+    /// (`ptsc robustness --behavior jump --terrain flat`, 200 Hz, first 40 runs
+    /// of seed 1) the arms still swing over the top in flight and 17 of 40
+    /// runs touch down with the torso pitched more than 20° (−50..+45°, at
+    /// the same takeoff k_G,y of −3..−7 N·m·s: the arms, not the momentum,
+    /// decide); at 0.9 and 1.0 none does (0.8: 1), and 30 and 33 of 40 runs
+    /// succeed against 18. 1.0 leaves only a hop (median CoM rise 0.02 m
+    /// against 0.05 m at 0.9); 1.1 falls in Balance again (11 of 40). With
+    /// `land_velocity_gain` and `thrust_min_extension`, all 100 runs (seeds
+    /// 1, 2): 80 and 81 succeed, 2 and 3 fall, against 53 and 60, 29 and 19
+    /// with 0.7 and the fixed landing offset; the rest never stand still for
+    /// 2 s within 10 s (see `landed_stack`).
     pub knee_threshold: f64,
     pub thrust_timeout: f64,
+    /// The knee criterion also needs each knee extended by at least this much
+    /// since Thrust began (rad): a squat that leaves the knees straighter than
+    /// `knee_threshold` (seen with the arms pinned by a first-level arm task)
+    /// would otherwise end Thrust at its first step, with no push. Default 0.2.
+    pub thrust_min_extension: f64,
     /// Flight: the feet, ballistic with the CoM, are moved smoothly (cubic over
-    /// `tuck_fraction` of the predicted flight time) to `land_forward` (m)
-    /// ahead of where they sit under the CoM in the nominal pose, and
-    /// `land_lift` (m) higher (knees bent for landing). Defaults 0.12 m, 0.06 m, 0.8.
+    /// `tuck_fraction` of the predicted flight time) to `land_forward` +
+    /// `land_velocity_gain` · v_x (m; v_x the CoM's forward speed at takeoff,
+    /// m/s; the gain in s) ahead of where they sit under the CoM in the
+    /// nominal pose, and `land_lift` (m) higher (knees bent for landing).
+    /// The speed term puts the soles under the landing's capture point
+    /// (x + v_x/ω, ω = √(g/h), 1/ω ≈ 0.3 s at this CoM height), where the
+    /// CoM comes to rest over the feet: a fixed 0.12 m was right for the
+    /// nominal takeoff (~0.45 m/s) but left a slower jump's CoM stopping behind
+    /// the heels, where it falls back. `land_forward` adds length to the jump
+    /// (0.03 m: 0.32 m at 200 Hz, 0.335 m at 1 kHz, against 0.29/0.31 at 0)
+    /// at a small cost in the flat sweep (seeds 1 and 2: 92 and 93 of 100,
+    /// against 93 and 97 at 0).
+    /// Defaults 0.03 m, 0.3 s, 0.06 m, 0.8.
     pub land_forward: f64,
+    pub land_velocity_gain: f64,
     pub land_lift: f64,
     pub tuck_fraction: f64,
     /// PD of the feet's flight trajectories (1/s², 1/s). Softer than
@@ -248,6 +277,26 @@ pub struct JumpSettings {
     pub land_kd: f64,
     pub land_time: f64,
     pub land_depth: f64,
+    /// Priorities of the Balance regime after a landing (the other jump states
+    /// keep Fig. 8's stance order (1) feet, (2) k_G and l_G, (3) pose).
+    /// With k_G damped to zero a level above the pose, a posture the landing
+    /// left off (torso pitched back 10–30°, arms swung out) can only come back
+    /// through motions of zero angular momentum: the free arms act as reaction
+    /// wheels and creep for seconds while the torso stays pitched, and in the
+    /// robustness sweep 5–15 runs in 100 never stood still for 2 s within 10 s.
+    /// [`HumanoidStack::Kick`] (k_G shares the pose's level, as in the
+    /// kick's Balance) lets the feet's moment restore the pose: with
+    /// `knee_threshold` 0.9, first 40 runs of seed 1 on flat ground, 30
+    /// succeed (8 never still) with [`HumanoidStack::Balance`] here and 37
+    /// (1) with Kick; Kick in Land too gave 33 (6); all 100 runs with the
+    /// other defaults: 82 with Balance, 92 with Kick. But the switch of levels
+    /// at Balance entry, with the torso still pitched and the CoM near the
+    /// heels, can throw the body into a whip (torso −11° → −35° in 0.3 s, the
+    /// arms through whole turns): the uneven course's seed 2 falls so at
+    /// 200 Hz with Kick and lands with Balance. Not [`HumanoidStack::Flight`]
+    /// (no momentum task on the ground). Default [`HumanoidStack::Balance`]
+    /// (Fig. 8's stance order, as before).
+    pub landed_stack: HumanoidStack,
 }
 
 impl Default for JumpSettings {
@@ -264,9 +313,11 @@ impl Default for JumpSettings {
             thrust_pitch_momentum: -5.0,
             thrust_kp: 60.0,
             thrust_kd: 8.0,
-            knee_threshold: 0.7,
+            knee_threshold: 0.9,
             thrust_timeout: 0.5,
-            land_forward: 0.12,
+            thrust_min_extension: 0.2,
+            land_forward: 0.03,
+            land_velocity_gain: 0.3,
             land_lift: 0.06,
             tuck_fraction: 0.8,
             flight_kp: 80.0,
@@ -276,6 +327,7 @@ impl Default for JumpSettings {
             land_kd: 10.0,
             land_time: 0.7,
             land_depth: 0.1,
+            landed_stack: HumanoidStack::Balance,
         }
     }
 }
@@ -317,10 +369,12 @@ impl BehaviorSettings {
             ("jump.thrust_kp", j.thrust_kp),
             ("jump.thrust_kd", j.thrust_kd),
             ("jump.knee_threshold", j.knee_threshold),
+            ("jump.thrust_min_extension", j.thrust_min_extension),
             ("jump.min_flight_time", j.min_flight_time),
             ("jump.flight_kp", j.flight_kp),
             ("jump.flight_kd", j.flight_kd),
             ("jump.land_kp", j.land_kp),
+            ("jump.land_velocity_gain", j.land_velocity_gain),
             ("jump.land_kd", j.land_kd),
             ("jump.land_depth", j.land_depth),
         ];
@@ -364,6 +418,9 @@ impl BehaviorSettings {
             if !x.is_finite() {
                 return Err(format!("behavior setting {name} must be finite, got {x}"));
             }
+        }
+        if j.landed_stack == HumanoidStack::Flight {
+            return Err("behavior setting jump.landed_stack must be a stance stack (Balance or Kick), got Flight".into());
         }
         if self.nominal_knee > 2.5 || self.nominal_elbow > 2.5 {
             return Err("behavior settings nominal_knee and nominal_elbow must be at most 2.5 rad".into());
