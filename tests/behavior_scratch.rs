@@ -6,57 +6,7 @@ use ptsc::scenario::{run, ScenarioSettings};
 use ptsc::world::{WorldSettings, TELEMETRY_STRIDE};
 
 fn set(b: &mut BehaviorSettings, key: &str, x: f64) {
-    let (k, j) = (&mut b.kick, &mut b.jump);
-    let f: &mut f64 = match key {
-        "com_kp" => &mut b.com_kp,
-        "com_kd" => &mut b.com_kd,
-        "angular_momentum_kd" => &mut b.angular_momentum_kd,
-        "angular_momentum_weight" => &mut b.angular_momentum_weight,
-        "pose_kp" => &mut b.pose_kp,
-        "pose_kd" => &mut b.pose_kd,
-        "arm_weight" => &mut b.arm_weight,
-        "swing_kp" => &mut b.swing_kp,
-        "swing_kd" => &mut b.swing_kd,
-        "settle_time" => &mut b.settle_time,
-        "kick.shift_time" => &mut k.shift_time,
-        "kick.shift_fraction" => &mut k.shift_fraction,
-        "kick.lift_time" => &mut k.lift_time,
-        "kick.lift_height" => &mut k.lift_height,
-        "kick.lift_back" => &mut k.lift_back,
-        "kick.theta_back" => &mut k.theta_back,
-        "kick.theta_forward" => &mut k.theta_forward,
-        "kick.swing_time" => &mut k.swing_time,
-        "kick.recover_time" => &mut k.recover_time,
-        "kick.return_time" => &mut k.return_time,
-        "kick.gamma" => &mut k.gamma,
-        "jump.squat_time" => &mut j.squat_time,
-        "jump.squat_depth" => &mut j.squat_depth,
-        "jump.squat_back" => &mut j.squat_back,
-        "jump.thrust_dx" => &mut j.thrust_dx,
-        "jump.thrust_dz" => &mut j.thrust_dz,
-        "jump.thrust_vx" => &mut j.thrust_vx,
-        "jump.thrust_vz" => &mut j.thrust_vz,
-        "jump.thrust_kp" => &mut j.thrust_kp,
-        "jump.thrust_pitch_momentum" => &mut j.thrust_pitch_momentum,
-        "jump.thrust_kd" => &mut j.thrust_kd,
-        "jump.knee_threshold" => &mut j.knee_threshold,
-        "jump.land_forward" => &mut j.land_forward,
-        "jump.land_velocity_gain" => &mut j.land_velocity_gain,
-        "jump.land_lift" => &mut j.land_lift,
-        "jump.tuck_fraction" => &mut j.tuck_fraction,
-        "jump.land_kp" => &mut j.land_kp,
-        "jump.flight_kp" => &mut j.flight_kp,
-        "jump.flight_kd" => &mut j.flight_kd,
-        "jump.min_flight_time" => &mut j.min_flight_time,
-        "jump.thrust_timeout" => &mut j.thrust_timeout,
-        "locked_arm_weight" => &mut b.locked_arm_weight,
-        "nominal_knee" => &mut b.nominal_knee,
-        "jump.land_kd" => &mut j.land_kd,
-        "jump.land_time" => &mut j.land_time,
-        "jump.land_depth" => &mut j.land_depth,
-        _ => panic!("unknown setting {key}"),
-    };
-    *f = x;
+    *b.field_mut(key).unwrap_or_else(|| panic!("unknown setting {key}")) = x;
 }
 
 #[test]

@@ -66,82 +66,13 @@ pub struct RobustnessArgs {
     pub set: Vec<String>,
 }
 
-/// The `f64` field of `BehaviorSettings` named `name` (see `--set`).
-fn setting<'a>(b: &'a mut BehaviorSettings, name: &str) -> Option<&'a mut f64> {
-    let (k, j) = (&mut b.kick, &mut b.jump);
-    Some(match name {
-        "nominal_knee" => &mut b.nominal_knee,
-        "nominal_elbow" => &mut b.nominal_elbow,
-        "com_kp" => &mut b.com_kp,
-        "com_kd" => &mut b.com_kd,
-        "angular_momentum_kd" => &mut b.angular_momentum_kd,
-        "angular_momentum_weight" => &mut b.angular_momentum_weight,
-        "pose_kp" => &mut b.pose_kp,
-        "pose_kd" => &mut b.pose_kd,
-        "arm_weight" => &mut b.arm_weight,
-        "locked_arm_weight" => &mut b.locked_arm_weight,
-        "swing_kp" => &mut b.swing_kp,
-        "swing_kd" => &mut b.swing_kd,
-        "settle_time" => &mut b.settle_time,
-        "contact_debounce" => &mut b.contact_debounce,
-        "touchdown_speed" => &mut b.touchdown_speed,
-        "support_kp" => &mut b.support_kp,
-        "support_kd" => &mut b.support_kd,
-        "level_kp" => &mut b.level_kp,
-        "level_kd" => &mut b.level_kd,
-        "level_tilt" => &mut b.level_tilt,
-        "kick.balance_time" => &mut k.balance_time,
-        "kick.settle_speed" => &mut k.settle_speed,
-        "kick.settle_timeout" => &mut k.settle_timeout,
-        "kick.shift_time" => &mut k.shift_time,
-        "kick.shift_fraction" => &mut k.shift_fraction,
-        "kick.lift_time" => &mut k.lift_time,
-        "kick.lift_height" => &mut k.lift_height,
-        "kick.lift_back" => &mut k.lift_back,
-        "kick.theta_back" => &mut k.theta_back,
-        "kick.theta_forward" => &mut k.theta_forward,
-        "kick.windup_time" => &mut k.windup_time,
-        "kick.swing_time" => &mut k.swing_time,
-        "kick.recover_time" => &mut k.recover_time,
-        "kick.gamma" => &mut k.gamma,
-        "kick.return_time" => &mut k.return_time,
-        "kick.return_timeout" => &mut k.return_timeout,
-        "jump.balance_time" => &mut j.balance_time,
-        "jump.squat_time" => &mut j.squat_time,
-        "jump.squat_depth" => &mut j.squat_depth,
-        "jump.squat_back" => &mut j.squat_back,
-        "jump.thrust_dx" => &mut j.thrust_dx,
-        "jump.thrust_dz" => &mut j.thrust_dz,
-        "jump.thrust_vx" => &mut j.thrust_vx,
-        "jump.thrust_vz" => &mut j.thrust_vz,
-        "jump.thrust_pitch_momentum" => &mut j.thrust_pitch_momentum,
-        "jump.thrust_kp" => &mut j.thrust_kp,
-        "jump.thrust_kd" => &mut j.thrust_kd,
-        "jump.knee_threshold" => &mut j.knee_threshold,
-        "jump.thrust_timeout" => &mut j.thrust_timeout,
-        "jump.thrust_min_extension" => &mut j.thrust_min_extension,
-        "jump.land_forward" => &mut j.land_forward,
-        "jump.land_velocity_gain" => &mut j.land_velocity_gain,
-        "jump.land_lift" => &mut j.land_lift,
-        "jump.tuck_fraction" => &mut j.tuck_fraction,
-        "jump.flight_kp" => &mut j.flight_kp,
-        "jump.flight_kd" => &mut j.flight_kd,
-        "jump.min_flight_time" => &mut j.min_flight_time,
-        "jump.land_kp" => &mut j.land_kp,
-        "jump.land_kd" => &mut j.land_kd,
-        "jump.land_time" => &mut j.land_time,
-        "jump.land_depth" => &mut j.land_depth,
-        _ => return None,
-    })
-}
-
 /// The default behavior settings with the `--set` overrides, validated.
 fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::error::Error>> {
     let mut b = BehaviorSettings::default();
     for kv in sets {
         let (name, value) = kv.split_once('=').ok_or_else(|| format!("--set {kv}: expected NAME=VALUE"))?;
         let value: f64 = value.trim().parse().map_err(|_| format!("--set {kv}: '{}' is not a number", value.trim()))?;
-        let slot = setting(&mut b, name.trim()).ok_or_else(|| format!("--set {kv}: unknown setting '{}'", name.trim()))?;
+        let slot = b.field_mut(name.trim()).ok_or_else(|| format!("--set {kv}: unknown setting '{}'", name.trim()))?;
         *slot = value;
     }
     b.validate()?;
