@@ -496,6 +496,12 @@ impl BehaviorLayer {
                     c.com_acceleration = z;
                 }
                 c.stack = if self.behavior == Behavior::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
+                if st.upright_momentum_gain != 0.0 {
+                    // ẑ_p × ẑ: the axis (times the sine of the angle) that turns the pelvis upright.
+                    let (w, x, y, zq) = (s.q[3], s.q[4], s.q[5], s.q[6]);
+                    let up = Vector3::new(2.0 * (x * zq + w * y), 2.0 * (y * zq - w * x), 1.0 - 2.0 * (x * x + y * y));
+                    c.angular_momentum = st.upright_momentum_gain * up.cross(&Vector3::z());
+                }
                 if !land {
                     // A foot on the ground is turned level (about the horizontal
                     // axis that tilts its sole's normal to vertical; its yaw is
