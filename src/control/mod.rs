@@ -984,28 +984,39 @@ impl Controller {
         nlevels
     }
 
-    /// ‖W_j e_j‖ of level j at the current solution (conic: ws.sol; QP: ws.qdd).
-    fn level_error_norm(&self, j: usize, nc: usize) -> f64 {
+    /// e_r at the current solution: conic b_t − Λ[τ; F] (eq. 21, from ws.sol), QP
+    /// ṙ_c − (A q̈ + Ȧq̇) (from ws.qdd).
+    fn row_error(&self, r: usize, nc: usize) -> f64 {
         let ws = &self.ws;
-        let nx = self.nu + 3 * nc;
-        let mut z = 0.0;
-        for r in self.level_rows[j].clone() {
-            let e = if self.uses_accelerations() {
-                let mut acc = ws.bias[r];
-                for c in 0..self.nv {
-                    acc += ws.a_t[(r, c)] * ws.qdd[c];
-                }
-                ws.rate[r] - acc
-            } else {
-                let mut e = ws.b_t[r];
-                for c in 0..nx {
-                    e -= ws.lambda[(r, c)] * ws.sol[c];
-                }
-                e
-            };
-            z += (ws.weight[r] * e).powi(2);
+        if self.uses_accelerations() {
+            let mut acc = ws.bias[r];
+            for c in 0..self.nv {
+                acc += ws.a_t[(r, c)] * ws.qdd[c];
+            }
+            ws.rate[r] - acc
+        } else {
+            let mut e = ws.b_t[r];
+            for c in 0..self.nu + 3 * nc {
+                e -= ws.lambda[(r, c)] * ws.sol[c];
+            }
+            e
         }
-        z.sqrt()
+    }
+
+    /// ‖W_j e_j‖ of level j at the current solution.
+    fn level_error_norm(&self, j: usize, nc: usize) -> f64 {
+        self.level_rows[j].clone().map(|r| (self.ws.weight[r] * self.row_error(r, nc)).powi(2)).sum::<f64>().sqrt()
+    }
+
+    /// e*_k of level k from the solution just copied into ws.sol (and ws.qdd), and its norm in the report.
+    fn record_level_errors(&mut self, k: usize, nc: usize) {
+        let mut z = 0.0;
+        for r in self.level_rows[k].clone() {
+            let e = self.row_error(r, nc);
+            self.ws.e_star[r] = e;
+            z += (self.ws.weight[r] * e).powi(2);
+        }
+        self.output.levels[k].error_norm = z.sqrt();
     }
 
     fn check_step(&mut self, model: &Model, q: &[f64], v: &[f64], support: Support) -> Result<(), ControlError> {
@@ -1200,17 +1211,7 @@ impl Controller {
             let ws = &mut self.ws;
             let nx = self.nu + 3 * nc;
             ws.sol.as_mut_slice()[..nx].copy_from_slice(&level.x[..nx]);
-            // e*_k = b_t − Λ x for this level's rows (eq. 21), and its weighted norm.
-            let mut z = 0.0;
-            for r in self.level_rows[k].clone() {
-                let mut e = ws.b_t[r];
-                for c in 0..nx {
-                    e -= ws.lambda[(r, c)] * level.x[c];
-                }
-                ws.e_star[r] = e;
-                z += (ws.weight[r] * e).powi(2);
-            }
-            self.output.levels[k].error_norm = z.sqrt();
+            self.record_level_errors(k, nc);
         }
         self.structures[s].levels[k] = level;
         ok
@@ -1314,18 +1315,7 @@ impl Controller {
             let ws = &mut self.ws;
             ws.qdd.as_mut_slice().copy_from_slice(&level.x[..nv]);
             ws.sol.as_mut_slice()[..nu + 3 * nc].copy_from_slice(&level.x[nv..nv + nu + 3 * nc]);
-            // e*_k = ṙ_c − (A q̈ + Ȧq̇) for this level's rows.
-            let mut z = 0.0;
-            for r in rows {
-                let mut acc = ws.bias[r];
-                for c in 0..nv {
-                    acc += ws.a_t[(r, c)] * level.x[c];
-                }
-                let e = ws.rate[r] - acc;
-                ws.e_star[r] = e;
-                z += (ws.weight[r] * e).powi(2);
-            }
-            self.output.levels[k].error_norm = z.sqrt();
+            self.record_level_errors(k, nc);
         }
         self.structures[s].levels[k] = level;
         ok
