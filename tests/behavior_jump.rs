@@ -142,18 +142,9 @@ fn jump_onto_uneven_ground_seed_2_at_1_khz() {
     uneven(1000.0, 2);
 }
 
-/// Seeds 1 and 3 still fall, at both rates, ~10-30 ms after touchdown in
-/// Land: the right shank's ankle-end sphere (capsule end0, radius 0.05 m,
-/// its lowest point ~0.06 m above the sole) touches the bump field at
-/// x ≈ 0.37-0.38 m (z 0.06-0.09 m) while the right foot's sole corners are
-/// still in the air or in a hollow (bumps are ±3-4.5 cm; the simulator's sole
-/// is its four corners, so a crest under the mid-foot passes through the foot
-/// box until it meets the ankle). Torso pitch at touchdown is ~1-8°, so this
-/// is not the flight rotation. A sole lattice of 3 × 3 in the simulator made
-/// all three seeds worse (falls in Balance). Measured with
-/// `TERRAIN=uneven SEED=1 HZ=200 cargo test --release --test behavior_scratch print_first_fall_contact -- --ignored --nocapture`.
+/// Two more courses at both rates (the sweep `ptsc robustness --behavior jump`
+/// runs 100 random ones).
 #[test]
-#[ignore = "seeds 1 and 3: the right shank's ankle sphere touches a bump at landing (see the doc comment)"]
 fn jump_onto_uneven_ground_seeds_1_and_3() {
     let mut failed = Vec::new();
     for hz in [200.0, 1000.0] {

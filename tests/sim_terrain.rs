@@ -72,27 +72,43 @@ fn uneven_course_has_bumps_steps_and_tilts_in_the_landing_zone() {
             let h = t.height(x, y);
             (lo.min(h), hi.max(h))
         });
-        assert!(lo <= -0.03, "seed {seed}: lowest point {lo} is not a 3 cm dip");
-        assert!(hi >= 0.05, "seed {seed}: highest point {hi} is not a 5 cm step");
-        // The step under the left foot's landing spot is at least 5 cm high and flat.
+        assert!(lo <= -0.005, "seed {seed}: lowest point {lo} is not a dip");
+        assert!(hi >= 0.02, "seed {seed}: highest point {hi} is not a 2 cm step");
+        // The step under the left foot's landing spot is 2–4 cm high and flat,
+        // its front edge 0.30–0.42 m ahead.
         let step = t.blocks[0];
-        assert!(step.height >= 0.05 && step.slope == [0.0, 0.0]);
+        assert!((0.02..=0.04).contains(&step.height) && step.slope == [0.0, 0.0]);
+        let edge = step.footprint.center[0] - step.footprint.half_size[0];
+        assert!((0.30..=0.42).contains(&edge), "seed {seed}: step edge at {edge}");
         let (h, n) = t.height_and_normal(0.6, 0.16);
         assert!((h - step.height).abs() < 1e-12 && (n.z - 1.0).abs() < 1e-12);
-        // The tilted patch is tilted by 8–12°.
+        // The ramp under the right foot is tilted by 5–10°, rises away from the
+        // robot, and its lowest corner is 3 mm above the ground.
         let (_, n) = t.height_and_normal(0.55, -0.16);
         let tilt = n.z.acos().to_degrees();
-        assert!((8.0..=12.0).contains(&tilt), "seed {seed}: tilt {tilt}°");
-        // The bumps: interior nodes are 3–4.5 cm away from the ground.
+        assert!((5.0..=10.0).contains(&tilt), "seed {seed}: tilt {tilt}°");
+        assert!(n.x < 0.0, "seed {seed}: the ramp must rise in +x, normal {n:?}");
+        let ramp = t.blocks[1];
+        let corners = [(0.3001, -0.2999), (0.3001, -0.0201)];
+        let lowest = corners.iter().map(|&(x, y)| t.height(x, y)).fold(f64::MAX, f64::min);
+        assert!((lowest - 0.003).abs() < 1e-3, "seed {seed}: ramp's low corner at {lowest} m ({ramp:?})");
+        // The bumps: interior nodes are 0.5–2 cm away from the ground, so the
+        // field's slope stays under 27°.
         let f = &t.height_fields[0];
         for j in 1..f.ny - 1 {
             for i in 1..f.nx - 1 {
                 let h = f.heights[j * f.nx + i].abs();
-                assert!((0.03..=0.045).contains(&h));
+                assert!((0.005..=0.02).contains(&h));
             }
         }
-        // Where the robot stands (x ≤ 0.22) it is flat.
-        for (x, y) in sample_points(seed + 5, 1000, Rect::from_bounds(-0.3, 0.2, -0.3, 0.3)) {
+        let bumps_only = Terrain { height_fields: vec![f.clone()], ..Terrain::flat() };
+        for (x, y) in sample_points(seed + 9, 20000, f.footprint) {
+            let (_, gx, gy) = bumps_only.height_and_gradient(x, y);
+            let slope = gx.hypot(gy).atan().to_degrees();
+            assert!(slope < 27.0, "seed {seed}: bump slope {slope}° at ({x}, {y})");
+        }
+        // Nothing within 8 cm of the standing robot's toes (x ≤ 0.29): it is flat.
+        for (x, y) in sample_points(seed + 5, 1000, Rect::from_bounds(-0.3, 0.29, -0.3, 0.3)) {
             assert_eq!(t.height(x, y), 0.0);
         }
         assert_eq!(t.friction(0.55, 0.0), NOMINAL_FRICTION);

@@ -421,7 +421,16 @@ impl BehaviorLayer {
                 let airborne = !s.foot_contact[0] && !s.foot_contact[1];
                 (knees || airborne || tau >= js.thrust_timeout).then_some(State::Flight)
             }
-            (_, State::Flight) if tau >= js.min_flight_time && (s.foot_contact[0] || s.foot_contact[1]) => Some(State::Land),
+            // Touchdown counts once the CoM is coming down: a toe that clips the
+            // edge of a step on the way up does not end the flight (Land then
+            // would hold the feet still in mid-air).
+            (_, State::Flight)
+                if tau >= js.min_flight_time
+                    && self.data.com_velocity.z <= 0.0
+                    && (s.foot_contact[0] || s.foot_contact[1]) =>
+            {
+                Some(State::Land)
+            }
             (_, State::Land) if tau >= js.land_time => Some(State::Balance),
             _ => None,
         }
@@ -496,11 +505,27 @@ impl BehaviorLayer {
                     c.com_acceleration = z;
                 }
                 c.stack = if self.behavior == Behavior::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
-                if st.upright_momentum_gain != 0.0 {
+                if st.upright_momentum_gain != 0.0 && (land || self.landed) {
                     // ẑ_p × ẑ: the axis (times the sine of the angle) that turns the pelvis upright.
                     let (w, x, y, zq) = (s.q[3], s.q[4], s.q[5], s.q[6]);
                     let up = Vector3::new(2.0 * (x * zq + w * y), 2.0 * (y * zq - w * x), 1.0 - 2.0 * (x * x + y * y));
                     c.angular_momentum = st.upright_momentum_gain * up.cross(&Vector3::z());
+                }
+                // A foot in the air (in Balance: the kick's foot that brushed
+                // the ground and bounced, a foot lifted by a push; in Land: the
+                // foot that has not yet come down, or that bounced off a bump)
+                // is lowered, flat, until its switch closes, rather than held
+                // where it is.
+                for k in 0..2 {
+                    if !s.foot_contact[k] {
+                        let target = FrameTarget {
+                            rotation: self.nominal_foot_rot[k],
+                            position: self.foot_pos(k),
+                            angular_velocity: z,
+                            linear_velocity: Vector3::new(0.0, 0.0, -st.touchdown_speed),
+                        };
+                        self.commands.feet[k] = self.track(target, z, z);
+                    }
                 }
                 if !land {
                     // A foot on the ground is turned level (about the horizontal
@@ -522,20 +547,6 @@ impl BehaviorLayer {
                             }
                         }
                     }
-                    // A foot in the air (the kick's foot that brushed the ground
-                    // and bounced, a foot lifted by a push) is lowered, flat,
-                    // until its switch closes, rather than held where it is.
-                    for k in 0..2 {
-                        if !s.foot_contact[k] {
-                            let target = FrameTarget {
-                                rotation: self.nominal_foot_rot[k],
-                                position: self.foot_pos(k),
-                                angular_velocity: z,
-                                linear_velocity: Vector3::new(0.0, 0.0, -st.touchdown_speed),
-                            };
-                            self.commands.feet[k] = self.track(target, z, z);
-                        }
-                    }
                 }
             }
             State::Shift | State::Squat => {
@@ -555,7 +566,13 @@ impl BehaviorLayer {
                 let y = Vector3::y();
                 let (target, acc, ang_acc, theta_dot, theta_ddot) = match self.state {
                     State::Lift | State::Return => {
-                        let (p, v, a) = self.mem.foot_spline.eval(tau);
+                        let (mut p, mut v, a) = self.mem.foot_spline.eval(tau);
+                        if self.state == State::Return && tau > ks.return_time {
+                            // Not down yet (the stance leg gave a little): keep
+                            // lowering the foot until its switch closes.
+                            p.z -= (tau - ks.return_time) * st.touchdown_speed;
+                            v.z = -st.touchdown_speed;
+                        }
                         let (th, thd, thdd) = self.mem.angle_spline.eval(tau);
                         let target = FrameTarget {
                             rotation: axis_angle_rotation(&y, -th) * home_rot,

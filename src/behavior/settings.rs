@@ -91,17 +91,18 @@ pub struct BehaviorSettings {
     /// Dead band of that levelling (rad): a foot tilted less is held as it is,
     /// one tilted more is turned back to this tilt. Default 0.026 (1.5°).
     pub level_tilt: f64,
-    /// Balance and Land: the desired centroidal angular momentum k_G,d = K ẑ_p × ẑ
-    /// (N·m·s per unit tilt; ẑ_p the pelvis's up axis), which turns a tilted body
-    /// back upright through momentum instead of damping k_G to zero; 0 is the
-    /// paper's k_G,d = 0. Zero when upright. Measured (`ptsc robustness --runs 100
-    /// --behavior jump --terrain flat --set upright_momentum_gain=K`): K = 0 leaves
-    /// 16–18 of 100 perturbed jumps standing pitched 10–30° with the arms creeping
-    /// (80 / 81 of 100 succeed, seeds 1 / 2); K = 5 gives 97 / 97, K = 15 96 (seed 1);
-    /// the kick on uneven courses 94 → 93 (seed 1). Not the default yet: with K = 5 the
-    /// 1 kHz flat-ground jump's landing slips more than the slippery-patch one (1385 vs
-    /// 707 sole slip steps after touchdown; `behavior_jump`'s slippery test fails), and
-    /// why flat landings slip that much (on μ = 1 ground) is not understood yet. Default 0.
+    /// After a jump's landing (Land and the Balance that follows): the desired
+    /// centroidal angular momentum k_G,d = K ẑ_p × ẑ (N·m·s per unit tilt; ẑ_p
+    /// the pelvis's up axis), which turns a body that landed tilted back upright
+    /// through momentum instead of damping k_G to zero (the paper's k_G,d = 0,
+    /// which K = 0 restores). Zero when upright. Elsewhere (the kick, balance
+    /// before a jump) k_G,d stays 0: with both feet held the body cannot turn,
+    /// so a standing tilt would ask the arms to windmill (the kick sweep drops
+    /// 94 → 93 with it on). Measured (`ptsc robustness --runs 100 --behavior
+    /// jump --set upright_momentum_gain=K`): K = 0 leaves perturbed jumps
+    /// standing pitched 10–30° with the arms creeping (flat ground 82 of 100
+    /// succeed, the uneven course 62); K = 5 gives 98 (flat) and 99 (uneven).
+    /// Default 5.
     pub upright_momentum_gain: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
@@ -131,7 +132,7 @@ impl Default for BehaviorSettings {
             level_kp: 30.0,
             level_kd: 10.0,
             level_tilt: 0.026,
-            upright_momentum_gain: 0.0,
+            upright_momentum_gain: 5.0,
             kick: KickSettings::default(),
             jump: JumpSettings::default(),
         }

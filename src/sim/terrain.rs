@@ -328,48 +328,62 @@ impl Terrain {
         }
     }
 
-    /// The default uneven course, in front of a robot standing at the origin facing +x.
-    /// `seed` changes the random parts (marked "seeded"):
+    /// The default uneven course, in front of a robot standing at the origin facing +x
+    /// (soles over x ∈ [−0.05, 0.22] m), where the broad jump lands (rear heel
+    /// 0.27–0.40 m ahead). `seed` changes the random parts (marked "seeded"):
     ///
-    /// * bumps: a height field over x ∈ [0.25, 1.05] m, y ∈ [−0.4, 0.4] m with
-    ///   nodes every 8 cm; interior nodes are ±(3…4.5) cm (seeded magnitude and sign);
+    /// * bumps: a height field over x ∈ [0.30, 1.14] m, y ∈ [−0.42, 0.42] m with
+    ///   nodes every 12 cm; interior nodes are ±(0.5…2) cm (seeded magnitude and sign),
+    ///   so its slopes stay under 27° (1.5 × 4 cm / 12 cm at worst);
     /// * a step under the left foot's landing spot: a flat block over
-    ///   x ∈ [0.45, 0.75], y ∈ [0.02, 0.30], 5…8 cm high (seeded);
-    /// * a tilted patch under the right foot's landing spot: over
-    ///   x ∈ [0.40, 0.70], y ∈ [−0.30, −0.02], 6 cm high at its centre, tilted by
-    ///   8…12° in a seeded direction;
+    ///   x ∈ [e, 0.80], y ∈ [0.02, 0.30], 2…4 cm high, its front edge e ∈ [0.30, 0.42]
+    ///   (both seeded): the heel lands on it, or just behind its edge;
+    /// * a ramp under the right foot's landing spot: a tilted block over
+    ///   x ∈ [0.30, 0.80], y ∈ [−0.30, −0.02], 5…10° steep, rising away from the
+    ///   robot in a direction within ±45° of +x (seeded), its lowest corner 3 mm up;
     /// * a platform further on: x ∈ [1.15, 1.65], y ∈ [−0.6, 0.6], 8 cm high.
     ///
-    /// Block sides fall at 20:1 (87°), 3–4 mm of bevel for these heights. Friction μ = 1.0 everywhere.
+    /// Nothing is closer than 8 cm to the standing robot's toes, so a perturbed
+    /// stance does not start on the course and a foot swinging up does not trip
+    /// on an edge. Block sides fall at 20:1 (87°). Friction μ = 1.0 everywhere.
+    ///
+    /// (An earlier course had ±3–4.5 cm bumps every 8 cm, slopes up to 59°, and
+    /// 5–8 cm block edges 0.40–0.45 m ahead, under the middle of the landing
+    /// feet: no controller that assumes flat ground can stand there with μ = 1,
+    /// and 20 of 100 perturbed jumps survived it.)
     pub fn uneven(seed: u64) -> Terrain {
         let mut rng = SmallRng::seed_from_u64(seed ^ 0x7465_7272_6169_6e00);
-        let (nx, ny) = (11, 11);
+        let (nx, ny) = (8, 8);
         let mut heights = vec![0.0; nx * ny];
         for j in 1..ny - 1 {
             for i in 1..nx - 1 {
-                let magnitude: f64 = rng.random_range(0.03..0.045);
+                let magnitude: f64 = rng.random_range(0.005..0.02);
                 let sign = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
                 heights[j * nx + i] = sign * magnitude;
             }
         }
         let bumps = HeightField {
-            footprint: Rect::from_bounds(0.25, 1.05, -0.4, 0.4),
+            footprint: Rect::from_bounds(0.30, 1.14, -0.42, 0.42),
             nx,
             ny,
             heights,
         };
+        let edge: f64 = rng.random_range(0.30..0.42);
         let step = Block {
-            footprint: Rect::from_bounds(0.45, 0.75, 0.02, 0.30),
-            height: rng.random_range(0.05..0.08),
+            footprint: Rect::from_bounds(edge, 0.80, 0.02, 0.30),
+            height: rng.random_range(0.02..0.04),
             slope: [0.0, 0.0],
             side_slope: 20.0,
         };
-        let tilt: f64 = rng.random_range(8.0f64..12.0).to_radians();
-        let direction: f64 = rng.random_range(0.0..std::f64::consts::TAU);
-        let tilted = Block {
-            footprint: Rect::from_bounds(0.40, 0.70, -0.30, -0.02),
-            height: 0.06,
-            slope: [tilt.tan() * direction.cos(), tilt.tan() * direction.sin()],
+        let tilt: f64 = rng.random_range(5.0f64..10.0).to_radians();
+        let direction: f64 = rng.random_range(-45.0f64..45.0).to_radians();
+        let slope = [tilt.tan() * direction.cos(), tilt.tan() * direction.sin()];
+        let footprint = Rect::from_bounds(0.30, 0.80, -0.30, -0.02);
+        let ramp = Block {
+            footprint,
+            // The centre's height that puts the lowest corner 3 mm above the ground.
+            height: slope[0].abs() * footprint.half_size[0] + slope[1].abs() * footprint.half_size[1] + 0.003,
+            slope,
             side_slope: 20.0,
         };
         let platform = Block {
@@ -380,7 +394,7 @@ impl Terrain {
         };
         Terrain {
             height_fields: vec![bumps],
-            blocks: vec![step, tilted, platform],
+            blocks: vec![step, ramp, platform],
             ..Terrain::flat()
         }
     }

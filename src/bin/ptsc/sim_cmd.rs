@@ -20,7 +20,7 @@ pub enum Behavior {
 pub enum TerrainArg {
     /// Level ground, μ = 1.0.
     Flat,
-    /// Bumps of ±3–4.5 cm, a 5–8 cm step and an 8–12° tilted patch 0.3–0.8 m ahead (seeded).
+    /// Bumps of ±0.5–2 cm, a 2–4 cm step and a 5–10° ramp 0.3–0.8 m ahead (seeded).
     Uneven,
     /// Level ground with a μ = 0.4 patch 0.25–0.95 m ahead.
     Slippery,
