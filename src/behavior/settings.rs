@@ -99,10 +99,10 @@ pub struct BehaviorSettings {
     /// before a jump) k_G,d stays 0: with both feet held the body cannot turn,
     /// so a standing tilt would ask the arms to windmill (the kick sweep drops
     /// 94 → 93 with it on). Measured (`ptsc robustness --runs 100 --behavior
-    /// jump --set upright_momentum_gain=K`): K = 0 leaves perturbed jumps
-    /// standing pitched 10–30° with the arms creeping (flat ground 82 of 100
-    /// succeed, the uneven course 62); K = 5 gives 98 (flat) and 99 (uneven).
-    /// Default 5.
+    /// jump [--terrain flat] --set upright_momentum_gain=K`): K = 0 leaves
+    /// perturbed jumps standing pitched 10–30° with the arms creeping (83 of 100
+    /// succeed on flat ground, 83 on uneven courses); K = 5 gives 99 / 99
+    /// (seed 1) and 98 / 99 (seed 2). Default 5.
     pub upright_momentum_gain: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,

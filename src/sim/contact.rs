@@ -15,8 +15,7 @@
 //!   on first touch) f_t = −k_t·δ − b_t·v_t, with δ the tangential part of
 //!   p − a. If |f_t| > μ·f_n the force is scaled onto the friction cone and the
 //!   anchor slides to where the spring alone gives exactly that force
-//!   (a ← s + f_t/k_t, s the surface point), and the point is flagged slipping
-//!   (if the excess is more than rounding, see [`SLIP_TOLERANCE`]).
+//!   (a ← s + f_t/k_t, s the surface point), and the point is flagged slipping.
 //!   The anchor is forgotten when the point leaves the surface.
 
 use super::settings::{BodyPoints, ContactPoints, ContactSettings, FootPoints, NormalModel, FOOT_CORNER_SUFFIXES};
@@ -64,16 +63,9 @@ pub struct ContactOutput {
     /// Penetration depth along the normal (m), 0 when not in contact.
     pub penetration: f64,
     pub in_contact: bool,
-    /// The friction force is on the cone (|f_t| = μ·f_n) and the anchor slid
-    /// (the spring force exceeded the cone by more than [`SLIP_TOLERANCE`]).
+    /// The friction force is on the cone (|f_t| = μ·f_n) and the anchor slid.
     pub slipping: bool,
 }
-
-/// Relative excess over the friction cone below which a point on the cone is
-/// not flagged as slipping: far above the rounding of recomputing a stretched
-/// spring's force (~1e-13), far below any real slide (a point creeping by
-/// 1 nm per step under 80 N exceeds the cone by ~1e-6).
-pub const SLIP_TOLERANCE: f64 = 1e-9;
 
 /// The persistent per-point state: the stick anchor.
 #[derive(Clone, Copy, Debug, Default)]
@@ -450,13 +442,8 @@ impl ContactPass<'_> {
         let mut ft = -delta * s.tangential_stiffness - vt * (damping_scale * s.tangential_damping);
         let limit = self.terrain.friction(centre.x, centre.y) * fn_;
         let norm = ft.norm();
-        let on_cone = norm > limit;
-        // A point that slid and then stopped keeps its spring stretched to
-        // exactly the cone; recomputing that force each step lands on either
-        // side of μ·f_n by rounding. Only a real excess (the anchor sliding by
-        // more than ~1e-9 of the spring's stretch) is a slip.
-        let slipping = norm > limit * (1.0 + SLIP_TOLERANCE);
-        if on_cone {
+        let slipping = norm > limit;
+        if slipping {
             ft *= if norm > 0.0 { limit / norm } else { 0.0 };
             // Slide the anchor so the spring alone gives the force on the cone.
             anchor.point = if s.tangential_stiffness > 0.0 {

@@ -123,7 +123,7 @@ mod settings;
 mod simulator;
 mod terrain;
 
-pub use contact::{ContactKind, ContactOutput, ContactPoint, SLIP_TOLERANCE};
+pub use contact::{ContactKind, ContactOutput, ContactPoint};
 pub use output::{SimStatus, StepOutput};
 pub use push::{Push, MAX_PUSHES};
 pub use settings::{
