@@ -566,13 +566,7 @@ impl BehaviorLayer {
                 let y = Vector3::y();
                 let (target, acc, ang_acc, theta_dot, theta_ddot) = match self.state {
                     State::Lift | State::Return => {
-                        let (mut p, mut v, a) = self.mem.foot_spline.eval(tau);
-                        if self.state == State::Return && tau > ks.return_time {
-                            // Not down yet (the stance leg gave a little): keep
-                            // lowering the foot until its switch closes.
-                            p.z -= (tau - ks.return_time) * st.touchdown_speed;
-                            v.z = -st.touchdown_speed;
-                        }
+                        let (p, v, a) = self.mem.foot_spline.eval(tau);
                         let (th, thd, thdd) = self.mem.angle_spline.eval(tau);
                         let target = FrameTarget {
                             rotation: axis_angle_rotation(&y, -th) * home_rot,

@@ -97,8 +97,8 @@ pub struct BehaviorSettings {
     /// through momentum instead of damping k_G to zero (the paper's k_G,d = 0,
     /// which K = 0 restores). Zero when upright. Elsewhere (the kick, balance
     /// before a jump) k_G,d stays 0: with both feet held the body cannot turn,
-    /// so a standing tilt would ask the arms to windmill (the kick sweep drops
-    /// 94 → 93 with it on). Measured (`ptsc robustness --runs 100 --behavior
+    /// so a standing tilt would ask the arms to windmill (with it on there too,
+    /// the kick sweep made 93 of 100 instead of 94). Measured (`ptsc robustness --runs 100 --behavior
     /// jump [--terrain flat] --set upright_momentum_gain=K`): K = 0 leaves
     /// perturbed jumps standing pitched 10–30° with the arms creeping (83 of 100
     /// succeed on flat ground, 83 on uneven courses); K = 5 gives 99 / 99

@@ -349,8 +349,7 @@ impl Terrain {
     ///
     /// (An earlier course had ±3–4.5 cm bumps every 8 cm, slopes up to 59°, and
     /// 5–8 cm block edges 0.40–0.45 m ahead, under the middle of the landing
-    /// feet: no controller that assumes flat ground can stand there with μ = 1,
-    /// and 20 of 100 perturbed jumps survived it.)
+    /// feet: no controller that assumes flat ground can stand there with μ = 1.)
     pub fn uneven(seed: u64) -> Terrain {
         let mut rng = SmallRng::seed_from_u64(seed ^ 0x7465_7272_6169_6e00);
         let (nx, ny) = (8, 8);
