@@ -72,6 +72,17 @@ fn jump_lands_and_balances_at_200_hz_and_arms_swing() {
     assert!(locked.torso_pitch_excursion_deg > free.torso_pitch_excursion_deg, "locked {locked:?} free {free:?}");
 }
 
+/// Fig. 9 at 1 kHz too: with the arms pinned the torso rotates more during thrust.
+#[test]
+fn locked_arms_pitch_the_torso_more_in_thrust_at_1_khz() {
+    let (free, locked) = (jump(1000.0, false), jump(1000.0, true));
+    eprintln!(
+        "1 kHz torso pitch excursion in Thrust: free {:.2} deg, locked {:.2} deg",
+        free.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg
+    );
+    assert!(locked.torso_pitch_excursion_deg > free.torso_pitch_excursion_deg, "locked {locked:?} free {free:?}");
+}
+
 fn jump_on(hz: f64, terrain: ptsc::sim::TerrainKind, seed: u64) -> RunSummary {
     let s = ScenarioSettings {
         world: WorldSettings { control_hz: hz, terrain, terrain_seed: seed, ..WorldSettings::default() },

@@ -209,10 +209,7 @@ impl BehaviorLayer {
         self.behavior = behavior;
         self.done = behavior == Behavior::Balance;
         self.landed = false;
-        self.commands.stack = match behavior {
-            Behavior::Kick => HumanoidStack::Kick,
-            _ => HumanoidStack::Balance,
-        };
+        self.commands.stack = HumanoidStack::Balance;
         // The desired CoM starts where the CoM is.
         self.commands.com = self.data.com;
         self.enter(State::Balance, sensors);
@@ -260,6 +257,7 @@ impl BehaviorLayer {
 
     fn enter(&mut self, state: State, s: &Sensors) {
         let t = s.t;
+        let previous = self.state;
         self.state = state;
         self.state_start = t;
         let com_d = self.commands.com;
@@ -267,9 +265,18 @@ impl BehaviorLayer {
         let js = self.settings.jump.clone();
         match state {
             State::Balance => {
-                let goal = self.balance_goal(s.foot_contact, 0.0);
+                // The CoM goal starts over the feet in contact; after the kick,
+                // over the stance foot alone: the kicking foot, whose switch has
+                // just closed, joins the goal after `contact_debounce` like any
+                // later touchdown, so the CoM is not sent over a foot that only
+                // grazes the ground.
+                let mut mask = s.foot_contact;
+                if previous == State::Return {
+                    mask[self.kick_feet().0] = false;
+                }
+                let goal = self.balance_goal(mask, 0.0);
                 self.mem.com_offset = com_d - goal;
-                self.mem.goal_mask = s.foot_contact;
+                self.mem.goal_mask = mask;
                 self.mem.candidate_mask = s.foot_contact;
                 self.mem.candidate_since = t;
                 self.mem.blend_start = t;
@@ -504,7 +511,7 @@ impl BehaviorLayer {
                     c.com_velocity = z;
                     c.com_acceleration = z;
                 }
-                c.stack = if self.behavior == Behavior::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
+                c.stack = HumanoidStack::Balance;
                 if st.upright_momentum_gain != 0.0 && (land || self.landed) {
                     // ẑ_p × ẑ: the axis (times the sine of the angle) that turns the pelvis upright.
                     let (w, x, y, zq) = (s.q[3], s.q[4], s.q[5], s.q[6]);
@@ -659,6 +666,15 @@ impl BehaviorLayer {
                 c.com_acceleration = g;
                 c.stack = HumanoidStack::Flight;
             }
+        }
+        if self.behavior == Behavior::Kick {
+            // The kick's states: (1) feet, (2) linear momentum, (3) pose and
+            // angular momentum (Fig. 5); its Balance before and after, the
+            // balance priorities: with only the linear momentum above the pose,
+            // the perturbed kicks that came back to Balance on the kick's stack
+            // tipped over while the CoM moved back to the middle.
+            let balance = self.state == State::Balance;
+            self.commands.stack = if balance { HumanoidStack::Balance } else { HumanoidStack::Kick };
         }
         if self.state != State::Flight && self.behavior == Behavior::Jump {
             // The stance states (Squat, Thrust, Land) and the Balance before the

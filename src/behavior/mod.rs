@@ -12,8 +12,9 @@
 //! No upper-body motion is authored: the pose task's nominal configuration,
 //! gains and weights are set once, when the controller is built, and never
 //! touched by any state (`tests/behavior_arms.rs` asserts it); arm motion
-//! emerges from momentum control. With [`BehaviorSettings::arms_locked`] the
-//! arm rows get a high pose weight instead (Fig. 9's comparison).
+//! emerges from momentum control. With [`BehaviorSettings::arms_locked`] a
+//! joint task in the first priority level pins the arms instead (Fig. 9's
+//! comparison).
 //!
 //! Conventions: the robot faces +x; sagittal angles are in the x-z plane;
 //! the kick's virtual-leg angle θ is measured from the downward vertical,
@@ -142,7 +143,8 @@ pub fn humanoid_gains(settings: &BehaviorSettings) -> HumanoidGains {
         angular_momentum_kd: settings.angular_momentum_kd,
         pose_kp: settings.pose_kp,
         pose_kd: settings.pose_kd,
-        arm_weight: if settings.arms_locked { settings.locked_arm_weight } else { settings.arm_weight },
+        arm_weight: settings.arm_weight,
+        lock_arms: settings.arms_locked,
     }
 }
 

@@ -51,9 +51,10 @@ pub struct BehaviorSettings {
     /// returning foot then lands ~0.4 m behind at 1 kHz, and whole turns in the jump).
     /// Constant in every state of every behavior.
     pub arm_weight: f64,
-    /// Pose weight of the arm rows with `arms_locked` (Fig. 9's comparison). Default 100.
-    pub locked_arm_weight: f64,
-    /// Pin the arms to the nominal pose (the weight above). Default false.
+    /// Pin the arms to the nominal pose (Fig. 9's comparison): a joint task on
+    /// the shoulders and elbows, PD with the pose gains, in the first priority
+    /// level with the feet, so that the momentum tasks below cannot use them.
+    /// Default false.
     pub arms_locked: bool,
     /// PD of a foot that follows a trajectory, eqs. (24)-(25) (1/s², 1/s). Default 200, 28.
     pub swing_kp: f64,
@@ -85,7 +86,11 @@ pub struct BehaviorSettings {
     /// rotation they landed with; and the jump's 200 Hz runs on flat and uneven
     /// ground are sensitive enough to change outcome with it (the
     /// locked-vs-free torso comparison flips, uneven seed 2 stops settling), so
-    /// balance and the jump hold their feet as before. Default 30, 10.
+    /// balance and the jump hold their feet as before. Default 60, 20: with
+    /// 30, 10 feet that came back from the kick on an edge rocked (the CoP
+    /// jumping between heel and toe) until the robot fell; the kick sweep
+    /// (`ptsc robustness --behavior kick --set level_kp=30 --set level_kd=10`)
+    /// then makes 97 / 94 of 100 (seeds 1 / 2) instead of 99 / 97.
     pub level_kp: f64,
     pub level_kd: f64,
     /// Dead band of that levelling (rad): a foot tilted less is held as it is,
@@ -120,7 +125,6 @@ impl Default for BehaviorSettings {
             pose_kp: 60.0,
             pose_kd: 15.0,
             arm_weight: 0.3,
-            locked_arm_weight: 100.0,
             arms_locked: false,
             swing_kp: 200.0,
             swing_kd: 28.0,
@@ -129,8 +133,8 @@ impl Default for BehaviorSettings {
             touchdown_speed: 0.15,
             support_kp: 100.0,
             support_kd: 20.0,
-            level_kp: 30.0,
-            level_kd: 10.0,
+            level_kp: 60.0,
+            level_kd: 20.0,
             level_tilt: 0.026,
             upright_momentum_gain: 5.0,
             kick: KickSettings::default(),
@@ -362,7 +366,6 @@ impl BehaviorSettings {
             "pose_kp" => &mut b.pose_kp,
             "pose_kd" => &mut b.pose_kd,
             "arm_weight" => &mut b.arm_weight,
-            "locked_arm_weight" => &mut b.locked_arm_weight,
             "swing_kp" => &mut b.swing_kp,
             "swing_kd" => &mut b.swing_kd,
             "settle_time" => &mut b.settle_time,
@@ -433,7 +436,6 @@ impl BehaviorSettings {
             ("pose_kp", self.pose_kp),
             ("pose_kd", self.pose_kd),
             ("arm_weight", self.arm_weight),
-            ("locked_arm_weight", self.locked_arm_weight),
             ("swing_kp", self.swing_kp),
             ("swing_kd", self.swing_kd),
             ("contact_debounce", self.contact_debounce),

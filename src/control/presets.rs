@@ -25,6 +25,9 @@ pub struct HumanoidTasks {
     pub linear_momentum: TaskId,
     pub angular_momentum: TaskId,
     pub pose: TaskId,
+    /// With [`HumanoidGains::lock_arms`]: the arm joints' PD to the nominal
+    /// pose, in the first level with the feet, so that no lower level can move them.
+    pub arms: Option<TaskId>,
 }
 
 /// Gains and weights of the humanoid preset.
@@ -43,11 +46,14 @@ pub struct HumanoidGains {
     pub pose_kd: f64,
     /// Pose weight of arm joints (shoulders, elbows) relative to 1 for the rest. Default 0.1.
     pub arm_weight: f64,
+    /// Pin the arms: a joint task on the shoulders and elbows (pose gains,
+    /// toward the nominal pose) in the first priority level. Default false.
+    pub lock_arms: bool,
 }
 
 impl Default for HumanoidGains {
     fn default() -> Self {
-        HumanoidGains { foot_kp: 100.0, foot_kd: 20.0, com_kp: 40.0, com_kd: 12.0, angular_momentum_kd: 10.0, pose_kp: 60.0, pose_kd: 15.0, arm_weight: 0.1 }
+        HumanoidGains { foot_kp: 100.0, foot_kd: 20.0, com_kp: 40.0, com_kd: 12.0, angular_momentum_kd: 10.0, pose_kp: 60.0, pose_kd: 15.0, arm_weight: 0.1, lock_arms: false }
     }
 }
 
@@ -74,16 +80,27 @@ pub fn humanoid_controller(
     let linear_momentum = c.add_task(model, Task::linear_momentum("linear_momentum").with_gains(gains.com_kp, gains.com_kd))?;
     let angular_momentum = c.add_task(model, Task::angular_momentum("angular_momentum").with_gains(0.0, gains.angular_momentum_kd))?;
     let mut pose = Task::pose(model, "pose", nominal)?.with_gains(gains.pose_kp, gains.pose_kd);
+    let is_arm = |d: usize| {
+        let j = &model.bodies[model.dof_body[d]].joint;
+        j.kind != JointKind::Free && (j.name.contains("shoulder") || j.name.contains("elbow"))
+    };
+    let mut arm_dofs = Vec::new();
     if let super::TaskKind::Pose { dofs, .. } = &pose.kind {
         for (r, &d) in dofs.iter().enumerate() {
-            let j = &model.bodies[model.dof_body[d]].joint;
-            if j.kind != JointKind::Free && (j.name.contains("shoulder") || j.name.contains("elbow")) {
+            if is_arm(d) {
                 pose.weights[r] = gains.arm_weight;
+                arm_dofs.push(d);
             }
         }
     }
+    let arms = if gains.lock_arms {
+        let arms = Task::pose_of_dofs(model, "arms", nominal, arm_dofs)?.with_gains(gains.pose_kp, gains.pose_kd);
+        Some(c.add_task(model, arms)?)
+    } else {
+        None
+    };
     let pose = c.add_task(model, pose)?;
-    let ids = HumanoidTasks { left_foot, right_foot, linear_momentum, angular_momentum, pose };
+    let ids = HumanoidTasks { left_foot, right_foot, linear_momentum, angular_momentum, pose, arms };
     c.set_stack(model, humanoid_stack(&ids, stack))?;
     Ok((c, ids))
 }
@@ -97,11 +114,12 @@ pub fn humanoid_stack(ids: &HumanoidTasks, stack: HumanoidStack) -> PriorityStac
 /// slices, without allocating: for [`Controller::set_stack_levels`] and for
 /// comparing with the current stack in the control loop.
 pub fn with_humanoid_stack_levels<R>(ids: &HumanoidTasks, stack: HumanoidStack, f: impl FnOnce(&[&[TaskId]]) -> R) -> R {
-    let feet = [ids.left_foot, ids.right_foot];
+    let feet_and_arms = [ids.left_foot, ids.right_foot, ids.arms.unwrap_or(ids.pose)];
+    let feet = &feet_and_arms[..if ids.arms.is_some() { 3 } else { 2 }];
     match stack {
-        HumanoidStack::Balance => f(&[&feet, &[ids.angular_momentum, ids.linear_momentum], &[ids.pose]]),
-        HumanoidStack::Kick => f(&[&feet, &[ids.linear_momentum], &[ids.pose, ids.angular_momentum]]),
-        HumanoidStack::Flight => f(&[&feet, &[ids.pose]]),
+        HumanoidStack::Balance => f(&[feet, &[ids.angular_momentum, ids.linear_momentum], &[ids.pose]]),
+        HumanoidStack::Kick => f(&[feet, &[ids.linear_momentum], &[ids.pose, ids.angular_momentum]]),
+        HumanoidStack::Flight => f(&[feet, &[ids.pose]]),
     }
 }
 

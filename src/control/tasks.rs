@@ -128,6 +128,22 @@ impl Task {
         Ok(Self::with_kind(name, TaskKind::Pose { dofs, target_q: nominal.to_vec(), target_v: vec![0.0; model.nv] }, dim))
     }
 
+    /// A pose task over some joints only: `dofs` lists whole joints' dofs in
+    /// model order (a ball joint's three together), as [`Task::pose`] would.
+    pub fn pose_of_dofs(model: &Model, name: &str, nominal: &[f64], dofs: Vec<usize>) -> Result<Task, ControlError> {
+        let mut task = Task::pose(model, name, nominal)?;
+        let TaskKind::Pose { dofs: all, .. } = &task.kind else { unreachable!("Task::pose makes a pose task") };
+        let mut in_order = all.iter().filter(|d| dofs.contains(d));
+        if dofs.is_empty() || dofs.iter().any(|d| in_order.next() != Some(d)) {
+            return Err(task_error(name, format!("dofs {dofs:?} are not whole joints in model order")));
+        }
+        let dim = dofs.len();
+        if let TaskKind::Pose { dofs: d, .. } = &mut task.kind {
+            *d = dofs;
+        }
+        Ok(Self::with_kind(name, task.kind, dim))
+    }
+
     /// Number of rows.
     pub fn dim(&self) -> usize {
         match &self.kind {
