@@ -87,19 +87,21 @@ fn stands_ten_seconds_without_drift_or_slip_at_1_khz() {
 /// balanced at the end) and a huge one must be seen as a fall.
 #[test]
 fn pushes_on_the_pelvis_are_recovered_and_a_huge_one_is_a_fall() {
-    let sweep = PushSweepSettings {
-        scenario: ScenarioSettings {
-            world: WorldSettings { control_hz: 200.0, ..WorldSettings::default() },
-            ..PushSweepSettings::default().scenario
-        },
-        ..PushSweepSettings::default()
-    };
-    for (name, dir, ns) in [("forward", [1.0, 0.0, 0.0], 12.0), ("backward", [-1.0, 0.0, 0.0], 15.0), ("sideways", [0.0, 1.0, 0.0], 15.0)] {
-        let r = push_run(&sweep, dir, ns).unwrap();
-        eprintln!("push {name} {ns} N·s: success {} fell {} held {:.2}", r.success, r.fell, r.balanced_time_s);
-        assert!(r.success && !r.fell, "a {ns} N·s push {name} was not recovered: {r:?}");
+    for hz in [200.0, 1000.0] {
+        let sweep = PushSweepSettings {
+            scenario: ScenarioSettings {
+                world: WorldSettings { control_hz: hz, ..WorldSettings::default() },
+                ..PushSweepSettings::default().scenario
+            },
+            ..PushSweepSettings::default()
+        };
+        for (name, dir, ns) in [("forward", [1.0, 0.0, 0.0], 12.0), ("backward", [-1.0, 0.0, 0.0], 15.0), ("sideways", [0.0, 1.0, 0.0], 15.0)] {
+            let r = push_run(&sweep, dir, ns).unwrap();
+            eprintln!("{hz} Hz: push {name} {ns} N·s: success {} fell {} held {:.2}", r.success, r.fell, r.balanced_time_s);
+            assert!(r.success && !r.fell, "{hz} Hz: a {ns} N·s push {name} was not recovered: {r:?}");
+        }
+        let r = push_run(&sweep, [1.0, 0.0, 0.0], 60.0).unwrap();
+        eprintln!("{hz} Hz: push forward 60 N·s: success {} fell {}", r.success, r.fell);
+        assert!(!r.success && r.fell, "{hz} Hz: a 60 N·s push forward was not detected as a fall: {r:?}");
     }
-    let r = push_run(&sweep, [1.0, 0.0, 0.0], 60.0).unwrap();
-    eprintln!("push forward 60 N·s: success {} fell {}", r.success, r.fell);
-    assert!(!r.success && r.fell, "a 60 N·s push forward was not detected as a fall: {r:?}");
 }

@@ -90,7 +90,7 @@ pub struct BehaviorSettings {
     /// 30, 10 feet that came back from the kick on an edge rocked (the CoP
     /// jumping between heel and toe) until the robot fell; the kick sweep
     /// (`ptsc robustness --behavior kick --set level_kp=30 --set level_kd=10`)
-    /// then makes 97 / 94 of 100 (seeds 1 / 2) instead of 99 / 97.
+    /// then makes 98 / 94 of 100 (seeds 1 / 2) instead of 98 / 97.
     pub level_kp: f64,
     pub level_kd: f64,
     /// Dead band of that levelling (rad): a foot tilted less is held as it is,
