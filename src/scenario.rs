@@ -157,6 +157,10 @@ pub struct RunSummary {
     /// The same, counted from the first touchdown of a jump (its first Land
     /// state) on; 0 for the other behaviors.
     pub slip_steps_after_touchdown: u64,
+    /// How far the feet slid after a jump's landing: the largest horizontal
+    /// displacement of a sole corner from the first instant both foot switches
+    /// are closed in Land to the end of the run (m); NaN for the other behaviors.
+    pub sole_slide_after_touchdown_m: f64,
     /// The simulator's ground friction outside patches and the controller's assumed μ.
     pub ground_friction: f64,
     pub controller_friction: f64,
@@ -175,6 +179,19 @@ fn rear_heel_x(world: &mut World) -> f64 {
     let model = world.model().clone();
     let pos = world.site_positions();
     model.sites.iter().enumerate().filter(|(_, s)| s.name.contains("heel")).map(|(k, _)| pos[3 * k]).fold(f64::INFINITY, f64::min)
+}
+
+/// Horizontal positions of the sole corner sites (heels and toes), in site order.
+fn sole_corners_xy(world: &mut World) -> Vec<[f64; 2]> {
+    let model = world.model().clone();
+    let pos = world.site_positions();
+    model
+        .sites
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.name.contains("heel") || s.name.contains("toe"))
+        .map(|(k, _)| [pos[3 * k], pos[3 * k + 1]])
+        .collect()
 }
 
 /// Runs the scenario; returns the summary, the recorded telemetry rows
@@ -199,6 +216,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let mut max_drift = 0.0f64;
     let mut pushed = vec![false; settings.pushes.len()];
     let mut touchdown_slip0: Option<u64> = None;
+    let mut landed_corners: Option<Vec<[f64; 2]>> = None;
     world.trigger(settings.behavior)?;
     let key_state = match settings.behavior {
         Behavior::Jump => Some(State::Thrust as usize as f64),
@@ -265,6 +283,9 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         if touchdown_slip0.is_none() && world.state_name() == State::Land.name() {
             touchdown_slip0 = Some(world.sole_slip_steps());
         }
+        if landed_corners.is_none() && world.state_name() == State::Land.name() && world.foot_switches() == [true, true] {
+            landed_corners = Some(sole_corners_xy(&mut world));
+        }
         forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
         center_of_mass(&model, &mut data);
         let check = check_balance_with_fall(world.simulator(), &data, &settings.criteria, world.fell());
@@ -289,6 +310,10 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let span = |lo: f64, hi: f64| if hi >= lo { hi - lo } else { f64::NAN };
     let ws = world.settings().clone();
     let first_fall = world.first_fall();
+    let slide = landed_corners.map_or(f64::NAN, |before| {
+        let after = sole_corners_xy(&mut world);
+        before.iter().zip(&after).map(|(b, a)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max)
+    });
     let summary = RunSummary {
         behavior: settings.behavior.name().to_string(),
         success: !check.fell && held >= settings.hold - 1e-9 && world.behavior_finished(),
@@ -334,6 +359,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         slip_steps: world.sole_slip_steps(),
         slip_steps_after_trigger: world.sole_slip_steps() - slip0,
         slip_steps_after_touchdown: touchdown_slip0.map_or(0, |s0| world.sole_slip_steps() - s0),
+        sole_slide_after_touchdown_m: slide,
         ground_friction: ws.ground_friction,
         controller_friction: ws.controller_friction,
     };

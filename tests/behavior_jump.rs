@@ -112,7 +112,13 @@ fn slippery_landing(hz: f64) {
         slip.shoulder_excursion_deg.left,
         slip.shoulder_excursion_deg.right
     );
+    eprintln!(
+        "slippery jump {hz} Hz: soles slid {:.1} mm after both feet were down (flat: {:.1} mm)",
+        1e3 * slip.sole_slide_after_touchdown_m,
+        1e3 * flat.sole_slide_after_touchdown_m
+    );
     assert!(slip.success && !slip.fell, "{hz} Hz: did not recover from the slippery landing: {slip:?}");
+    assert!(slip.sole_slide_after_touchdown_m > 1e-3, "{hz} Hz: the soles did not slide on the patch: {slip:?}");
     assert!(
         slip.slip_steps_after_touchdown > flat.slip_steps_after_touchdown,
         "{hz} Hz: the feet did not slip more on the patch ({}) than on flat ground ({})",
