@@ -25,9 +25,10 @@ fn check(sum: &RunSummary) {
 }
 
 #[test]
-fn jump_lands_and_balances_at_1_khz() {
+fn jump_lands_and_balances_at_1_khz_and_arms_swing() {
     let s = jump(1000.0, false);
     check(&s);
+    assert!(s.shoulder_excursion_deg.left >= 20.0 && s.shoulder_excursion_deg.right >= 20.0, "{s:?}");
 }
 
 /// The whole loop is deterministic: the same scenario run twice in one
