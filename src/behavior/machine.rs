@@ -511,7 +511,6 @@ impl BehaviorLayer {
                     c.com_velocity = z;
                     c.com_acceleration = z;
                 }
-                c.stack = HumanoidStack::Balance;
                 if st.upright_momentum_gain != 0.0 && (land || self.landed) {
                     // ẑ_p × ẑ: the axis (times the sine of the angle) that turns the pelvis upright.
                     let (w, x, y, zq) = (s.q[3], s.q[4], s.q[5], s.q[6]);
@@ -664,25 +663,22 @@ impl BehaviorLayer {
                 c.com = c0;
                 c.com_velocity = v0;
                 c.com_acceleration = g;
-                c.stack = HumanoidStack::Flight;
             }
         }
-        if self.behavior == Behavior::Kick {
-            // The kick's states: (1) feet, (2) linear momentum, (3) pose and
-            // angular momentum (Fig. 5); its Balance before and after, the
-            // balance priorities: with only the linear momentum above the pose,
-            // the perturbed kicks that came back to Balance on the kick's stack
-            // tipped over while the CoM moved back to the middle.
-            let balance = self.state == State::Balance;
-            self.commands.stack = if balance { HumanoidStack::Balance } else { HumanoidStack::Kick };
-        }
-        if self.state != State::Flight && self.behavior == Behavior::Jump {
-            // The stance states (Squat, Thrust, Land) and the Balance before the
-            // squat: (1) feet, (2) centroidal momentum, (3) pose (Fig. 8); the
-            // Balance after a landing: `jump.landed_stack`.
-            let landed = self.state == State::Balance && self.landed;
-            self.commands.stack = if landed { js.landed_stack } else { HumanoidStack::Balance };
-        }
+        // The priorities. Balance, and the jump's stance states (Squat, Thrust,
+        // Land): (1) feet, (2) centroidal momentum, (3) pose (Fig. 8); flight:
+        // (1) feet, (2) pose; after a landing: `jump.landed_stack`. The kick's
+        // states: (1) feet, (2) linear momentum, (3) pose and angular momentum
+        // (Fig. 5), its Balance before and after on the balance priorities
+        // (with only the linear momentum above the pose, perturbed kicks that
+        // came back to Balance on the kick's stack tipped over while the CoM
+        // moved back to the middle).
+        self.commands.stack = match (self.behavior, self.state) {
+            (_, State::Flight) => HumanoidStack::Flight,
+            (Behavior::Jump, State::Balance) if self.landed => js.landed_stack,
+            (Behavior::Kick, State::Shift | State::Lift | State::Kick | State::Return) => HumanoidStack::Kick,
+            _ => HumanoidStack::Balance,
+        };
     }
 
     /// Kinematic helper for tests and reports: world positions of every foot
