@@ -84,3 +84,18 @@ fn locked_arms_do_not_swing_in_the_thrust() {
         assert!(e.left < 3.0 && e.right < 3.0, "{hz} Hz: locked shoulders moved {e:?} in thrust");
     }
 }
+
+/// A joint-subset pose task must be made of whole joints: half a ball joint, a
+/// dof out of range or a wrong order is an error, never a panic later.
+#[test]
+fn pose_of_dofs_rejects_partial_joints() {
+    use ptsc::control::Task;
+    let model = ptsc::mjcf::load_file(std::path::Path::new("models/humanoid26.xml")).unwrap();
+    let q = model.neutral();
+    let shoulder = model.joint_body("left_shoulder").unwrap();
+    let v = model.bodies[shoulder].joint.idx_v;
+    assert_eq!(Task::pose_of_dofs(&model, "arm", &q, vec![v, v + 1, v + 2]).unwrap().dim(), 3);
+    for bad in [vec![v, v + 1], vec![v + 2, v + 1, v], vec![model.nv + 3], vec![]] {
+        assert!(Task::pose_of_dofs(&model, "arm", &q, bad.clone()).is_err(), "{bad:?} accepted");
+    }
+}

@@ -114,6 +114,8 @@ pub fn humanoid_stack(ids: &HumanoidTasks, stack: HumanoidStack) -> PriorityStac
 /// slices, without allocating: for [`Controller::set_stack_levels`] and for
 /// comparing with the current stack in the control loop.
 pub fn with_humanoid_stack_levels<R>(ids: &HumanoidTasks, stack: HumanoidStack, f: impl FnOnce(&[&[TaskId]]) -> R) -> R {
+    // The first level: the feet, and the arms when locked (the third entry is
+    // only a placeholder when they are not, cut off by the slice).
     let feet_and_arms = [ids.left_foot, ids.right_foot, ids.arms.unwrap_or(ids.pose)];
     let feet = &feet_and_arms[..if ids.arms.is_some() { 3 } else { 2 }];
     match stack {

@@ -134,7 +134,14 @@ impl Task {
         let mut task = Task::pose(model, name, nominal)?;
         let TaskKind::Pose { dofs: all, .. } = &task.kind else { unreachable!("Task::pose makes a pose task") };
         let mut in_order = all.iter().filter(|d| dofs.contains(d));
-        if dofs.is_empty() || dofs.iter().any(|d| in_order.next() != Some(d)) {
+        let ordered = dofs.iter().all(|d| in_order.next() == Some(d)) && in_order.next().is_none();
+        // Every joint touched is there whole (the rows of a ball joint are evaluated together).
+        let whole = ordered && dofs.iter().all(|&d| {
+            let j = &model.bodies[model.dof_body[d]].joint;
+            let n = if j.kind == JointKind::Free { 3 } else { j.kind.nv() };
+            (j.idx_v..j.idx_v + n).all(|k| dofs.contains(&k))
+        });
+        if dofs.is_empty() || !whole {
             return Err(task_error(name, format!("dofs {dofs:?} are not whole joints in model order")));
         }
         let dim = dofs.len();
