@@ -38,16 +38,18 @@ fn control_steps_do_not_allocate() {
     let model = ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap();
     let seq = reference_sequence(&model, SequenceKind::Kick, 0.02).unwrap();
     // The dense backend (conic) allocates nothing at all; the QP has equality rows
-    // and stays with Clarabel under the dense setting too.
+    // and stays with Clarabel under the dense setting, unless `dense_equality_rows`
+    // (the null-space reduction), which allocates nothing either.
     let configs = [
-        (Formulation::Conic, SolverBackend::Clarabel),
-        (Formulation::Qp, SolverBackend::Clarabel),
-        (Formulation::Conic, SolverBackend::Dense),
-        (Formulation::Qp, SolverBackend::Dense),
+        (Formulation::Conic, SolverBackend::Clarabel, false),
+        (Formulation::Qp, SolverBackend::Clarabel, false),
+        (Formulation::Conic, SolverBackend::Dense, false),
+        (Formulation::Qp, SolverBackend::Dense, false),
+        (Formulation::Qp, SolverBackend::Dense, true),
     ];
-    for (form, solver) in configs {
+    for (form, solver, dense_equality_rows) in configs {
         let gains = HumanoidGains::default();
-        let settings = ControllerSettings { formulation: form, solver, ..ControllerSettings::default() };
+        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, ..ControllerSettings::default() };
         let (mut ctrl, ids) = humanoid_controller(&model, settings, &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
         let mut data = Data::new(&model);
         // Warm-up: builds the solvers of every support set in the sequence.
@@ -70,8 +72,8 @@ fn control_steps_do_not_allocate() {
         }
         let allocations = alloc_counter::allocations() - before;
         assert_eq!(ok, seq.len(), "{form:?} {solver:?}: every step should solve");
-        if form == Formulation::Conic && solver == SolverBackend::Dense {
-            assert_eq!(clarabel_solves, 0, "the dense backend should solve every conic level");
+        if solver == SolverBackend::Dense && (form == Formulation::Conic || dense_equality_rows) {
+            assert_eq!(clarabel_solves, 0, "the dense backend should solve every {form:?} level");
         }
         assert_eq!(
             allocations,

@@ -8,8 +8,8 @@
 //! with K_i nonnegative orthants and second-order cones (in an SOC the first
 //! entry bounds the norm of the rest), as one priority level of the conic
 //! formulation is (n ≈ 45 variables, m ≈ 60-110 rows). Zero cones are not
-//! supported: [`DenseIpm::new`] returns [`Unsupported`] and the caller uses
-//! Clarabel instead.
+//! supported here: [`DenseIpm::new`] returns [`Unsupported`], and
+//! [`super::null_space::NullSpaceIpm`] removes equality rows before calling it.
 //!
 //! # Method
 //!
@@ -303,7 +303,7 @@ impl Pattern {
 
 /// Dot product with four accumulators (lets the compiler use SIMD without reassociating).
 #[inline]
-fn dot4(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn dot4(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
     let mut acc = [0.0f64; 4];
@@ -584,6 +584,16 @@ impl DenseIpm {
     /// Primal objective ½xᵀPx + qᵀx at the last iterate.
     pub fn objective(&self) -> f64 {
         self.objective
+    }
+
+    /// The x a warm start begins from (the last solution); [`super::null_space`] maps it
+    /// into the next step's basis. Only used when the last solve succeeded.
+    pub(crate) fn warm_x_mut(&mut self) -> &mut [f64] {
+        &mut self.x
+    }
+    /// Adds time spent preparing this solver's data (e.g. a null-space reduction) to `load`.
+    pub(crate) fn add_load_time(&mut self, seconds: f64) {
+        self.profile.load += seconds;
     }
 
     /// Solves with the given values of P (upper triangle, in the pattern's slot
@@ -938,13 +948,12 @@ impl DenseIpm {
                     for r in blk.start..blk.start + blk.dim {
                         let d = 1.0 / (self.w[r] * self.w[r]);
                         let (lo, hi) = (self.pat.row_ptr[r], self.pat.row_ptr[r + 1]);
+                        // A row's columns are in increasing order: the pairs (e1, e2 ≥ e1) are the upper triangle.
                         for e1 in lo..hi {
                             let (c1, v1) = (self.pat.row_col[e1], d * self.pat.row_val[e1]);
-                            for e2 in lo..hi {
-                                let c2 = self.pat.row_col[e2];
-                                if c2 >= c1 {
-                                    nm[c1 * n + c2] += v1 * self.pat.row_val[e2];
-                                }
+                            let nrow = &mut nm[c1 * n..(c1 + 1) * n];
+                            for (&c2, &v2) in self.pat.row_col[e1..hi].iter().zip(&self.pat.row_val[e1..hi]) {
+                                nrow[c2] += v1 * v2;
                             }
                         }
                     }

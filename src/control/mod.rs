@@ -88,6 +88,7 @@ mod commands;
 mod conic;
 mod contacts;
 pub mod dense_ipm;
+pub mod null_space;
 mod operational;
 mod output;
 pub mod presets;
@@ -105,7 +106,7 @@ pub use contacts::{ContactFoot, Support};
 pub use operational::TreeCholesky;
 pub use output::{ControlOutput, ControlStatus, LevelReport, SolveStatus, Timing};
 pub use settings::{ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
-pub use solver::{ConeJson, CscJson, StandardForm};
+pub use solver::{ClarabelFactor, ConeJson, CscJson, StandardForm};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
 
@@ -784,6 +785,15 @@ impl Controller {
             }
         }
         Ok(())
+    }
+
+    /// Clarabel's KKT and factor sizes for every level of the last step's structure
+    /// (None for a level Clarabel has not solved or prepared).
+    pub fn clarabel_factors(&self) -> Vec<Option<ClarabelFactor>> {
+        match self.current {
+            Some(s) => self.structures[s].levels.iter().map(|l| l.clarabel_factor()).collect(),
+            None => Vec::new(),
+        }
     }
 
     /// Every level's problem of the last step in Clarabel's standard form, with its solution.

@@ -64,7 +64,8 @@ pub struct LevelReport {
     /// Clarabel after the dense solver did not solve the level.
     pub retried: bool,
     /// The solver whose result this is (with [`SolverBackend::Dense`] selected, a level
-    /// with equality rows or one the dense solver failed on is Clarabel's).
+    /// with equality rows (unless [`super::ControllerSettings::dense_equality_rows`]) or
+    /// one the dense solver failed on is Clarabel's).
     pub backend: SolverBackend,
     /// Not solved on its own: it was exact at the previous step and the next solved
     /// level held it at zero error (see [`super::ControllerSettings::skip_achieved_levels`]).

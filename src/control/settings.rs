@@ -89,11 +89,11 @@ pub enum SolverBackend {
     Clarabel,
     /// The crate's dense interior-point method ([`super::dense_ipm`]): normal
     /// equations N = P + AᵀW⁻²A over the level's n ≈ 45 variables, the structure
-    /// of each cone exploited. It handles nonnegative and second-order cones only:
-    /// a level with equality rows (the QP, [`ErrorVariables::Explicit`],
-    /// [`ErrorVariables::Accelerations`], [`PriorityHold::Exact`]) is solved by
-    /// Clarabel, and so is a level the dense solver does not solve to full
-    /// tolerance (reported in [`super::LevelReport::backend`] and `retried`).
+    /// of each cone exploited. A level with equality rows (the QP,
+    /// [`ErrorVariables::Explicit`], [`ErrorVariables::Accelerations`],
+    /// [`PriorityHold::Exact`]) is solved by Clarabel unless
+    /// [`ControllerSettings::dense_equality_rows`], and so is a level the dense
+    /// solver does not solve (reported in [`super::LevelReport::backend`] and `retried`).
     Dense,
 }
 
@@ -151,7 +151,8 @@ pub struct ControllerSettings {
     /// stopped at different points of a double-support optimum and the dense one's
     /// squeezed sole points to their friction limits). Clarabel stays the reference:
     /// it solves every level the dense solver does not (equality rows, or a failed
-    /// dense solve), and the conic/QP ratio is measured with Clarabel on both sides.
+    /// dense solve), and the conic/QP ratio is measured with Clarabel on both sides
+    /// (and, for comparison, with the dense solver on both: `dense_equality_rows`).
     pub solver: SolverBackend,
     /// Conic formulation (eliminated or explicit errors): ½ρ‖F_sp‖² added to the *last* level's objective
     /// (ρ in (objective units)/N²; the objective z is the level's weighted task
@@ -187,6 +188,16 @@ pub struct ControllerSettings {
     /// control`): 0.3 cuts the last level's iterations from ~12.6 to 4.7 on the kick
     /// sequence and to 9.3 on balance; 0.1 and below fail more often. Default 0.3.
     pub dense_warm_start: f64,
+    /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
+    /// with the dense solver too, after reducing them to the rows' null space
+    /// ([`super::null_space`], one Householder QR per solve); a rank-deficient E falls
+    /// back to Clarabel. For the one-solver comparison of `ptsc bench control` (the
+    /// paper ran both formulations on one solver). Off by default: on the QP it is not
+    /// faster than Clarabel (`ptsc bench control`, `qp` vs `qp_dense`), and with the
+    /// QP's squared objective the 1e-7 gap is met at task errors ~1e-4, which
+    /// Clarabel's last step happens to overshoot (the QP tests of `control_stack`
+    /// hold Clarabel's accuracy). Default false.
+    pub dense_equality_rows: bool,
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.
     pub solver_profile: bool,
@@ -213,6 +224,7 @@ impl Default for ControllerSettings {
             force_regularization: 1e-6,
             skip_achieved_levels: true,
             dense_warm_start: 0.3,
+            dense_equality_rows: false,
             solver_profile: false,
         }
     }

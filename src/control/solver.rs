@@ -10,6 +10,7 @@
 //! `presolve_enable = false` and `input_sparse_dropzeros = false`).
 
 use super::dense_ipm::{DenseIpm, DenseIpmProfile, DenseIpmSettings};
+use super::null_space::NullSpaceIpm;
 use super::output::SolveStatus;
 use super::settings::{ControllerSettings, SolverBackend};
 use clarabel::algebra::CscMatrix;
@@ -191,6 +192,18 @@ pub struct StandardForm {
     pub status: String,
 }
 
+/// Size of one level's KKT system as Clarabel factors it (its sparse LDLᵀ, QDLDL
+/// with AMD ordering): what makes a formulation cheap or dear to Clarabel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClarabelFactor {
+    /// n + m of the level's standard form, plus 2 per SOC of dimension > 4 (Clarabel's sparse expansion).
+    pub dimension: usize,
+    /// Nonzeros of the KKT matrix's upper triangle.
+    pub nnz_kkt: usize,
+    /// Nonzeros of the factor L (the fill-in is what costs time).
+    pub nnz_l: usize,
+}
+
 /// One level's problem data with a fixed structure, and its solver.
 pub(crate) struct LevelProblem {
     pub p: FixedCsc,
@@ -217,9 +230,61 @@ pub(crate) struct LevelProblem {
 /// Whether a level has a dense solver.
 enum DenseState {
     Untried,
-    /// Zero cones (equality rows): always Clarabel.
+    /// A pattern the dense solvers do not take: always Clarabel.
     Unsupported,
-    Ready(Box<DenseIpm>),
+    Ready(Box<DenseSolver>),
+}
+
+/// The dense solver of a level: [`DenseIpm`] itself, or through the null-space
+/// reduction of its equality rows ([`NullSpaceIpm`], the QP's levels).
+enum DenseSolver {
+    Plain(DenseIpm),
+    NullSpace(NullSpaceIpm),
+}
+
+impl DenseSolver {
+    fn new(level: &LevelProblem, settings: &ControllerSettings) -> Option<DenseSolver> {
+        let cones: Vec<ConeJson> = level.cones.iter().map(|c| c.json()).collect();
+        let (p, a) = (&level.p, &level.a);
+        if cones.iter().any(|c| matches!(c, ConeJson::Zero(k) if *k > 0)) {
+            if !settings.dense_equality_rows {
+                return None;
+            }
+            NullSpaceIpm::new(a.n, a.m, &p.colptr, &p.rowval, &a.colptr, &a.rowval, &cones).ok().map(DenseSolver::NullSpace)
+        } else {
+            DenseIpm::new(a.n, a.m, &p.colptr, &p.rowval, &a.colptr, &a.rowval, &cones).ok().map(DenseSolver::Plain)
+        }
+    }
+    fn solve(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
+        match self {
+            DenseSolver::Plain(d) => d.solve(p, q, a, b, st),
+            DenseSolver::NullSpace(d) => d.solve(p, q, a, b, st),
+        }
+    }
+    fn x(&self) -> &[f64] {
+        match self {
+            DenseSolver::Plain(d) => d.x(),
+            DenseSolver::NullSpace(d) => d.x(),
+        }
+    }
+    fn iterations(&self) -> u32 {
+        match self {
+            DenseSolver::Plain(d) => d.iterations(),
+            DenseSolver::NullSpace(d) => d.iterations(),
+        }
+    }
+    fn profile(&self) -> &DenseIpmProfile {
+        match self {
+            DenseSolver::Plain(d) => d.profile(),
+            DenseSolver::NullSpace(d) => d.profile(),
+        }
+    }
+    fn reset_profile(&mut self) {
+        match self {
+            DenseSolver::Plain(d) => d.reset_profile(),
+            DenseSolver::NullSpace(d) => d.reset_profile(),
+        }
+    }
 }
 
 impl LevelProblem {
@@ -263,9 +328,9 @@ impl LevelProblem {
     }
 
     /// Solves with the current values, with the backend of `settings.solver`.
-    /// Dense: the level's [`DenseIpm`] (made at the first solve); if the level has
-    /// equality rows, or the dense solver does not end in `Solved` or `AlmostSolved`, Clarabel
-    /// solves it (the latter reported as `retried`; `backend` says which solver's
+    /// Dense: the level's [`DenseIpm`] (made at the first solve; [`NullSpaceIpm`] if the
+    /// level has equality rows and `settings.dense_equality_rows`, else Clarabel); if the
+    /// dense solver does not end in `Solved` or `AlmostSolved`, Clarabel solves it (the latter reported as `retried`; `backend` says which solver's
     /// result this is). Clarabel: reuses the solver (values updated in place) when
     /// `settings.persistent_solvers`, else rebuilds it.
     /// Builds this level's solvers ahead of its first solve, so that the first
@@ -275,11 +340,7 @@ impl LevelProblem {
     /// Clarabel rejects leave it to be built at the first solve that needs it.
     pub fn prepare(&mut self, settings: &ControllerSettings) {
         if settings.solver == SolverBackend::Dense && matches!(self.dense, DenseState::Untried) {
-            let cones: Vec<ConeJson> = self.cones.iter().map(|c| c.json()).collect();
-            self.dense = match DenseIpm::new(self.a.n, self.a.m, &self.p.colptr, &self.p.rowval, &self.a.colptr, &self.a.rowval, &cones) {
-                Ok(d) => DenseState::Ready(Box::new(d)),
-                Err(_) => DenseState::Unsupported,
-            };
+            self.dense = DenseSolver::new(self, settings).map_or(DenseState::Unsupported, |d| DenseState::Ready(Box::new(d)));
         }
         let finite = self.a.nzval.iter().chain(&self.b).chain(&self.p.nzval).chain(&self.q).all(|x| x.is_finite());
         if settings.persistent_solvers && self.solver.is_none() && finite {
@@ -300,11 +361,7 @@ impl LevelProblem {
                 return self.status;
             }
             if matches!(self.dense, DenseState::Untried) {
-                let cones: Vec<ConeJson> = self.cones.iter().map(|c| c.json()).collect();
-                self.dense = match DenseIpm::new(self.a.n, self.a.m, &self.p.colptr, &self.p.rowval, &self.a.colptr, &self.a.rowval, &cones) {
-                    Ok(d) => DenseState::Ready(Box::new(d)),
-                    Err(_) => DenseState::Unsupported,
-                };
+                self.dense = DenseSolver::new(self, settings).map_or(DenseState::Unsupported, |d| DenseState::Ready(Box::new(d)));
             }
             let mut dense_iterations = 0;
             let mut attempted = false;
@@ -429,6 +486,17 @@ impl LevelProblem {
             }
         }
         self.status
+    }
+
+    /// The size of Clarabel's KKT system for this level and of its LDLᵀ factor
+    /// (None until this level has a Clarabel solver).
+    pub fn clarabel_factor(&self) -> Option<ClarabelFactor> {
+        self.solver.as_ref().map(|s| {
+            let info = &s.info.linsolver;
+            // Clarabel keeps an SOC of dimension > 4 sparse with 2 extra rows and columns.
+            let expanded = self.cones.iter().filter(|c| matches!(c, Cone::Soc(d) if *d > 4)).count();
+            ClarabelFactor { dimension: self.a.n + self.a.m + 2 * expanded, nnz_kkt: info.nnzA, nnz_l: info.nnzL }
+        })
     }
 
     /// The dense solver's profile (None if this level has none).

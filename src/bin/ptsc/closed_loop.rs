@@ -48,7 +48,8 @@ fn record(
 }
 
 /// Prints `NAME MEDIAN_US P95_US` for conic and QP and their ratio, per behavior.
-/// `solver` solves the conic levels (the QP has equality rows: always Clarabel).
+/// `solver` solves the conic levels (the QP's have equality rows: Clarabel, see
+/// `ControllerSettings::dense_equality_rows`).
 pub fn bench(control_hz: f64, solver: SolverBackend) -> Result<(), Box<dyn std::error::Error>> {
     for (name, behavior, max_time) in [("kick", Behavior::Kick, 8.0), ("jump", Behavior::Jump, 8.0), ("balance", Behavior::Balance, 2.0)] {
         let (mut conic, mut qp, fell) = record(behavior, control_hz, solver, 0.5, max_time)?;

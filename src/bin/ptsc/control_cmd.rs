@@ -170,6 +170,7 @@ pub fn time_sequence(
     let mut not_ok = 0;
     let mut parts: [Vec<f64>; 4] = Default::default();
     let mut iterations = Vec::new();
+    let mut factors: Vec<(ptsc::control::ClarabelFactor, usize)> = Vec::new();
     for pass in 0..passes.max(2) {
         for step in seq {
             apply_sequence_targets(model, &mut ctrl, &ids, &gains, step, &mut data)?;
@@ -190,6 +191,13 @@ pub fn time_sequence(
                         eprintln!("{formulation:?} t={:.3} {:?}: {:?}", step.t, out.status, out.levels.iter().map(|l| (l.status, l.iterations, l.retried)).collect::<Vec<_>>());
                     }
                 }
+                let last_level_on_clarabel = out.levels.last().is_some_and(|l| l.backend == ptsc::control::SolverBackend::Clarabel && !l.skipped);
+                if let Some(Some(f)) = ctrl.clarabel_factors().last().filter(|_| last_level_on_clarabel) {
+                    match factors.iter_mut().find(|(g, _)| g == f) {
+                        Some((_, count)) => *count += 1,
+                        None => factors.push((*f, 1)),
+                    }
+                }
             }
         }
     }
@@ -197,6 +205,7 @@ pub fn time_sequence(
     let profile = Profile {
         parts_us: parts.map(|mut p| median_p95(&mut p).0),
         mean_iterations: iterations.iter().map(|i| i / n).collect(),
+        last_level_factor: factors.iter().max_by_key(|(_, count)| *count).map(|(f, _)| *f),
     };
     Ok((samples, not_ok, profile))
 }
@@ -206,13 +215,20 @@ pub struct Profile {
     /// Medians (µs) of dynamics quantities, operational-space quantities (H⁻¹ solves, Λ, b_t), assembly, solves.
     pub parts_us: [f64; 4],
     pub mean_iterations: Vec<f64>,
+    /// Clarabel's KKT system of the last level on the most common structure of the
+    /// sequence (None if Clarabel did not solve it).
+    pub last_level_factor: Option<ptsc::control::ClarabelFactor>,
 }
 
 impl std::fmt::Display for Profile {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let [d, o, a, s] = self.parts_us;
         let its: Vec<String> = self.mean_iterations.iter().map(|i| format!("{i:.1}")).collect();
-        write!(f, "dynamics {d:.1} operational {o:.1} assembly {a:.1} solves {s:.1} µs; iterations per level {}", its.join(" / "))
+        write!(f, "dynamics {d:.1} operational {o:.1} assembly {a:.1} solves {s:.1} µs; iterations per level {}", its.join(" / "))?;
+        if let Some(k) = self.last_level_factor {
+            write!(f, "; last level's KKT (Clarabel): dimension {}, nnz {}, nnz(L) {}", k.dimension, k.nnz_kkt, k.nnz_l)?;
+        }
+        Ok(())
     }
 }
 
@@ -224,9 +240,10 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 }
 
 /// `ptsc bench control`: both sequences; conic and QP with Clarabel (and their
-/// ratio, Clarabel on both sides), then conic with the dense interior-point solver
-/// (the QP has equality rows, which the dense solver leaves to Clarabel). Same
-/// settings otherwise. `PTSC_BENCH_ONLY=conic|qp|conic_dense` runs one of them.
+/// ratio, Clarabel on both sides), then conic and QP with the dense interior-point
+/// solver (the QP's equality rows removed by its null-space reduction) and their
+/// ratio. Same settings otherwise. `PTSC_BENCH_ONLY=conic|qp|conic_dense|qp_dense`
+/// runs one of them.
 pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence, SequenceKind};
     use ptsc::control::SolverBackend;
@@ -237,12 +254,13 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             ("conic", Formulation::Conic, SolverBackend::Clarabel),
             ("qp", Formulation::Qp, SolverBackend::Clarabel),
             ("conic_dense", Formulation::Conic, SolverBackend::Dense),
+            ("qp_dense", Formulation::Qp, SolverBackend::Dense),  // with dense_equality_rows
         ];
         for (fname, form, backend) in configs {
             if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
                 continue;
             }
-            let mut base = ControllerSettings { solver: backend, ..settings.clone() };
+            let mut base = ControllerSettings { solver: backend, dense_equality_rows: fname == "qp_dense", ..settings.clone() };
             // Experiments: PTSC_FORCE_REG=ρ overrides ControllerSettings::force_regularization.
             if let Some(r) = std::env::var("PTSC_FORCE_REG").ok().and_then(|v| v.parse().ok()) {
                 base.force_regularization = r;
@@ -267,8 +285,12 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
                 );
             }
         }
-        if let (Some(c), Some(d)) = (medians.iter().find(|m| m.0 == "conic"), medians.iter().find(|m| m.0 == "conic_dense")) {
+        let find = |f: &str| medians.iter().find(|m| m.0 == f);
+        if let (Some(c), Some(d)) = (find("conic"), find("conic_dense")) {
             println!("control_speedup_{name} {:.2} {:.2}  (conic Clarabel / conic dense, median and p95)", c.1 / d.1, c.2 / d.2);
+        }
+        if let (Some(c), Some(q)) = (find("conic_dense"), find("qp_dense")) {
+            println!("control_ratio_dense_{name} {:.3} {:.3}  (conic/QP, both on the dense solver, median and p95)", c.1 / q.1, c.2 / q.2);
         }
     }
     Ok(())
