@@ -148,7 +148,7 @@ export interface TerrainGrid {
 
 /** What `benchControl(sequence, formulation, passes)` returns; times in µs, one per timed step. */
 export interface BenchControlResult {
-  sequence: "kick" | "balance"; formulation: "conic" | "qp" | "conic_dense";
+  sequence: "kick" | "balance"; formulation: "conic" | "qp" | "conic_dense" | "qp_dense";
   steps: number; timedPasses: number; notOk: number; clock: string;
   totalUs: Float64Array; dynamicsUs: Float64Array; operationalUs: Float64Array;
   assemblyUs: Float64Array; solveUs: Float64Array;
@@ -446,7 +446,8 @@ struct BenchHeader {
 ///
 /// `sequence`: "kick" or "balance"; `formulation`: a configuration of
 /// `ptsc bench control`: "conic" or "qp" (Clarabel on every level) or
-/// "conic_dense" (the dense interior-point backend); `passes`: 2..=100 passes
+/// "conic_dense" / "qp_dense" (the dense interior-point backend; the QP's equality
+/// rows by its null-space reduction, `dense_equality_rows`); `passes`: 2..=100 passes
 /// over the sequence, the first untimed (as natively: default 6). Settings are
 /// `ControllerSettings::default()` but the formulation and the solver backend,
 /// as `ptsc bench control` without flags. The sequence (1.2 s at 200 Hz) and the
@@ -466,7 +467,8 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
         "conic" => ("conic", Formulation::Conic, SolverBackend::Clarabel),
         "qp" => ("qp", Formulation::Qp, SolverBackend::Clarabel),
         "conic_dense" => ("conic_dense", Formulation::Conic, SolverBackend::Dense),
-        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp, conic_dense"))),
+        "qp_dense" => ("qp_dense", Formulation::Qp, SolverBackend::Dense),
+        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp, conic_dense, qp_dense"))),
     };
     if !(2..=100).contains(&passes) {
         return Err(JsError::new(&format!("benchControl: passes must be in 2..=100 (the first is untimed), got {passes}")));
@@ -476,7 +478,8 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
     let seq = reference_sequence(&model, kind, 0.005).map_err(js_err)?;
     let first = seq.first().ok_or_else(|| JsError::new("benchControl: empty reference sequence"))?;
     let gains = HumanoidGains::default();
-    let settings = ControllerSettings { formulation: form, solver: backend, ..ControllerSettings::default() };
+    let dense_equality_rows = formulation == "qp_dense";
+    let settings = ControllerSettings { formulation: form, solver: backend, dense_equality_rows, ..ControllerSettings::default() };
     let (mut ctrl, ids) = humanoid_controller(&model, settings, &first.q, &gains, HumanoidStack::Kick).map_err(js_err)?;
     let mut data = crate::model::Data::new(&model);
     let n = seq.len() * (passes - 1);

@@ -230,6 +230,8 @@ struct Pattern {
     row_col: Vec<usize>,
     /// A's values in row order (refilled per solve; used for nonnegative rows).
     row_val: Vec<f64>,
+    /// Per row: its columns are one contiguous range (a dense row; slices, not indices).
+    row_contiguous: Vec<bool>,
     soc_cols: Vec<usize>,
     soc_a: Vec<f64>,
 }
@@ -242,6 +244,11 @@ impl Pattern {
                 Kind::Nonneg => {
                     for r in blk.start..blk.start + blk.dim {
                         let (lo, hi) = (self.row_ptr[r], self.row_ptr[r + 1]);
+                        if self.row_contiguous[r] {
+                            let c0 = self.row_col[lo];
+                            y[r] = dot4(&self.row_val[lo..hi], &x[c0..c0 + hi - lo]);
+                            continue;
+                        }
                         let mut acc = 0.0;
                         for e in lo..hi {
                             acc += self.row_val[e] * x[self.row_col[e]];
@@ -274,7 +281,15 @@ impl Pattern {
                         if vr == 0.0 {
                             continue;
                         }
-                        for e in self.row_ptr[r]..self.row_ptr[r + 1] {
+                        let (lo, hi) = (self.row_ptr[r], self.row_ptr[r + 1]);
+                        if self.row_contiguous[r] {
+                            let c0 = self.row_col[lo];
+                            for (o, &a) in y[c0..c0 + hi - lo].iter_mut().zip(&self.row_val[lo..hi]) {
+                                *o += a * vr;
+                            }
+                            continue;
+                        }
+                        for e in lo..hi {
                             y[self.row_col[e]] += self.row_val[e] * vr;
                         }
                     }
@@ -491,11 +506,17 @@ impl DenseIpm {
             }
         }
         let ncols_total = soc_cols.len();
+        let row_contiguous: Vec<bool> = (0..m)
+            .map(|r| {
+                let cols = &row_col[row_ptr[r]..row_ptr[r + 1]];
+                cols.windows(2).all(|w| w[1] == w[0] + 1)
+            })
+            .collect();
         let max_cols = blocks.iter().map(|b| b.ncols).max().unwrap_or(0);
         Ok(DenseIpm {
             n,
             m,
-            pat: Pattern { blocks, row_ptr, row_col, row_val: vec![0.0; nnz], soc_cols, soc_a: vec![0.0; a_len] },
+            pat: Pattern { blocks, row_contiguous, row_ptr, row_col, row_val: vec![0.0; nnz], soc_cols, soc_a: vec![0.0; a_len] },
             loc: vec![0.0; max_cols],
             degree,
             a_nnz: a_rowval.len(),
@@ -948,6 +969,17 @@ impl DenseIpm {
                     for r in blk.start..blk.start + blk.dim {
                         let d = 1.0 / (self.w[r] * self.w[r]);
                         let (lo, hi) = (self.pat.row_ptr[r], self.pat.row_ptr[r + 1]);
+                        if self.pat.row_contiguous[r] {
+                            // A dense row: each of its entries adds a contiguous stretch of N's row.
+                            let (c0, vals) = (self.pat.row_col[lo], &self.pat.row_val[lo..hi]);
+                            for (i, &a1) in vals.iter().enumerate() {
+                                let (c1, v1) = (c0 + i, d * a1);
+                                for (o, &v2) in nm[c1 * n + c1..c1 * n + c0 + vals.len()].iter_mut().zip(&vals[i..]) {
+                                    *o += v1 * v2;
+                                }
+                            }
+                            continue;
+                        }
                         // A row's columns are in increasing order: the pairs (e1, e2 ≥ e1) are the upper triangle.
                         for e1 in lo..hi {
                             let (c1, v1) = (self.pat.row_col[e1], d * self.pat.row_val[e1]);

@@ -14,12 +14,18 @@
 //!     min ½yᵀ(ZᵀPZ)y + (Zᵀ(q + P x_p))ᵀy   s.t.   (A_I Z) y + s = b_I − A_I x_p,   s ∈ K_I,
 //! ```
 //!
-//! dense in y. The QR is computed once per solve (E changes every control step);
-//! a warm start carries the previous solution over as Zᵀ(x_prev − x_p) in the new
-//! basis (the duals of the inequality rows are the same rows). E must have full row
-//! rank (|R_jj| > 1e-10 · max |R_ii|), else the solve ends in
-//! [`SolveStatus::NumericalError`] and the caller falls back to Clarabel. Sized at
-//! construction; [`NullSpaceIpm::solve`] allocates nothing.
+//! dense in y. Before the QR, an equality row with a *column singleton* (a
+//! variable no other equality row has, as τ_i in its actuated row of eq. (2))
+//! is solved for that variable and the variable substituted: the QR is then
+//! only of the remaining rows over the remaining variables (for the QP's levels
+//! 18 rows over 50 variables instead of 38 over 70), and that variable's row of
+//! Z is a combination of the others'. The reduction is computed once per solve
+//! (E changes every control step); a warm start carries the previous solution
+//! over in the new basis (the duals of the inequality rows are the same rows).
+//! The remaining rows must have full row rank (|R_jj| > 1e-10 · max |R_ii|) and
+//! every singleton pivot must be nonzero (> 1e-12 of its row), else the solve
+//! ends in [`SolveStatus::NumericalError`] and the caller falls back to
+//! Clarabel. Sized at construction; [`NullSpaceIpm::solve`] allocates nothing.
 
 use super::dense_ipm::{dot4 as dot, DenseIpm, DenseIpmProfile, DenseIpmSettings, Unsupported};
 use super::output::SolveStatus;
@@ -28,36 +34,67 @@ use web_time::Instant;
 
 /// Relative size of R's smallest diagonal entry below which E counts as rank deficient.
 const RANK_TOLERANCE: f64 = 1e-10;
+/// Relative size of a singleton pivot below which it is not used.
+const PIVOT_TOLERANCE: f64 = 1e-12;
+
+/// An equality row solved for its column singleton: x_col = (d − Σ E_rj x_j) / E_r,col.
+#[derive(Clone, Debug)]
+struct Singleton {
+    /// Index of the row among the equality rows.
+    eq: usize,
+    col: usize,
+    /// Slot of E_r,col in A's values.
+    pivot_slot: usize,
+    /// The row's other entries: `single_entries[start..end]`, (slot, col).
+    start: usize,
+    end: usize,
+}
 
 /// [`DenseIpm`] for problems with equality rows, by null-space reduction.
 #[derive(Clone, Debug)]
 pub struct NullSpaceIpm {
     n: usize,
-    /// Equality rows me and free directions ny = n − me.
-    me: usize,
+    /// Free directions ny = n − (equality rows).
     ny: usize,
-    /// Inequality rows (the rows of the remaining cones, in order).
+    /// A's row of each equality row.
+    eq_rows: Vec<usize>,
+    singles: Vec<Singleton>,
+    single_entries: Vec<(usize, usize)>,
+    /// The variables not eliminated by a singleton, in order (nr of them).
+    rest: Vec<usize>,
+    /// Equality rows left for the QR (their indices among the equality rows), and
+    /// their entries (slot, index among them, position in `rest`).
+    qr_rows: Vec<usize>,
+    qr_entries: Vec<(usize, usize, usize)>,
+    /// Inequality rows (the rows of the remaining cones, in order) and A_I by rows:
+    /// per inequality row the (slot, col) of its entries.
     in_rows: Vec<usize>,
-    /// For every slot of A: (eq index, col) of an equality entry, or `usize::MAX` in the first.
-    eq_slot: Vec<(usize, usize)>,
-    /// A_I by rows: per inequality row the (slot, col) of its entries.
     in_ptr: Vec<usize>,
     in_entries: Vec<(usize, usize)>,
-    /// (row, col) of every slot of P's upper triangle.
+    /// Number of slots of A.
+    a_nnz: usize,
+    /// The variables P touches (ns of them) and P's entries as (position, position) among them.
+    p_support: Vec<usize>,
     p_entries: Vec<(usize, usize)>,
-    /// Eᵀ (n × me, column-major), overwritten by the Householder vectors; their β; R's diagonal.
+    /// Eᵀ of the QR rows (nr × me_r, column-major), overwritten by the Householder
+    /// vectors; their β; R's diagonal.
     qr: Vec<f64>,
     beta: Vec<f64>,
     r_diag: Vec<f64>,
-    /// Z (n × ny) column-major and row-major.
-    z_cols: Vec<f64>,
+    /// Z restricted to `rest` (nr × ny, column-major; orthonormal columns).
+    zr_cols: Vec<f64>,
+    /// The whole Z (n × ny, row-major) and x_p (n).
     z_rows: Vec<f64>,
     xp: Vec<f64>,
-    /// P Z (n × ny, column-major).
+    /// Singleton pivots of this solve.
+    pivots: Vec<f64>,
+    /// P on its support (ns × ns, full, row-major), P Z on it (ns × ny, row-major), ZᵀPZ (ny × ny, upper, row-major).
+    p_dense: Vec<f64>,
     pz: Vec<f64>,
+    ztpz: Vec<f64>,
     d: Vec<f64>,
     tn: Vec<f64>,
-    tn2: Vec<f64>,
+    tr: Vec<f64>,
     p_red: Vec<f64>,
     q_red: Vec<f64>,
     a_red: Vec<f64>,
@@ -72,7 +109,7 @@ pub struct NullSpaceIpm {
 impl NullSpaceIpm {
     /// A solver for the pattern of A (m × n, CSC), of P (upper triangle, CSC) and the
     /// cones in row order, at least one of them a zero cone. Fails on dimensions that do
-    /// not add up and on more equality rows than variables.
+    /// not add up and on as many equality rows as variables or more.
     pub fn new(
         n: usize,
         m: usize,
@@ -85,6 +122,9 @@ impl NullSpaceIpm {
         let bad = |msg: String| Err(Unsupported(msg));
         if a_colptr.len() != n + 1 || p_colptr.len() != n + 1 || a_colptr[n] != a_rowval.len() || p_colptr[n] != p_rowval.len() {
             return bad("inconsistent CSC pattern".into());
+        }
+        if a_rowval.iter().any(|&r| r >= m) || p_rowval.iter().any(|&r| r >= n) {
+            return bad("row index out of range".into());
         }
         // Which rows are equalities, and the remaining cones.
         let mut is_eq = vec![false; m];
@@ -107,11 +147,8 @@ impl NullSpaceIpm {
         if row != m {
             return bad(format!("cones cover {row} rows, A has {m}"));
         }
-        let eq_index: Vec<usize> = {
-            let mut next = 0;
-            is_eq.iter().map(|&e| if e { next += 1; next - 1 } else { usize::MAX }).collect()
-        };
-        let me = is_eq.iter().filter(|&&e| e).count();
+        let eq_rows: Vec<usize> = (0..m).filter(|&r| is_eq[r]).collect();
+        let me = eq_rows.len();
         if me == 0 {
             return bad("no equality rows (use DenseIpm)".into());
         }
@@ -119,25 +156,60 @@ impl NullSpaceIpm {
             return bad(format!("{me} equality rows leave nothing to optimize over {n} variables"));
         }
         let ny = n - me;
+        let mut eq_index = vec![usize::MAX; m];
+        for (j, &r) in eq_rows.iter().enumerate() {
+            eq_index[r] = j;
+        }
+        // Equality rows by rows, and each column's count of equality entries.
+        let mut eq_entries: Vec<Vec<(usize, usize)>> = vec![Vec::new(); me];
+        let mut count = vec![0usize; n];
+        for c in 0..n {
+            for k in a_colptr[c]..a_colptr[c + 1] {
+                let j = eq_index[a_rowval[k]];
+                if j != usize::MAX {
+                    eq_entries[j].push((k, c));
+                    count[c] += 1;
+                }
+            }
+        }
+        // Column singletons: at most one per row, each column used once.
+        let mut eliminated = vec![false; n];
+        let (mut singles, mut single_entries, mut qr_rows) = (Vec::new(), Vec::new(), Vec::new());
+        for (j, entries) in eq_entries.iter().enumerate() {
+            match entries.iter().find(|&&(_, c)| count[c] == 1 && !eliminated[c]) {
+                Some(&(pivot_slot, col)) => {
+                    eliminated[col] = true;
+                    let start = single_entries.len();
+                    single_entries.extend(entries.iter().filter(|&&(_, c)| c != col));
+                    singles.push(Singleton { eq: j, col, pivot_slot, start, end: single_entries.len() });
+                }
+                None => qr_rows.push(j),
+            }
+        }
+        let rest: Vec<usize> = (0..n).filter(|&c| !eliminated[c]).collect();
+        let mut rest_pos = vec![usize::MAX; n];
+        for (p, &c) in rest.iter().enumerate() {
+            rest_pos[c] = p;
+        }
+        let mut qr_entries = Vec::new();
+        for (jr, &j) in qr_rows.iter().enumerate() {
+            for &(k, c) in &eq_entries[j] {
+                // A column of a QR row is never eliminated (a singleton has no other equality row).
+                qr_entries.push((k, jr, rest_pos[c]));
+            }
+        }
+        let (nr, me_r) = (rest.len(), qr_rows.len());
+        debug_assert_eq!(nr - me_r, ny);
+        // Inequality rows, by rows.
         let in_rows: Vec<usize> = (0..m).filter(|&r| !is_eq[r]).collect();
         let mut in_index = vec![usize::MAX; m];
         for (i, &r) in in_rows.iter().enumerate() {
             in_index[r] = i;
         }
-        // Slots of A: equality entries, and A_I by rows.
-        let mut eq_slot = vec![(usize::MAX, 0); a_rowval.len()];
         let mut in_ptr = vec![0usize; in_rows.len() + 1];
-        for c in 0..n {
-            for k in a_colptr[c]..a_colptr[c + 1] {
-                let r = a_rowval[k];
-                if r >= m {
-                    return bad("A: row index out of range".into());
-                }
-                if is_eq[r] {
-                    eq_slot[k] = (eq_index[r], c);
-                } else {
-                    in_ptr[in_index[r] + 1] += 1;
-                }
+        for &r in a_rowval {
+            if !is_eq[r] {
+                in_ptr[in_index[r] + 1] += 1;
             }
         }
         for i in 0..in_rows.len() {
@@ -155,15 +227,29 @@ impl NullSpaceIpm {
                 }
             }
         }
-        let mut p_entries = Vec::with_capacity(p_rowval.len());
+        // P's support and entries.
+        let mut touched = vec![false; n];
         for c in 0..n {
             for &r in &p_rowval[p_colptr[c]..p_colptr[c + 1]] {
                 if r > c {
                     return bad("P: entries below the diagonal".into());
                 }
-                p_entries.push((r, c));
+                touched[r] = true;
+                touched[c] = true;
             }
         }
+        let p_support: Vec<usize> = (0..n).filter(|&c| touched[c]).collect();
+        let mut p_pos = vec![usize::MAX; n];
+        for (s, &c) in p_support.iter().enumerate() {
+            p_pos[c] = s;
+        }
+        let mut p_entries = Vec::with_capacity(p_rowval.len());
+        for c in 0..n {
+            for &r in &p_rowval[p_colptr[c]..p_colptr[c + 1]] {
+                p_entries.push((p_pos[r], p_pos[c]));
+            }
+        }
+        let ns = p_support.len();
         // The reduced problem is dense: A_I Z column-major, ZᵀPZ's upper triangle.
         let mi = in_rows.len();
         let red_a_colptr: Vec<usize> = (0..=ny).map(|c| c * mi).collect();
@@ -173,23 +259,32 @@ impl NullSpaceIpm {
         let inner = DenseIpm::new(ny, mi, &red_p_colptr, &red_p_rowval, &red_a_colptr, &red_a_rowval, &in_cones)?;
         Ok(NullSpaceIpm {
             n,
-            me,
             ny,
+            eq_rows,
+            pivots: vec![0.0; singles.len()],
+            singles,
+            single_entries,
+            rest,
+            qr_rows,
+            qr_entries,
             in_rows,
-            eq_slot,
             in_ptr,
             in_entries,
+            a_nnz: a_rowval.len(),
+            p_support,
             p_entries,
-            qr: vec![0.0; n * me],
-            beta: vec![0.0; me],
-            r_diag: vec![0.0; me],
-            z_cols: vec![0.0; n * ny],
+            qr: vec![0.0; nr * me_r],
+            beta: vec![0.0; me_r],
+            r_diag: vec![0.0; me_r],
+            zr_cols: vec![0.0; nr * ny],
             z_rows: vec![0.0; n * ny],
             xp: vec![0.0; n],
-            pz: vec![0.0; n * ny],
+            p_dense: vec![0.0; ns * ns],
+            pz: vec![0.0; ns * ny],
+            ztpz: vec![0.0; ny * ny],
             d: vec![0.0; me],
             tn: vec![0.0; n],
-            tn2: vec![0.0; n],
+            tr: vec![0.0; nr],
             p_red: vec![0.0; red_p_rowval.len()],
             q_red: vec![0.0; ny],
             a_red: vec![0.0; mi * ny],
@@ -213,6 +308,10 @@ impl NullSpaceIpm {
     pub fn status(&self) -> SolveStatus {
         self.status
     }
+    /// Equality rows eliminated through a column singleton, and rows left to the QR.
+    pub fn reduction_shape(&self) -> (usize, usize) {
+        (self.singles.len(), self.qr_rows.len())
+    }
     /// The reduced problem's solver profile (the reduction itself counts as `load`).
     pub fn profile(&self) -> &DenseIpmProfile {
         self.inner.profile()
@@ -230,96 +329,126 @@ impl NullSpaceIpm {
     }
 
     fn solve_inner(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
-        let (n, me, ny) = (self.n, self.me, self.ny);
-        if p.len() != self.p_entries.len() || q.len() != n || a.len() != self.eq_slot.len() || b.len() != self.in_rows.len() + me {
+        let (n, ny) = (self.n, self.ny);
+        let (nr, me_r) = (self.rest.len(), self.qr_rows.len());
+        if p.len() != self.p_entries.len() || q.len() != n || a.len() != self.a_nnz || b.len() != self.in_rows.len() + self.eq_rows.len() {
             return SolveStatus::NumericalError;
         }
         if !p.iter().chain(q).chain(a).chain(b).all(|v| v.is_finite()) {
             return SolveStatus::NonFiniteData;
         }
         let t0 = Instant::now();
-        // Eᵀ into qr (column j = equality row j), d.
+        for (dj, &r) in self.d.iter_mut().zip(&self.eq_rows) {
+            *dj = b[r];
+        }
+        // Singleton pivots.
+        for (piv, sg) in self.pivots.iter_mut().zip(&self.singles) {
+            let v = a[sg.pivot_slot];
+            let row = self.single_entries[sg.start..sg.end].iter().fold(v.abs(), |m, &(k, _)| m.max(a[k].abs()));
+            if !(v.abs() > PIVOT_TOLERANCE * row) {
+                return SolveStatus::NumericalError;
+            }
+            *piv = v;
+        }
+        // The QR rows' Eᵀ (column jr = QR row jr over `rest`).
         self.qr.iter_mut().for_each(|v| *v = 0.0);
-        for (k, &(j, c)) in self.eq_slot.iter().enumerate() {
-            if j != usize::MAX {
-                self.qr[j * n + c] = a[k];
-            }
+        for &(k, jr, pos) in &self.qr_entries {
+            self.qr[jr * nr + pos] = a[k];
         }
-        {
-            let mut j = 0;
-            let mut in_i = 0;
-            for r in 0..self.in_rows.len() + me {
-                if in_i < self.in_rows.len() && self.in_rows[in_i] == r {
-                    in_i += 1;
-                } else {
-                    self.d[j] = b[r];
-                    j += 1;
-                }
-            }
-        }
-        if !self.householder_qr() {
+        if !householder_qr(&mut self.qr, &mut self.beta, &mut self.r_diag, nr, me_r) {
             return SolveStatus::NumericalError;
         }
-        // x_p = Q₁ R⁻ᵀ d: forward substitution with Rᵀ, then Q [w; 0].
-        for j in 0..me {
-            let mut v = self.d[j];
-            for i in 0..j {
-                v -= self.qr[j * n + i] * self.tn[i];
+        // x_p on `rest`: Q₁R⁻ᵀd (forward substitution with Rᵀ, then Q [w; 0]).
+        for jr in 0..me_r {
+            let mut v = self.d[self.qr_rows[jr]];
+            for i in 0..jr {
+                v -= self.qr[jr * nr + i] * self.tr[i];
             }
-            self.tn[j] = v / self.r_diag[j];
+            self.tr[jr] = v / self.r_diag[jr];
         }
-        self.xp[..me].copy_from_slice(&self.tn[..me]);
-        self.xp[me..].iter_mut().for_each(|v| *v = 0.0);
-        apply_q(&self.qr, &self.beta, n, me, &mut self.xp);
-        // Z = Q [0; I].
-        self.z_cols.iter_mut().for_each(|v| *v = 0.0);
+        self.tr[me_r..].iter_mut().for_each(|v| *v = 0.0);
+        apply_q(&self.qr, &self.beta, nr, me_r, &mut self.tr);
+        // Z on `rest` = Q [0; I].
+        self.zr_cols.iter_mut().for_each(|v| *v = 0.0);
         for k in 0..ny {
-            let col = &mut self.z_cols[k * n..(k + 1) * n];
-            col[me + k] = 1.0;
-            apply_q(&self.qr, &self.beta, n, me, col);
+            let col = &mut self.zr_cols[k * nr..(k + 1) * nr];
+            col[me_r + k] = 1.0;
+            apply_q(&self.qr, &self.beta, nr, me_r, col);
         }
-        for k in 0..ny {
-            for c in 0..n {
-                self.z_rows[c * ny + k] = self.z_cols[k * n + c];
+        // The whole x_p and Z: `rest` as is, each singleton's variable from its row.
+        for (pos, &c) in self.rest.iter().enumerate() {
+            self.xp[c] = self.tr[pos];
+            for k in 0..ny {
+                self.z_rows[c * ny + k] = self.zr_cols[k * nr + pos];
             }
         }
-        // P Z (column-major) and P x_p, over P's entries (upper triangle, symmetric).
+        for (sg, &piv) in self.singles.iter().zip(&self.pivots) {
+            let mut xc = self.d[sg.eq];
+            let dst = sg.col * ny;
+            self.z_rows[dst..dst + ny].iter_mut().for_each(|v| *v = 0.0);
+            for &(k, c) in &self.single_entries[sg.start..sg.end] {
+                let f = a[k] / piv;
+                xc -= a[k] * self.xp[c];
+                for i in 0..ny {
+                    let v = self.z_rows[c * ny + i];
+                    self.z_rows[dst + i] -= f * v;
+                }
+            }
+            self.xp[sg.col] = xc / piv;
+        }
+        // P on its support, P Z and P x_p there, ZᵀPZ (upper triangle).
+        let ns = self.p_support.len();
+        self.p_dense.iter_mut().for_each(|v| *v = 0.0);
+        for (k, &(r, c)) in self.p_entries.iter().enumerate() {
+            self.p_dense[r * ns + c] += p[k];
+            if r != c {
+                self.p_dense[c * ns + r] += p[k];
+            }
+        }
         self.pz.iter_mut().for_each(|v| *v = 0.0);
         self.tn.iter_mut().for_each(|v| *v = 0.0);
-        for (k, &(r, c)) in self.p_entries.iter().enumerate() {
-            let v = p[k];
-            if v == 0.0 {
-                continue;
+        for (s, &cs) in self.p_support.iter().enumerate() {
+            let prow = &self.p_dense[s * ns..(s + 1) * ns];
+            let pzs = &mut self.pz[s * ny..(s + 1) * ny];
+            let mut px = 0.0;
+            for (&v, &ct) in prow.iter().zip(&self.p_support) {
+                if v != 0.0 {
+                    px += v * self.xp[ct];
+                    for (o, &z) in pzs.iter_mut().zip(&self.z_rows[ct * ny..(ct + 1) * ny]) {
+                        *o += v * z;
+                    }
+                }
             }
-            self.tn[r] += v * self.xp[c];
-            if r != c {
-                self.tn[c] += v * self.xp[r];
-            }
+            self.tn[cs] = px;
         }
-        for j in 0..ny {
-            let (zj, pzj) = (&self.z_cols[j * n..(j + 1) * n], &mut self.pz[j * n..(j + 1) * n]);
-            for (k, &(r, c)) in self.p_entries.iter().enumerate() {
-                let v = p[k];
-                pzj[r] += v * zj[c];
-                if r != c {
-                    pzj[c] += v * zj[r];
+        self.ztpz.iter_mut().for_each(|v| *v = 0.0);
+        for (s, &cs) in self.p_support.iter().enumerate() {
+            let (zs, pzs) = (&self.z_rows[cs * ny..(cs + 1) * ny], &self.pz[s * ny..(s + 1) * ny]);
+            for i in 0..ny {
+                let zi = zs[i];
+                if zi != 0.0 {
+                    for (o, &v) in self.ztpz[i * ny + i..(i + 1) * ny].iter_mut().zip(&pzs[i..]) {
+                        *o += zi * v;
+                    }
                 }
             }
         }
-        // ZᵀPZ (upper triangle, column by column), q_red = Zᵀ(q + P x_p).
         let mut slot = 0;
         for j in 0..ny {
-            let pzj = &self.pz[j * n..(j + 1) * n];
             for i in 0..=j {
-                self.p_red[slot] = dot(&self.z_cols[i * n..(i + 1) * n], pzj);
+                self.p_red[slot] = self.ztpz[i * ny + j];
                 slot += 1;
             }
         }
+        // q_red = Zᵀ(q + P x_p).
+        self.q_red.iter_mut().for_each(|v| *v = 0.0);
         for c in 0..n {
-            self.tn2[c] = q[c] + self.tn[c];
-        }
-        for k in 0..ny {
-            self.q_red[k] = dot(&self.z_cols[k * n..(k + 1) * n], &self.tn2);
+            let t = q[c] + self.tn[c];
+            if t != 0.0 {
+                for (o, &z) in self.q_red.iter_mut().zip(&self.z_rows[c * ny..(c + 1) * ny]) {
+                    *o += t * z;
+                }
+            }
         }
         // A_I Z (column-major) and b_I − A_I x_p, row by row over A_I's entries.
         let mi = self.in_rows.len();
@@ -338,14 +467,15 @@ impl NullSpaceIpm {
             }
             self.b_red[i] = b[r] - ax;
         }
-        // A warm start from the last solution, in this step's basis.
+        // A warm start from the last solution, in this step's basis: y = Z_restᵀ(x − x_p)
+        // (Z on `rest` has orthonormal columns, and x on `rest` fixes the rest).
         if self.solved && st.warm_start > 0.0 {
-            for c in 0..n {
-                self.tn[c] = self.x[c] - self.xp[c];
+            for (pos, &c) in self.rest.iter().enumerate() {
+                self.tr[pos] = self.x[c] - self.xp[c];
             }
             let y = self.inner.warm_x_mut();
             for (k, yk) in y.iter_mut().enumerate() {
-                *yk = dot(&self.z_cols[k * n..(k + 1) * n], &self.tn);
+                *yk = dot(&self.zr_cols[k * nr..(k + 1) * nr], &self.tr);
             }
         }
         if st.profile {
@@ -364,44 +494,43 @@ impl NullSpaceIpm {
         }
         status
     }
-
-    /// Householder QR of qr (n × me, column-major) in place; false if E is rank deficient.
-    fn householder_qr(&mut self) -> bool {
-        let (n, me) = (self.n, self.me);
-        for j in 0..me {
-            let (done, rest) = self.qr.split_at_mut((j + 1) * n);
-            let col = &mut done[j * n..];
-            let norm = col[j..].iter().map(|v| v * v).sum::<f64>().sqrt();
-            if !(norm > 0.0 && norm.is_finite()) {
-                return false;
-            }
-            let alpha = if col[j] > 0.0 { -norm } else { norm };
-            // v = x − αe₁ (stored in place), β = 2/(vᵀv) = 1/(norm (norm + |x₀|)).
-            col[j] -= alpha;
-            let beta = 1.0 / (norm * (norm + (col[j] + alpha).abs()));
-            self.beta[j] = beta;
-            self.r_diag[j] = alpha;
-            for k in 0..me - j - 1 {
-                let other = &mut rest[k * n..(k + 1) * n];
-                let w = beta * dot(&col[j..], &other[j..]);
-                for i in j..n {
-                    other[i] -= w * col[i];
-                }
-            }
-        }
-        let largest = self.r_diag.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        self.r_diag.iter().all(|v| v.abs() > RANK_TOLERANCE * largest)
-    }
 }
 
-/// v ← Q v = H₀ H₁ … H_{me−1} v (each H_j = I − β_j v_j v_jᵀ acts on entries j..n).
+/// Householder QR of `qr` (n × me, column-major) in place: the vectors below (and on)
+/// the diagonal, R above it and its diagonal in `r_diag`; false if rank deficient.
+fn householder_qr(qr: &mut [f64], beta: &mut [f64], r_diag: &mut [f64], n: usize, me: usize) -> bool {
+    for j in 0..me {
+        let (done, rest) = qr.split_at_mut((j + 1) * n);
+        let col = &mut done[j * n..];
+        let norm = dot(&col[j..], &col[j..]).sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return false;
+        }
+        let alpha = if col[j] > 0.0 { -norm } else { norm };
+        // v = x − αe₁ (stored in place), β = 2/(vᵀv) = 1/(‖x‖ (‖x‖ + |x₀|)).
+        col[j] -= alpha;
+        let b = 1.0 / (norm * (norm + (col[j] + alpha).abs()));
+        beta[j] = b;
+        r_diag[j] = alpha;
+        for k in 0..me - j - 1 {
+            let other = &mut rest[k * n..(k + 1) * n];
+            let w = b * dot(&col[j..], &other[j..]);
+            for (o, &h) in other[j..].iter_mut().zip(&col[j..]) {
+                *o -= w * h;
+            }
+        }
+    }
+    let largest = r_diag.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    r_diag.iter().all(|v| v.abs() > RANK_TOLERANCE * largest)
+}
+
+/// v ← Q v = H₀ H₁ … H_{me−1} v (each H_j = I − β_j h_j h_jᵀ acts on entries j..n).
 fn apply_q(qr: &[f64], beta: &[f64], n: usize, me: usize, v: &mut [f64]) {
     for j in (0..me).rev() {
-        let h = &qr[j * n..(j + 1) * n];
-        let w = beta[j] * dot(&h[j..], &v[j..]);
-        for i in j..n {
-            v[i] -= w * h[i];
+        let h = &qr[j * n + j..(j + 1) * n];
+        let w = beta[j] * dot(h, &v[j..]);
+        for (o, &hi) in v[j..].iter_mut().zip(h) {
+            *o -= w * hi;
         }
     }
 }
-
