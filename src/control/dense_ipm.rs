@@ -85,7 +85,8 @@ pub struct DenseIpmSettings {
     /// every direction to that floor. Default true.
     pub adaptive_refinement: bool,
     /// Start from the previous solve's solution (x, z; s = b − Ax), each cone's s and z
-    /// pushed into the interior by `warm_start` × its own size, when the previous solve
+    /// pushed into the interior by `warm_start` × its size (an SOC's at least the mean
+    /// of the SOCs of its dimension, see `push_into_cone`), when the previous solve
     /// succeeded; 0 starts cold (the least-squares point) every time. Default 0.
     pub warm_start: f64,
     /// Accumulate [`DenseIpmProfile`] timers (a clock read per part and iteration). Default false.
@@ -656,8 +657,8 @@ impl DenseIpm {
             for i in 0..m {
                 self.s[i] = b[i] - self.tm[i];
             }
-            push_into_cone(&self.pat.blocks, &mut self.s, st.warm_start);
-            push_into_cone(&self.pat.blocks, &mut self.z, st.warm_start);
+            push_into_cone(&self.pat.blocks, &mut self.s, st.warm_start, &mut self.tm2);
+            push_into_cone(&self.pat.blocks, &mut self.z, st.warm_start, &mut self.tm2);
             self.started = true;
             self.profile.start += clk.lap();
         } else {
@@ -1366,10 +1367,18 @@ fn max_step(blocks: &[Block], v: &[f64], d: &[f64]) -> f64 {
     }
 }
 
-/// Per cone, v moved off the boundary to at least κ × the cone's own size: a nonnegative
-/// block's rows to κ·max|v|, an SOC's first entry to ‖v₁‖ + κ‖v‖ (sizes floored at 1e-6).
-fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64) {
-    for blk in blocks {
+/// Per cone, v moved off the boundary to at least κ × the cone's size: a nonnegative
+/// block's rows to κ·max|v|, an SOC's first entry to ‖v₁‖ + κ·max(‖v‖, mean ‖v‖ of the
+/// SOCs of its dimension) (sizes floored at 1e-6). The mean is for the contact points'
+/// friction cones, alike in scale: an unloaded point's cone sits at its apex (zero
+/// force), where its own size would leave it, and every step that loads it is blocked.
+/// `sizes` is scratch of one number per block.
+fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64, sizes: &mut [f64]) {
+    // Each SOC's size first (sizes[i] for block i), then the moves.
+    for (size, blk) in sizes.iter_mut().zip(blocks) {
+        *size = norm2(&v[blk.start..blk.start + blk.dim]);
+    }
+    for (i, blk) in blocks.iter().enumerate() {
         let v = &mut v[blk.start..blk.start + blk.dim];
         match blk.kind {
             Kind::Nonneg => {
@@ -1377,7 +1386,14 @@ fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64) {
                 v.iter_mut().for_each(|x| *x = x.max(t));
             }
             Kind::Soc => {
-                let t = kappa * norm2(v).max(1e-6);
+                let (mut sum, mut count) = (0.0, 0usize);
+                for (other, &size) in blocks.iter().zip(sizes.iter()) {
+                    if other.kind == Kind::Soc && other.dim == blk.dim {
+                        sum += size;
+                        count += 1;
+                    }
+                }
+                let t = kappa * sizes[i].max(sum / count as f64).max(1e-6);
                 let r = norm2(&v[1..]);
                 if v[0] < r + t {
                     v[0] = r + t;

@@ -185,8 +185,10 @@ pub struct ControllerSettings {
     /// with every cone's s and z pushed off its boundary by this fraction of its own
     /// size; 0 starts cold (the least-squares point) every time. A warm start that
     /// fails falls back to Clarabel like any dense failure. Measured (`ptsc bench
-    /// control`): 0.3 cuts the last level's iterations from ~12.6 to 4.7 on the kick
-    /// sequence and to 9.3 on balance; 0.1 and below fail more often. Default 0.3.
+    /// control`): 0.3 cuts the last level's iterations from ~12.6 to 4.6 on the kick
+    /// sequence and to 7.3 on balance (9.3 before an unloaded contact point's friction
+    /// cone was moved off its apex by the friction cones' typical size, not its own);
+    /// 0.1 and below fail more often. Default 0.3.
     pub dense_warm_start: f64,
     /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
     /// with the dense solver too, after reducing them to the rows' null space
