@@ -6,7 +6,7 @@
 //   node scripts/bench-wasm-node.mjs --no-build   # use the existing builds
 //   node scripts/bench-wasm-node.mjs --committed  # build HEAD as committed (git archive into
 //                                                 # target/bench-committed/), not the working tree
-//   options: --passes N (6, as `ptsc bench control`), --only conic|qp|conic_dense,
+//   options: --passes N (6, as `ptsc bench control`), --only conic|qp|conic_dense|qp_dense,
 //            --rounds R (1: native then wasm; R > 1 alternates them R times and
 //            reports the median of the per-round medians, which evens out a busy machine)
 //
@@ -57,13 +57,13 @@ function parseArgs(argv) {
     else if (a === '--rounds') (o.rounds = Number(v)), i++;
     else if (a === '--only') (o.only = v), i++;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--committed] [--passes 6] [--rounds 1] [--only conic|qp|conic_dense]');
+      console.log('usage: node scripts/bench-wasm-node.mjs [--no-build] [--committed] [--passes 6] [--rounds 1] [--only conic|qp|conic_dense|qp_dense]');
       process.exit(0);
     } else fail(`unknown argument '${a}' (see --help)`);
   }
   if (!Number.isInteger(o.passes) || o.passes < 2 || o.passes > 100) fail(`--passes must be a whole number in 2..100, got ${o.passes}`);
   if (!Number.isInteger(o.rounds) || o.rounds < 1 || o.rounds > 20) fail(`--rounds must be a whole number in 1..20, got ${o.rounds}`);
-  if (o.only !== null && !/^[a-z_]+$/.test(o.only)) fail(`--only must be a configuration name (conic, qp, conic_dense), got '${o.only}'`);
+  if (o.only !== null && !/^[a-z_]+$/.test(o.only)) fail(`--only must be a configuration name (conic, qp, conic_dense, qp_dense), got '${o.only}'`);
   return o;
 }
 

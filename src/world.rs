@@ -134,6 +134,9 @@ pub struct WorldSettings {
     /// Which interior-point solver solves the conic levels. Default
     /// [`ControllerSettings::default`]'s (see [`SolverBackend`]).
     pub solver: SolverBackend,
+    /// With the dense solver, solve the QP's levels (equality rows) with it too
+    /// ([`ControllerSettings::dense_equality_rows`]). Default false.
+    pub dense_equality_rows: bool,
     /// Run the PTSC controller; false leaves the robot passive (zero torques). Default true.
     pub controller: bool,
     /// Telemetry rows kept between two [`World::take_telemetry`] calls; further rows
@@ -157,6 +160,7 @@ impl Default for WorldSettings {
             behavior: BehaviorSettings::default(),
             controller_friction: 0.6,
             solver: ControllerSettings::default().solver,
+            dense_equality_rows: ControllerSettings::default().dense_equality_rows,
             controller: true,
             telemetry_capacity: 8192,
         }
@@ -434,6 +438,7 @@ fn build_controller(
         formulation,
         friction_coefficient: settings.controller_friction,
         solver: settings.solver,
+        dense_equality_rows: settings.dense_equality_rows,
         ..ControllerSettings::default()
     };
     Ok(crate::behavior::humanoid_controller(model, cs, &behavior_settings(settings))?)
@@ -1115,7 +1120,8 @@ impl World {
             || settings.arms_locked != self.settings.arms_locked
             || settings.behavior != self.settings.behavior
             || settings.controller_friction != self.settings.controller_friction
-            || settings.solver != self.settings.solver;
+            || settings.solver != self.settings.solver
+            || settings.dense_equality_rows != self.settings.dense_equality_rows;
         // Build everything that can fail before changing anything.
         let initial_q = if rebuild {
             let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;

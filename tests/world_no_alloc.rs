@@ -44,6 +44,10 @@ fn check(name: &str, settings: WorldSettings) {
 fn world_step_does_not_allocate() {
     check("passive", WorldSettings { controller: false, ..WorldSettings::default() });
     check("conic, dense", WorldSettings { solver: SolverBackend::Dense, control_hz: 200.0, ..WorldSettings::default() });
+    // Compare mode on one dense solver: the QP in the shadow, its equality rows by the null-space reduction.
+    let both = WorldSettings { solver: SolverBackend::Dense, dense_equality_rows: true, compare: true, control_hz: 200.0, ..WorldSettings::default() };
+    check("conic + shadow qp, dense", both.clone());
+    check("qp, dense", WorldSettings { formulation: Formulation::Qp, ..both });
 }
 
 /// With Clarabel: measured 4 allocations per control step, all inside

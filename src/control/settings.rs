@@ -193,12 +193,14 @@ pub struct ControllerSettings {
     /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
     /// with the dense solver too, after reducing them to the rows' null space
     /// ([`super::null_space`], one Householder QR per solve); a rank-deficient E falls
-    /// back to Clarabel. For the one-solver comparison of `ptsc bench control` (the
-    /// paper ran both formulations on one solver). Off by default: on the QP it is not
-    /// faster than Clarabel (`ptsc bench control`, `qp` vs `qp_dense`), and with the
-    /// QP's squared objective the 1e-7 gap is met at task errors ~1e-4, which
-    /// Clarabel's last step happens to overshoot (the QP tests of `control_stack`
-    /// hold Clarabel's accuracy). Default false.
+    /// back to Clarabel. For the one-solver comparison of `ptsc bench control` and
+    /// `ptsc bench closed-loop --solver dense` (the paper ran both formulations on one
+    /// solver). Measured on the QP: faster than Clarabel (`qp_dense` 0.22–0.24 ms vs
+    /// `qp` 0.32–0.35 ms on the recorded sequences), but off by default because it
+    /// is less accurate there: with the QP's squared objective the 1e-7 gap is met at
+    /// weighted task errors ~1e-4, which Clarabel's last step happens to overshoot
+    /// (two QP tests of `control_stack` that hold Clarabel's accuracy fail with it:
+    /// q̈ 5e-4 where 1e-4 is asked, a level error 0.16). Default false.
     pub dense_equality_rows: bool,
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.

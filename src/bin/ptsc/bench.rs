@@ -39,7 +39,7 @@ pub enum BenchTarget {
         /// Control rate (Hz).
         #[arg(long, default_value_t = 200.0)]
         control_hz: f64,
-        /// Solver of the conic levels: clarabel or dense (the QP is always Clarabel's).
+        /// Solver of both formulations' levels: clarabel or dense (the QP's equality rows by the null-space reduction).
         #[arg(long, default_value = "clarabel")]
         solver: String,
     },

@@ -24,7 +24,9 @@ fn record(
     warmup: f64,
     max_time: f64,
 ) -> Result<(Vec<f64>, Vec<f64>, bool), Box<dyn std::error::Error>> {
-    let settings = WorldSettings { control_hz, compare: true, solver, ..WorldSettings::default() };
+    // One solver for both formulations: with the dense one, the QP's equality rows by its null-space reduction.
+    let dense_equality_rows = solver == SolverBackend::Dense;
+    let settings = WorldSettings { control_hz, compare: true, solver, dense_equality_rows, ..WorldSettings::default() };
     let mut world = World::humanoid(settings)?;
     world.advance(warmup)?;
     world.take_telemetry();
@@ -48,8 +50,8 @@ fn record(
 }
 
 /// Prints `NAME MEDIAN_US P95_US` for conic and QP and their ratio, per behavior.
-/// `solver` solves the conic levels (the QP's have equality rows: Clarabel, see
-/// `ControllerSettings::dense_equality_rows`).
+/// `solver` solves the levels of both formulations (the QP's on the dense solver
+/// through its null-space reduction, `ControllerSettings::dense_equality_rows`).
 pub fn bench(control_hz: f64, solver: SolverBackend) -> Result<(), Box<dyn std::error::Error>> {
     for (name, behavior, max_time) in [("kick", Behavior::Kick, 8.0), ("jump", Behavior::Jump, 8.0), ("balance", Behavior::Balance, 2.0)] {
         let (mut conic, mut qp, fell) = record(behavior, control_hz, solver, 0.5, max_time)?;
