@@ -153,61 +153,93 @@ fn write_dump(
     Ok(())
 }
 
-/// Per-step times (µs) of one formulation over a sequence, first pass untimed.
-pub fn time_sequence(
-    model: &ptsc::model::Model,
+/// One configuration's controller stepped over a recorded sequence, pass by pass,
+/// collecting per-step times (µs) of the timed passes. Passes of several timers are
+/// interleaved by `ptsc bench control`, so that a slow stretch of a shared machine
+/// falls on every configuration alike and their ratio stays meaningful.
+pub struct SequenceTimer {
     formulation: Formulation,
-    seq: &[ptsc::control::presets::SequenceStep],
-    passes: usize,
-    base: &ControllerSettings,
-) -> Result<(Vec<f64>, usize, Profile), Box<dyn std::error::Error>> {
-    use ptsc::control::presets::{apply_sequence_targets, HumanoidStack};
-    let gains = HumanoidGains::default();
-    let settings = ControllerSettings { formulation, ..base.clone() };
-    let (mut ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &gains, HumanoidStack::Kick)?;
-    let mut data = ptsc::model::Data::new(model);
-    let mut samples = Vec::with_capacity(seq.len() * passes);
-    let mut not_ok = 0;
-    let mut parts: [Vec<f64>; 4] = Default::default();
-    let mut iterations = Vec::new();
-    let mut factors: Vec<(ptsc::control::ClarabelFactor, usize)> = Vec::new();
-    for pass in 0..passes.max(2) {
+    ctrl: ptsc::control::Controller,
+    ids: ptsc::control::presets::HumanoidTasks,
+    data: ptsc::model::Data,
+    samples: Vec<f64>,
+    not_ok: usize,
+    parts: [Vec<f64>; 4],
+    iterations: Vec<f64>,
+    factors: Vec<(ptsc::control::ClarabelFactor, usize)>,
+}
+
+impl SequenceTimer {
+    pub fn new(
+        model: &ptsc::model::Model,
+        formulation: Formulation,
+        seq: &[ptsc::control::presets::SequenceStep],
+        base: &ControllerSettings,
+    ) -> Result<SequenceTimer, Box<dyn std::error::Error>> {
+        use ptsc::control::presets::HumanoidStack;
+        let settings = ControllerSettings { formulation, ..base.clone() };
+        let (ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &HumanoidGains::default(), HumanoidStack::Kick)?;
+        Ok(SequenceTimer {
+            formulation,
+            ctrl,
+            ids,
+            data: ptsc::model::Data::new(model),
+            samples: Vec::new(),
+            not_ok: 0,
+            parts: Default::default(),
+            iterations: Vec::new(),
+            factors: Vec::new(),
+        })
+    }
+
+    /// One pass over the sequence; `timed` records it (the first pass, which builds
+    /// the solvers, should not be).
+    pub fn pass(&mut self, model: &ptsc::model::Model, seq: &[ptsc::control::presets::SequenceStep], timed: bool) -> Result<(), Box<dyn std::error::Error>> {
+        use ptsc::control::presets::apply_sequence_targets;
+        let gains = HumanoidGains::default();
+        let first_timed = timed && self.samples.is_empty();
         for step in seq {
-            apply_sequence_targets(model, &mut ctrl, &ids, &gains, step, &mut data)?;
-            let out = ctrl.step(model, &step.q, &step.v, step.support)?;
-            if pass > 0 {
-                samples.push(out.timing.total * 1e6);
-                let t = &out.timing;
-                for (part, x) in parts.iter_mut().zip([t.dynamics, t.operational, t.assembly, t.solve]) {
-                    part.push(x * 1e6);
+            apply_sequence_targets(model, &mut self.ctrl, &self.ids, &gains, step, &mut self.data)?;
+            let out = self.ctrl.step(model, &step.q, &step.v, step.support)?;
+            if !timed {
+                continue;
+            }
+            self.samples.push(out.timing.total * 1e6);
+            let t = &out.timing;
+            for (part, x) in self.parts.iter_mut().zip([t.dynamics, t.operational, t.assembly, t.solve]) {
+                part.push(x * 1e6);
+            }
+            self.iterations.resize(out.levels.len(), 0.0);
+            for (it, level) in self.iterations.iter_mut().zip(&out.levels) {
+                *it += level.iterations as f64;
+            }
+            if out.status != ptsc::control::ControlStatus::Ok {
+                self.not_ok += 1;
+                if std::env::var("PTSC_BENCH_VERBOSE").is_ok() && first_timed {
+                    eprintln!("{:?} t={:.3} {:?}: {:?}", self.formulation, step.t, out.status, out.levels.iter().map(|l| (l.status, l.iterations, l.retried)).collect::<Vec<_>>());
                 }
-                iterations.resize(out.levels.len(), 0.0);
-                for (it, level) in iterations.iter_mut().zip(&out.levels) {
-                    *it += level.iterations as f64;
-                }
-                if out.status != ptsc::control::ControlStatus::Ok {
-                    not_ok += 1;
-                    if std::env::var("PTSC_BENCH_VERBOSE").is_ok() && pass == 1 {
-                        eprintln!("{formulation:?} t={:.3} {:?}: {:?}", step.t, out.status, out.levels.iter().map(|l| (l.status, l.iterations, l.retried)).collect::<Vec<_>>());
-                    }
-                }
-                let last_level_on_clarabel = out.levels.last().is_some_and(|l| l.backend == ptsc::control::SolverBackend::Clarabel && !l.skipped);
-                if let Some(Some(f)) = ctrl.clarabel_factors().last().filter(|_| last_level_on_clarabel) {
-                    match factors.iter_mut().find(|(g, _)| g == f) {
-                        Some((_, count)) => *count += 1,
-                        None => factors.push((*f, 1)),
-                    }
+            }
+            let last_level_on_clarabel = out.levels.last().is_some_and(|l| l.backend == ptsc::control::SolverBackend::Clarabel && !l.skipped);
+            if let Some(Some(f)) = self.ctrl.clarabel_factors().last().filter(|_| last_level_on_clarabel) {
+                match self.factors.iter_mut().find(|(g, _)| g == f) {
+                    Some((_, count)) => *count += 1,
+                    None => self.factors.push((*f, 1)),
                 }
             }
         }
+        Ok(())
     }
-    let n = samples.len().max(1) as f64;
-    let profile = Profile {
-        parts_us: parts.map(|mut p| median_p95(&mut p).0),
-        mean_iterations: iterations.iter().map(|i| i / n).collect(),
-        last_level_factor: factors.iter().max_by_key(|(_, count)| *count).map(|(f, _)| *f),
-    };
-    Ok((samples, not_ok, profile))
+
+    /// The timed steps' times (µs), how many did not solve every level, and the profile.
+    pub fn finish(self) -> (Vec<f64>, usize, Profile) {
+        let n = self.samples.len().max(1) as f64;
+        let profile = Profile {
+            parts_us: self.parts.map(|mut p| median_p95(&mut p).0),
+            mean_iterations: self.iterations.iter().map(|i| i / n).collect(),
+            last_level_factor: self.factors.iter().max_by_key(|(_, count)| *count).map(|(f, _)| *f),
+        };
+        (self.samples, self.not_ok, profile)
+    }
 }
 
 /// Where a control step's time goes: medians of each part and mean iterations per level.
@@ -242,20 +274,20 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 /// `ptsc bench control`: both sequences; conic and QP with Clarabel (and their
 /// ratio, Clarabel on both sides), then conic and QP with the dense interior-point
 /// solver (the QP's equality rows removed by its null-space reduction) and their
-/// ratio. Same settings otherwise. `PTSC_BENCH_ONLY=conic|qp|conic_dense|qp_dense`
-/// runs one of them.
+/// ratio. Same settings otherwise. The configurations' timed passes take turns
+/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic|qp|conic_dense|qp_dense` runs one of them.
 pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence, SequenceKind};
     use ptsc::control::SolverBackend;
     for (name, kind) in [("kick", SequenceKind::Kick), ("balance", SequenceKind::Balance)] {
         let seq = reference_sequence(model, kind, 0.005)?;
-        let mut medians = Vec::new();
         let configs = [
             ("conic", Formulation::Conic, SolverBackend::Clarabel),
             ("qp", Formulation::Qp, SolverBackend::Clarabel),
             ("conic_dense", Formulation::Conic, SolverBackend::Dense),
-            ("qp_dense", Formulation::Qp, SolverBackend::Dense),  // with dense_equality_rows
+            ("qp_dense", Formulation::Qp, SolverBackend::Dense), // with dense_equality_rows
         ];
+        let mut runs = Vec::new();
         for (fname, form, backend) in configs {
             if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
                 continue;
@@ -269,7 +301,19 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             if let Some(w) = std::env::var("PTSC_WARM").ok().and_then(|v| v.parse().ok()) {
                 base.dense_warm_start = w;
             }
-            let (mut samples, not_ok, profile) = time_sequence(model, form, &seq, passes, &base)?;
+            let mut timer = SequenceTimer::new(model, form, &seq, &base)?;
+            timer.pass(model, &seq, false)?;
+            runs.push((fname, form, backend, base, timer));
+        }
+        // Timed passes, the configurations taking turns.
+        for _ in 1..passes.max(2) {
+            for run in &mut runs {
+                run.4.pass(model, &seq, true)?;
+            }
+        }
+        let mut medians = Vec::new();
+        for (fname, form, backend, base, timer) in runs {
+            let (mut samples, not_ok, profile) = timer.finish();
             let (median, p95) = median_p95(&mut samples);
             println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved; {backend:?})", samples.len());
             println!("  profile: {profile}");
