@@ -496,6 +496,11 @@ fn infeasible_unbounded_and_bad_data_fail_cleanly() {
     assert_eq!(ipm.solve(&[], &[0.0, 1.0], &[-1.0, f64::INFINITY], &[0.0, 0.0], &settings), SolveStatus::NonFiniteData);
     // Wrong lengths: a failure status, not a panic.
     assert!(!ipm.solve(&[], &[0.0], &[-1.0, -1.0], &[0.0, 0.0], &settings).is_solved());
+    // A nonnegative row with no entries (0 + s = 1) beside a real one (min x, x ≥ 2, as −x + s = −2);
+    // the last row of A empty, too: min x s.t. −x ≤ −2, 0 ≤ 1.
+    let mut ipm = DenseIpm::new(1, 2, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(2)]).unwrap();
+    assert_eq!(ipm.solve(&[], &[1.0], &[-1.0], &[-2.0, 1.0], &settings), SolveStatus::Solved);
+    assert!((ipm.x()[0] - 2.0).abs() < 1e-6, "{}", ipm.x()[0]);
     // Zero cones are not supported.
     assert!(DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Zero(1)]).is_err());
     // Inconsistent patterns are rejected.

@@ -266,6 +266,11 @@ fn rank_deficient_and_non_finite_data_fail_cleanly() {
     assert_eq!(ipm.solve(&pr.p, &pr.q, &pr.a, &bad, &DenseIpmSettings::default()), SolveStatus::NonFiniteData);
     // Wrong lengths are an error status too.
     assert_eq!(ipm.solve(&pr.p, &pr.q, &pr.a[1..], &pr.b, &DenseIpmSettings::default()), SolveStatus::NumericalError);
+    // Equality rows only (no cone left for the reduced problem): min ½‖x‖² s.t. x₀ + x₁ = 1.
+    let mut eq_only = NullSpaceIpm::new(2, 1, &[0, 1, 2], &[0, 1], &[0, 1, 2], &[0, 0], &[ConeJson::Zero(1)]).unwrap();
+    let st = eq_only.solve(&[1.0, 1.0], &[0.0, 0.0], &[1.0, 1.0], &[1.0], &DenseIpmSettings::default());
+    assert!(st.is_solved(), "{st:?}");
+    assert!((eq_only.x()[0] - 0.5).abs() < 1e-6 && (eq_only.x()[1] - 0.5).abs() < 1e-6, "{:?}", eq_only.x());
     // More equality rows than variables is refused at construction.
     let cones = [ConeJson::Zero(3)];
     assert!(NullSpaceIpm::new(2, 3, &[0, 0, 0], &[], &[0, 3, 6], &[0, 1, 2, 0, 1, 2], &cones).is_err());

@@ -510,7 +510,7 @@ impl DenseIpm {
         let row_contiguous: Vec<bool> = (0..m)
             .map(|r| {
                 let cols = &row_col[row_ptr[r]..row_ptr[r + 1]];
-                cols.windows(2).all(|w| w[1] == w[0] + 1)
+                !cols.is_empty() && cols.windows(2).all(|w| w[1] == w[0] + 1)
             })
             .collect();
         let max_cols = blocks.iter().map(|b| b.ncols).max().unwrap_or(0);
