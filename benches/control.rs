@@ -1,8 +1,10 @@
 //! Criterion benchmarks of the full control step (dynamics quantities and every
 //! level's solve) on models/humanoid26.xml over the kick-like and the
-//! double-support balance reference sequences, conic and QP in one run.
-//! `cargo bench --bench control`; after criterion's own report it prints the
-//! median and 95th percentile per step of each and their ratio (conic/QP), as
+//! double-support balance reference sequences, conic and QP in one run, each on
+//! Clarabel and on the dense solver (the QP's equality rows by its null-space
+//! reduction, `dense_equality_rows`). `cargo bench --bench control`; after
+//! criterion's own report it prints the median and 95th percentile per step of
+//! each and the conic/QP ratios with one solver on both sides, as
 //! `ptsc bench control` does.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -10,7 +12,7 @@ use ptsc::control::presets::{
     apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, HumanoidTasks, SequenceKind,
     SequenceStep,
 };
-use ptsc::control::{Controller, ControllerSettings, Formulation};
+use ptsc::control::{Controller, ControllerSettings, Formulation, SolverBackend};
 use ptsc::model::{Data, Model};
 use std::hint::black_box;
 use std::time::Instant;
@@ -24,9 +26,10 @@ struct Runner {
 }
 
 impl Runner {
-    fn new(model: &Model, form: Formulation, seq: &[SequenceStep]) -> Runner {
+    fn new(model: &Model, form: Formulation, solver: SolverBackend, seq: &[SequenceStep]) -> Runner {
         let gains = HumanoidGains::default();
-        let settings = ControllerSettings { formulation: form, ..ControllerSettings::default() };
+        let dense_equality_rows = solver == SolverBackend::Dense;
+        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, ..ControllerSettings::default() };
         let (ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &gains, HumanoidStack::Kick).expect("controller");
         let mut r = Runner { ctrl, ids, gains, data: Data::new(model), next: 0 };
         for _ in 0..seq.len() {
@@ -58,8 +61,14 @@ fn bench(c: &mut Criterion) {
         let seq = reference_sequence(&model, kind, 0.005).expect("sequence");
         let mut group = c.benchmark_group(format!("control_{name}"));
         let mut stats = Vec::new();
-        for (fname, form) in [("conic", Formulation::Conic), ("qp", Formulation::Qp)] {
-            let mut runner = Runner::new(&model, form, &seq);
+        let configs = [
+            ("conic_clarabel", Formulation::Conic, SolverBackend::Clarabel),
+            ("qp_clarabel", Formulation::Qp, SolverBackend::Clarabel),
+            ("conic_dense", Formulation::Conic, SolverBackend::Dense),
+            ("qp_dense", Formulation::Qp, SolverBackend::Dense),
+        ];
+        for (fname, form, solver) in configs {
+            let mut runner = Runner::new(&model, form, solver, &seq);
             group.bench_function(fname, |b| b.iter(|| runner.step(&model, &seq)));
             // Per-step distribution over whole passes of the sequence.
             let start = Instant::now();
@@ -73,10 +82,12 @@ fn bench(c: &mut Criterion) {
         summary.push((name, stats));
     }
     for (name, s) in summary {
-        println!(
-            "control_{name}: conic median {:.1} µs p95 {:.1} µs | QP median {:.1} µs p95 {:.1} µs | conic/QP {:.3} (median), {:.3} (p95)",
-            s[0].0, s[0].1, s[1].0, s[1].1, s[0].0 / s[1].0, s[0].1 / s[1].1
-        );
+        for (solver, c, q) in [("Clarabel", s[0], s[1]), ("dense", s[2], s[3])] {
+            println!(
+                "control_{name}, both on {solver}: conic median {:.1} µs p95 {:.1} µs | QP median {:.1} µs p95 {:.1} µs | conic/QP {:.3} (median), {:.3} (p95)",
+                c.0, c.1, q.0, q.1, c.0 / q.0, c.1 / q.1
+            );
+        }
     }
 }
 
