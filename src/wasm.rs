@@ -34,7 +34,7 @@ fn serde_err(e: serde_wasm_bindgen::Error) -> String {
 }
 
 /// The keys `DemoOptions` accepts (serde-wasm-bindgen ignores unknown keys, so they are checked by hand).
-const OPTION_NAMES: [&str; 14] = [
+const OPTION_NAMES: [&str; 15] = [
     "mjcf",
     "controller",
     "terrain",
@@ -45,6 +45,7 @@ const OPTION_NAMES: [&str; 14] = [
     "simTimestep",
     "formulation",
     "solver",
+    "denseEqualityRows",
     "compare",
     "armsLocked",
     "behavior",
@@ -96,6 +97,8 @@ export interface DemoOptions {
   formulation?: "conic" | "qp";
   /** Solver of the conic levels: "dense" (the crate's dense interior-point method, the default, faster) or "clarabel" (sparse, the reference; it also solves what the dense one does not). */
   solver?: "clarabel" | "dense";
+  /** With solver "dense": solve the QP's levels too (their equality rows reduced to their null space), so that both formulations run on one solver; slightly less accurate than Clarabel on the QP. Default false (the QP on Clarabel). */
+  denseEqualityRows?: boolean;
   /** Also solve the other formulation every control step, without applying it. Default false. */
   compare?: boolean;
   /** Pin the arms to their nominal pose. Default false. */
@@ -187,6 +190,7 @@ struct DemoOptions {
     sim_timestep: Option<f64>,
     formulation: Option<String>,
     solver: Option<String>,
+    dense_equality_rows: Option<bool>,
     compare: Option<bool>,
     arms_locked: Option<bool>,
     behavior: Option<String>,
@@ -244,6 +248,9 @@ impl DemoOptions {
         }
         if let Some(f) = &self.solver {
             s.solver = solver_from_name(f)?;
+        }
+        if let Some(b) = self.dense_equality_rows {
+            s.dense_equality_rows = b;
         }
         if let Some(b) = self.compare {
             s.compare = b;
@@ -363,6 +370,7 @@ struct OptionsOut {
     sim_timestep: f64,
     formulation: &'static str,
     solver: &'static str,
+    dense_equality_rows: bool,
     compare: bool,
     arms_locked: bool,
     behavior: &'static str,
@@ -640,6 +648,7 @@ impl Demo {
             sim_timestep: s.sim.timestep,
             formulation: formulation_name(s.formulation),
             solver: solver_name(s.solver),
+            dense_equality_rows: s.dense_equality_rows,
             compare: s.compare,
             arms_locked: s.arms_locked,
             behavior: self.world.behavior().name(),

@@ -179,6 +179,13 @@ async function main() {
     await sleep(300);
     const o = await page.evaluate(() => window.ptsc.demo.options());
     check('option controls reach the simulation', o.formulation === 'qp' && o.controlHz === 200 && o.armsLocked === true, JSON.stringify({ f: o.formulation, hz: o.controlHz, arms: o.armsLocked }));
+    // Both formulations on the dense solver: the QP's levels are then the dense solver's too.
+    await page.check('#opt-dense-qp');
+    await sleep(300);
+    const dq = await page.evaluate(() => ({ o: window.ptsc.demo.options(), levels: window.ptsc.demo.status().levels }));
+    const solvedBy = dq.levels.filter((l) => !l.skipped).map((l) => l.solver);
+    check('"QP on it too" solves the QP on the dense solver', dq.o.denseEqualityRows === true && solvedBy.length > 0 && solvedBy.every((x) => x === 'dense'), JSON.stringify({ dense: dq.o.denseEqualityRows, solvedBy }));
+    await page.uncheck('#opt-dense-qp');
     await page.selectOption('#opt-formulation', 'conic');
     await page.selectOption('#opt-control-hz', '200');
     await page.uncheck('#opt-arms-locked');

@@ -75,6 +75,7 @@ function readOptions() {
     terrain: $('opt-terrain').value,
     formulation: $('opt-formulation').value,
     solver: $('opt-solver').value,
+    denseEqualityRows: $('opt-dense-qp').checked,
     compare: $('opt-compare').checked,
     armsLocked: $('opt-arms-locked').checked,
     controlHz: Number($('opt-control-hz').value),
@@ -198,6 +199,7 @@ class App {
     option('opt-terrain', 'terrain', (el) => el.value);
     option('opt-formulation', 'formulation', (el) => el.value);
     option('opt-solver', 'solver', (el) => el.value);
+    option('opt-dense-qp', 'denseEqualityRows', (el) => el.checked);
     option('opt-compare', 'compare', (el) => el.checked);
     option('opt-arms-locked', 'armsLocked', (el) => el.checked);
     option('opt-control-hz', 'controlHz', (el) => Number(el.value));
