@@ -1,4 +1,4 @@
-//! Errors, one enum per concern, joined in [`Error`].
+//! Errors, one enum per concern, joined in [`enum@Error`].
 
 use thiserror::Error;
 

@@ -151,7 +151,7 @@ export interface TerrainGrid {
 
 /** What `benchControl(sequence, formulation, passes)` returns; times in µs, one per timed step. */
 export interface BenchControlResult {
-  sequence: "kick" | "balance"; formulation: "conic" | "qp" | "conic_dense" | "qp_dense";
+  sequence: "kick" | "balance"; formulation: "conic" | "qp" | "conic_squared" | "conic_dense" | "qp_dense";
   steps: number; timedPasses: number; notOk: number; clock: string;
   totalUs: Float64Array; dynamicsUs: Float64Array; operationalUs: Float64Array;
   assemblyUs: Float64Array; solveUs: Float64Array;
@@ -453,7 +453,8 @@ struct BenchHeader {
 /// `Float64Array`s (copies) of one number per timed step.
 ///
 /// `sequence`: "kick" or "balance"; `formulation`: a configuration of
-/// `ptsc bench control`: "conic" or "qp" (Clarabel on every level) or
+/// `ptsc bench control`: "conic" or "qp" (Clarabel on every level), "conic_squared"
+/// (Clarabel, `ConicObjective::Squared`) or
 /// "conic_dense" / "qp_dense" (the dense interior-point backend; the QP's equality
 /// rows by its null-space reduction, `dense_equality_rows`); `passes`: 2..=100 passes
 /// over the sequence, the first untimed (as natively: default 6). Settings are
@@ -464,7 +465,7 @@ struct BenchHeader {
 #[wasm_bindgen(js_name = benchControl, unchecked_return_type = "BenchControlResult")]
 pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<JsValue, JsError> {
     use crate::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-    use crate::control::{ControlStatus, ControllerSettings, Formulation, SolverBackend};
+    use crate::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, SolverBackend};
     let (sequence, kind) = match sequence {
         "kick" => ("kick", SequenceKind::Kick),
         "balance" => ("balance", SequenceKind::Balance),
@@ -474,9 +475,10 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
     let (formulation, form, backend) = match formulation {
         "conic" => ("conic", Formulation::Conic, SolverBackend::Clarabel),
         "qp" => ("qp", Formulation::Qp, SolverBackend::Clarabel),
+        "conic_squared" => ("conic_squared", Formulation::Conic, SolverBackend::Clarabel),
         "conic_dense" => ("conic_dense", Formulation::Conic, SolverBackend::Dense),
         "qp_dense" => ("qp_dense", Formulation::Qp, SolverBackend::Dense),
-        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp, conic_dense, qp_dense"))),
+        other => return Err(JsError::new(&format!("benchControl: unknown configuration '{other}'; known: conic, qp, conic_squared, conic_dense, qp_dense"))),
     };
     if !(2..=100).contains(&passes) {
         return Err(JsError::new(&format!("benchControl: passes must be in 2..=100 (the first is untimed), got {passes}")));
@@ -487,7 +489,8 @@ pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<J
     let first = seq.first().ok_or_else(|| JsError::new("benchControl: empty reference sequence"))?;
     let gains = HumanoidGains::default();
     let dense_equality_rows = formulation == "qp_dense";
-    let settings = ControllerSettings { formulation: form, solver: backend, dense_equality_rows, ..ControllerSettings::default() };
+    let conic_objective = if formulation == "conic_squared" { ConicObjective::Squared } else { ConicObjective::Epigraph };
+    let settings = ControllerSettings { formulation: form, solver: backend, dense_equality_rows, conic_objective, ..ControllerSettings::default() };
     let (mut ctrl, ids) = humanoid_controller(&model, settings, &first.q, &gains, HumanoidStack::Kick).map_err(js_err)?;
     let mut data = crate::model::Data::new(&model);
     let n = seq.len() * (passes - 1);

@@ -6,7 +6,7 @@
 //! that per level solved and nothing else. One test in this file: the counter is global.
 
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ControlStatus, ControllerSettings, Formulation, SolverBackend};
+use ptsc::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, SolverBackend};
 use ptsc::model::Data;
 mod alloc_counter;
 
@@ -40,16 +40,22 @@ fn control_steps_do_not_allocate() {
     // The dense backend (conic) allocates nothing at all; the QP has equality rows
     // and stays with Clarabel under the dense setting, unless `dense_equality_rows`
     // (the null-space reduction), which allocates nothing either.
+    // The conic with the squared objective (ConicObjective::Squared) on both solvers too.
     let configs = [
         (Formulation::Conic, SolverBackend::Clarabel, false),
+        (Formulation::Conic, SolverBackend::Clarabel, true),
+        (Formulation::Conic, SolverBackend::Dense, true),
         (Formulation::Qp, SolverBackend::Clarabel, false),
         (Formulation::Conic, SolverBackend::Dense, false),
         (Formulation::Qp, SolverBackend::Dense, false),
         (Formulation::Qp, SolverBackend::Dense, true),
     ];
-    for (form, solver, dense_equality_rows) in configs {
+    for (form, solver, flag) in configs {
+        // The flag: QP, dense_equality_rows; conic, the squared objective.
+        let dense_equality_rows = flag && form == Formulation::Qp;
+        let conic_objective = if flag && form == Formulation::Conic { ConicObjective::Squared } else { ConicObjective::Epigraph };
         let gains = HumanoidGains::default();
-        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, ..ControllerSettings::default() };
+        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, conic_objective, ..ControllerSettings::default() };
         let (mut ctrl, ids) = humanoid_controller(&model, settings, &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
         let mut data = Data::new(&model);
         // Warm-up: builds the solvers of every support set in the sequence.

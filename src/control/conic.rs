@@ -25,7 +25,7 @@
 //! With eliminated errors, e = b_t − Λ_tτ⁻¹τ − Λ_ts⁻¹F is written into the cone rows
 //! directly (their A rows are W Λ and their b entries W b_t).
 
-use super::settings::{ErrorVariables, PriorityHold};
+use super::settings::{ConicObjective, ErrorVariables, PriorityHold};
 use super::solver::{Cone, Sink};
 use nalgebra::{DMatrix, DVector};
 use std::ops::Range;
@@ -51,28 +51,76 @@ pub(crate) struct ConicContext<'a> {
     pub errors: ErrorVariables,
     /// ρ of [`super::ControllerSettings::force_regularization`] (last level only).
     pub force_regularization: f64,
+    pub objective: ConicObjective,
 }
 
 impl ConicContext<'_> {
     /// Number of variables of level k.
     pub fn nvars(&self, k: usize) -> usize {
-        let base = self.nu + 3 * self.nc + 1;
+        let base = self.nu + 3 * self.nc + self.epigraph() as usize;
         match self.errors {
             ErrorVariables::Eliminated | ErrorVariables::Accelerations => base,
             ErrorVariables::Explicit => base + self.level_rows[k].end,
         }
     }
 
-    /// P of level k: ½ρ‖F_sp‖² on the last level (diagonal (col, ρ) entries), none elsewhere.
-    pub fn p_diagonal(&self, k: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let on = k + 1 == self.level_rows.len() && self.force_regularization > 0.0;
-        let cols = if on { self.nu..self.nu + 3 * self.nc } else { 0..0 };
-        cols.map(move |c| (c, self.force_regularization))
+    fn epigraph(&self) -> bool {
+        self.objective == ConicObjective::Epigraph
     }
 
-    /// Column of z.
-    pub fn z_col(&self, k: usize) -> usize {
-        self.nvars(k) - 1
+    /// ρ of the tie-break on level k: on the last level only.
+    fn rho(&self, k: usize) -> f64 {
+        if k + 1 == self.level_rows.len() { self.force_regularization } else { 0.0 }
+    }
+
+    /// Writes level k's objective: P's upper triangle (through `p`, in a fixed
+    /// order) and q. Epigraph: q = [0 … 0 1] (min z) and ½ρ‖F_sp‖² on the last
+    /// level. Squared: ½‖W_k e_k‖² + ½ρ‖F_sp‖²; with eliminated errors
+    /// e = b_t − Λx gives P = ΛᵀW²Λ + ρ, q = −ΛᵀW²b_t (the constant is dropped).
+    pub fn objective<S: Sink>(&self, k: usize, p: &mut S, q: &mut [f64]) {
+        q.iter_mut().for_each(|v| *v = 0.0);
+        let (nu, nx) = (self.nu, self.nu + 3 * self.nc);
+        let rho = self.rho(k);
+        let is_force = |c: usize| (nu..nx).contains(&c);
+        let rows = self.level_rows[k].clone();
+        match (self.objective, self.errors) {
+            (ConicObjective::Epigraph, _) => {
+                if rho > 0.0 {
+                    (nu..nx).for_each(|c| p.entry(c, c, rho));
+                }
+                q[self.nvars(k) - 1] = 1.0;
+            }
+            (ConicObjective::Squared, ErrorVariables::Explicit) => {
+                for c in nu..nx {
+                    p.entry(c, c, rho);
+                }
+                for r in rows {
+                    let w = self.weight[r];
+                    p.entry(nx + r, nx + r, w * w);
+                }
+            }
+            (ConicObjective::Squared, _) => {
+                // Columns of Λ are contiguous (column-major): P_ij = Σ_r w_r² Λ_ri Λ_rj
+                // and q_j = −Σ_r w_r² b_r Λ_rj as dot products over the level's rows.
+                let m = self.lambda.nrows();
+                let lam = self.lambda.as_slice();
+                let col = |c: usize| &lam[c * m + rows.start..c * m + rows.end];
+                let w = &self.weight.as_slice()[rows.clone()];
+                let b = &self.b_t.as_slice()[rows.clone()];
+                for j in 0..nx {
+                    let cj = col(j);
+                    for i in 0..=j {
+                        let ci = col(i);
+                        let mut s: f64 = w.iter().zip(ci).zip(cj).map(|((w, a), b)| w * w * a * b).sum();
+                        if i == j && is_force(j) {
+                            s += rho;
+                        }
+                        p.entry(i, j, s);
+                    }
+                    q[j] = -w.iter().zip(b).zip(cj).map(|((w, b), a)| w * w * b * a).sum::<f64>();
+                }
+            }
+        }
     }
 
     /// Writes level k's A (through `a`), b and cones (b and cones are cleared first).
@@ -82,7 +130,7 @@ impl ConicContext<'_> {
         let nx = self.nu + 3 * self.nc;
         let explicit = self.errors == ErrorVariables::Explicit;
         let e_col = |r: usize| nx + r;
-        let z = self.z_col(k);
+        let z = self.nvars(k).wrapping_sub(1);
         let held = 0..self.level_rows[k].start;
         let exact = matches!(self.hold, PriorityHold::Exact);
         let mut row = 0;
@@ -135,15 +183,17 @@ impl ConicContext<'_> {
         if row > nn_start {
             cones.push(Cone::Nonneg(row - nn_start));
         }
-        // The level's own cone: (z, W_k e_k).
-        a.entry(row, z, -1.0);
-        b.push(0.0);
-        row += 1;
-        for r in self.level_rows[k].clone() {
-            self.error_row(a, b, row, r, explicit, nx, 0.0, 1.0);
+        // The level's own cone: (z, W_k e_k) (the epigraph of eq. 20-21).
+        if self.epigraph() {
+            a.entry(row, z, -1.0);
+            b.push(0.0);
             row += 1;
+            for r in self.level_rows[k].clone() {
+                self.error_row(a, b, row, r, explicit, nx, 0.0, 1.0);
+                row += 1;
+            }
+            cones.push(Cone::Soc(1 + self.level_rows[k].len()));
         }
-        cones.push(Cone::Soc(1 + self.level_rows[k].len()));
         // Earlier levels, each within ε_j of its own optimum.
         if !exact {
             for j in 0..k {

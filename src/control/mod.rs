@@ -38,6 +38,8 @@
 //!   [`ErrorVariables::Explicit`] the errors of every row up to level k are
 //!   variables too (between F and z), tied by eq. (21) as zero rows.
 //!   [`ErrorVariables::Accelerations`] (not in the paper) keeps q̈ instead.
+//!   [`ConicObjective::Squared`] (not the paper's literal form) minimizes
+//!   ½‖W_k e_k‖² instead of z, without the level's own cone.
 //! * **QP** (the baseline, eqs. 10-12): per level, min ½‖W(A q̈ + Ȧq̇ − ṙ_c)‖²
 //!   over (q̈, τ, f) with eq. (2) and the support constraint as equality rows,
 //!   N-sided pyramids inscribed in the cones and the same torque limits; see
@@ -105,7 +107,7 @@ pub use commands::{
 pub use contacts::{ContactFoot, Support};
 pub use operational::TreeCholesky;
 pub use output::{ControlOutput, ControlStatus, LevelReport, SolveStatus, Timing};
-pub use settings::{ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
+pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
 pub use solver::{ClarabelFactor, ConeJson, CscJson, StandardForm};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
@@ -184,6 +186,9 @@ struct Structure {
     levels: Vec<LevelProblem>,
     /// Per level: its last solve found it exact (z* ≤ ε/10), so the next step may skip it.
     exact: Vec<bool>,
+    /// The last level's error norm z* at its last solve (1 before the first):
+    /// the scale of the squared objective's tie-break (see [`ConicObjective::Squared`]).
+    last_error: f64,
 }
 
 /// What a stack layout was derived from besides the stack itself: per task (stack
@@ -1098,7 +1103,8 @@ impl Controller {
         true
     }
 
-    fn conic_context(&self, nc: usize) -> ConicContext<'_> {
+    /// `rho_scale` multiplies the tie-break ρ (see [`ConicObjective::Squared`]).
+    fn conic_context(&self, nc: usize, rho_scale: f64) -> ConicContext<'_> {
         ConicContext {
             nu: self.nu,
             nc,
@@ -1114,7 +1120,8 @@ impl Controller {
             mu: self.settings.friction_coefficient,
             hold: self.settings.priority_hold,
             errors: self.settings.error_variables,
-            force_regularization: self.settings.force_regularization,
+            force_regularization: self.settings.force_regularization * rho_scale,
+            objective: self.settings.conic_objective,
         }
     }
 
@@ -1148,16 +1155,13 @@ impl Controller {
                     q = qv;
                 }
                 Formulation::Conic => {
-                    let ctx = self.conic_context(nc);
+                    let ctx = self.conic_context(nc, 1.0);
                     ctx.assemble(k, &mut rec, &mut b, &mut cones);
                     n = ctx.nvars(k);
                     let mut prec = PatternRecorder::default();
-                    for (c, rho) in ctx.p_diagonal(k) {
-                        solver::Sink::entry(&mut prec, c, c, rho);
-                    }
-                    p = FixedCsc::from_recorder(n, n, &prec);
                     let mut qv = vec![0.0; n];
-                    qv[ctx.z_col(k)] = 1.0;
+                    ctx.objective(k, &mut prec, &mut qv);
+                    p = FixedCsc::from_recorder(n, n, &prec);
                     q = qv;
                 }
                 Formulation::Qp => {
@@ -1180,7 +1184,7 @@ impl Controller {
         let ws = &mut self.ws;
         ws.b_scratch.reserve(rows.saturating_sub(ws.b_scratch.len()));
         ws.cones_scratch.reserve(ncones.saturating_sub(ws.cones_scratch.len()));
-        self.structures.push(Structure { layout, support, generation, last_used: tick, exact: vec![false; nlevels], levels });
+        self.structures.push(Structure { layout, support, generation, last_used: tick, exact: vec![false; nlevels], last_error: 1.0, levels });
         self.structures.len() - 1
     }
 
@@ -1210,10 +1214,20 @@ impl Controller {
         let mut b = std::mem::take(&mut self.ws.b_scratch);
         let mut cones = std::mem::take(&mut self.ws.cones_scratch);
         let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelProblem::empty());
+        // The squared objective's tie-break is ρ z*: its trade-off against the
+        // task error is then the epigraph's to first order (∇½‖We‖² = z ∇‖We‖).
+        let last = k + 1 == self.level_rows.len();
+        let rho_scale = match self.settings.conic_objective {
+            ConicObjective::Squared => self.structures[s].last_error.max(self.ws.eps[k]),
+            ConicObjective::Epigraph => 1.0,
+        };
         {
-            let ctx = self.conic_context(nc);
+            let ctx = self.conic_context(nc, rho_scale);
             let mut filler = level.a.filler();
             ctx.assemble(k, &mut filler, &mut b, &mut cones);
+            debug_assert!(filler.complete());
+            let mut filler = level.p.filler();
+            ctx.objective(k, &mut filler, &mut level.q);
             debug_assert!(filler.complete());
         }
         let ok = self.solve_assembled(&mut level, k, b, cones, t0).is_solved();
@@ -1222,6 +1236,9 @@ impl Controller {
             let nx = self.nu + 3 * nc;
             ws.sol.as_mut_slice()[..nx].copy_from_slice(&level.x[..nx]);
             self.record_level_errors(k, nc);
+            if last {
+                self.structures[s].last_error = self.output.levels[k].error_norm;
+            }
         }
         self.structures[s].levels[k] = level;
         ok
@@ -1434,6 +1451,9 @@ fn validate_settings(s: &ControllerSettings) -> Result<(), ControlError> {
     }
     if !(s.force_regularization.is_finite() && s.force_regularization >= 0.0) {
         return bad("force_regularization", "must be finite and non-negative");
+    }
+    if s.conic_objective == ConicObjective::Squared && s.error_variables == ErrorVariables::Accelerations {
+        return bad("conic_objective", "Squared needs eliminated or explicit errors");
     }
     if s.max_iter == 0 {
         return bad("max_iter", "must be at least 1");

@@ -32,6 +32,32 @@ pub enum ErrorVariables {
     Accelerations,
 }
 
+/// How a conic level states its objective, the size of its weighted error ‖W_k e_k‖.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConicObjective {
+    /// min z subject to ‖W_k e_k‖ ≤ z (eqs. 20-21), literally as in Table I: a
+    /// linear objective, which the paper's conic solver (MOSEK, 2013) required.
+    Epigraph,
+    /// min ½‖W_k e_k‖² (with eliminated errors e = b_t − Λx, P = ΛᵀW²Λ dense over
+    /// (τ, F_sp); with explicit errors P = W² on e): the same minimizer, no z and
+    /// no objective cone. Not the paper's literal form: Clarabel takes quadratic
+    /// objectives, and for its sparse LDLᵀ the dense Λ rows cost less as one dense
+    /// block of P over the level's variables than as cone rows coupling rows and
+    /// variables. Every other constraint of Table I stays (the holds of eq. 22 as
+    /// cones, exact friction cones (23), torque limits). Measured (`ptsc bench
+    /// control`, `control_ratio_squared_*`, both on Clarabel): conic/QP 1.05 on the
+    /// kick and 1.7 in balance, against 2.6–3.6 and 2.9–3.2 with the epigraph
+    /// (last-level KKT nnz(L) 1151 vs 2400, iterations 8.0 vs 13.3 on the kick).
+    /// The price is the QP's accuracy class: a squared objective meets the gap
+    /// tolerance at errors up to √(2 tol_gap) where the optimum is exact (the
+    /// epigraph at tol_gap), so exact levels come back with ‖W e‖ ~ 1e-3 instead of
+    /// ~1e-9 (tests/control_conic_objective.rs). The last level's tie-break is
+    /// ρ·z*, z* that level's error at its previous solve, so that it weighs
+    /// against the error as the epigraph's ρ does (∇½‖We‖² = z ∇‖We‖). Not with
+    /// [`ErrorVariables::Accelerations`]. Slower on the dense solver in balance.
+    Squared,
+}
+
 /// How a level holds the errors of the levels above it (eq. 22).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PriorityHold {
@@ -104,6 +130,8 @@ pub struct ControllerSettings {
     pub formulation: Formulation,
     /// Eliminated or explicit task errors in the conic formulation. Default [`ErrorVariables::Eliminated`].
     pub error_variables: ErrorVariables,
+    /// Conic formulation: the objective's form. Default [`ConicObjective::Epigraph`] (Table I).
+    pub conic_objective: ConicObjective,
     /// Coefficient of friction the controller plans with, μ_ctrl (dimensionless). Default 0.6.
     pub friction_coefficient: f64,
     /// Number of sides N of the QP's friction pyramid (≥ 3), inscribed in the cone. Default 4, as in the paper.
@@ -212,6 +240,7 @@ impl Default for ControllerSettings {
         ControllerSettings {
             formulation: Formulation::Conic,
             error_variables: ErrorVariables::Eliminated,
+            conic_objective: ConicObjective::Epigraph,
             friction_coefficient: 0.6,
             pyramid_sides: 4,
             priority_hold: PriorityHold::DEFAULT,

@@ -284,6 +284,8 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
         let configs = [
             ("conic", Formulation::Conic, SolverBackend::Clarabel),
             ("qp", Formulation::Qp, SolverBackend::Clarabel),
+            // Table I's levels with the objective squared (ConicObjective::Squared).
+            ("conic_squared", Formulation::Conic, SolverBackend::Clarabel),
             ("conic_dense", Formulation::Conic, SolverBackend::Dense),
             ("qp_dense", Formulation::Qp, SolverBackend::Dense), // with dense_equality_rows
         ];
@@ -293,6 +295,9 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
                 continue;
             }
             let mut base = ControllerSettings { solver: backend, dense_equality_rows: fname == "qp_dense", ..settings.clone() };
+            if fname == "conic_squared" {
+                base.conic_objective = ptsc::control::ConicObjective::Squared;
+            }
             // Experiments: PTSC_FORCE_REG=ρ overrides ControllerSettings::force_regularization.
             if let Some(r) = std::env::var("PTSC_FORCE_REG").ok().and_then(|v| v.parse().ok()) {
                 base.force_regularization = r;
@@ -330,6 +335,9 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             }
         }
         let find = |f: &str| medians.iter().find(|m| m.0 == f);
+        if let (Some(c), Some(q)) = (find("conic_squared"), find("qp")) {
+            println!("control_ratio_squared_{name} {:.3} {:.3}  (conic with the squared objective / QP, both Clarabel, median and p95)", c.1 / q.1, c.2 / q.2);
+        }
         if let (Some(c), Some(d)) = (find("conic"), find("conic_dense")) {
             println!("control_speedup_{name} {:.2} {:.2}  (conic Clarabel / conic dense, median and p95)", c.1 / d.1, c.2 / d.2);
         }
