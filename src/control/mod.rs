@@ -268,6 +268,9 @@ struct Workspace {
     support_feet: Vec<usize>,
     /// H⁻¹ [S_aᵀ  J_spᵀ  (Cq̇+G)], nv × (nu + 3·np + 1).
     x: DMatrix<f64>,
+    /// Xᵀ, (nu + 3·np + 1) × nv, and one row of [Λ b_t] being summed.
+    xt: DMatrix<f64>,
+    row_acc: Vec<f64>,
     /// [Λ_tτ⁻¹ Λ_ts⁻¹], m × (nu + 3·np).
     lambda: DMatrix<f64>,
     b_t: DVector<f64>,
@@ -402,6 +405,8 @@ impl Controller {
             point_foot: Vec::with_capacity(np),
             support_feet: Vec::with_capacity(feet.len()),
             x: DMatrix::zeros(nv, nu + 3 * np + 1),
+            xt: DMatrix::zeros(nu + 3 * np + 1, nv),
+            row_acc: vec![0.0; nu + 3 * np + 1],
             lambda: DMatrix::zeros(0, nu + 3 * np),
             b_t: DVector::zeros(0),
             e_star: DVector::zeros(0),
@@ -1086,19 +1091,31 @@ impl Controller {
         // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
         // row its leg's path, a momentum row every dof), and eq. (17):
         // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇.
-        let _ = nv;
-        for (r, dofs) in self.row_dofs.iter().enumerate() {
-            for c in 0..=ncols {
-                let mut s = 0.0;
-                for &d in dofs {
-                    s += ws.a_t[(r, d)] * ws.x[(d, c)];
-                }
-                if c < ncols {
-                    ws.lambda[(r, c)] = s;
-                } else {
-                    ws.b_t[r] = ws.rate[r] + s - ws.bias[r];
-                }
+        // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
+        // row its leg's path, a momentum row every dof), and eq. (17):
+        // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇. Row d of X is copied out contiguous
+        // (Xᵀ) first, so that each row of Λ is a sum of contiguous axpys
+        // (with the zero-skipping tree solve, 16–20 vs 26 µs for this whole function on
+        // the kick sequence, 21 vs 33 µs in balance).
+        let stride = ws.xt.nrows();
+        for d in 0..nv {
+            let xt = &mut ws.xt.as_mut_slice()[d * stride..][..=ncols];
+            for (c, v) in xt.iter_mut().enumerate() {
+                *v = ws.x[(d, c)];
             }
+        }
+        for (r, dofs) in self.row_dofs.iter().enumerate() {
+            let acc = &mut ws.row_acc[..=ncols];
+            acc.fill(0.0);
+            for &d in dofs {
+                let a = ws.a_t[(r, d)];
+                let xt = &ws.xt.as_slice()[d * stride..][..=ncols];
+                acc.iter_mut().zip(xt).for_each(|(o, &x)| *o += a * x);
+            }
+            for c in 0..ncols {
+                ws.lambda[(r, c)] = acc[c];
+            }
+            ws.b_t[r] = ws.rate[r] + acc[ncols] - ws.bias[r];
         }
         true
     }

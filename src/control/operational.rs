@@ -67,7 +67,12 @@ impl TreeCholesky {
         debug_assert_eq!(x.len(), n);
         let l = &self.l;
         // Lᵀ y = x, leaves first: y_k = x_k / L_kk, then remove it from the ancestors.
+        // A zero stays zero (a column of S_aᵀ or J_spᵀ is zero off its dof's or foot's
+        // path to the root, and only that path is touched).
         for k in (0..n).rev() {
+            if x[k] == 0.0 {
+                continue;
+            }
             let yk = x[k] / l[(k, k)];
             x[k] = yk;
             let mut i = self.parent[k];
