@@ -792,9 +792,10 @@ impl DenseIpm {
             jordan_square(&self.pat.blocks, &self.lambda, &mut self.rhs_s);
             self.rhs_s.iter_mut().for_each(|v| *v = -*v);
             // The predictor only sets the step length, σ and the second-order term: it
-            // may be ten times less accurate than the corrector.
-            let pred_tol = if st.adaptive_refinement { ref_tol.max(1e-2 * (res_max + mu)) } else { ref_tol };
-            self.newton(p, 1.0, pred_tol, st, &mut clk);
+            // is not refined, nor are its residuals computed (the corrector, which takes
+            // the step, is): 5 % of the solve time, the iteration counts unchanged on the
+            // recorded sequences and every dense test.
+            self.newton(p, 1.0, None, st, &mut clk);
             std::mem::swap(&mut self.dx, &mut self.dx_aff);
             std::mem::swap(&mut self.ds, &mut self.ds_aff);
             std::mem::swap(&mut self.dz, &mut self.dz_aff);
@@ -817,7 +818,7 @@ impl DenseIpm {
                 }
             }
             self.profile.step += clk.lap();
-            self.newton(p, 1.0 - sigma, ref_tol, st, &mut clk);
+            self.newton(p, 1.0 - sigma, Some(ref_tol), st, &mut clk);
             let alpha_max = max_step(&self.pat.blocks, &self.s, &self.ds).min(max_step(&self.pat.blocks, &self.z, &self.dz));
             let alpha = (st.step_fraction * alpha_max).min(1.0);
             if !(alpha.is_finite() && alpha >= 0.0) {
@@ -881,7 +882,27 @@ impl DenseIpm {
             let c = blk.ncols;
             let g = &mut self.soc_g[blk.g_off..blk.g_off + c * c];
             g.fill(0.0);
-            for r in 0..blk.dim {
+            // Four rows per pass over G's upper triangle (G stays in cache, but its
+            // loads and stores are then a quarter of the rank-one updates').
+            let quads = blk.dim / 4;
+            for q in 0..quads {
+                let row = |r: usize| &self.pat.soc_a[blk.a_off + r * c..blk.a_off + (r + 1) * c];
+                let r = 4 * q;
+                let (a0, a1, a2, a3) = (row(r), row(r + 1), row(r + 2), row(r + 3));
+                let s0 = if r == 0 { 1.0 } else { -1.0 };
+                for i in 0..c {
+                    let (v0, v1, v2, v3) = (s0 * a0[i], -a1[i], -a2[i], -a3[i]);
+                    if v0 == 0.0 && v1 == 0.0 && v2 == 0.0 && v3 == 0.0 {
+                        continue;
+                    }
+                    let gi = &mut g[i * c + i..(i + 1) * c];
+                    for (j, gij) in gi.iter_mut().enumerate() {
+                        let j = i + j;
+                        *gij += v0 * a0[j] + v1 * a1[j] + v2 * a2[j] + v3 * a3[j];
+                    }
+                }
+            }
+            for r in 4 * quads..blk.dim {
                 let ar = &self.pat.soc_a[blk.a_off + r * c..blk.a_off + (r + 1) * c];
                 let sign = if r == 0 { 1.0 } else { -1.0 };
                 for i in 0..c {
@@ -1074,7 +1095,8 @@ impl DenseIpm {
     /// Δz = W⁻²(AΔx − t), then refined on the reduced KKT residuals: Δz's
     /// rounding error is amplified by W⁻² (huge along an active cone's boundary),
     /// and only a residual that contains W²Δz sees it. Finally Δs = −f·rz − AΔx.
-    fn newton(&mut self, p: &[f64], f: f64, tol: f64, st: &DenseIpmSettings, clk: &mut Clock) {
+    /// `tol`: refine until the residuals are below it (None: no refinement).
+    fn newton(&mut self, p: &[f64], f: f64, tol: Option<f64>, st: &DenseIpmSettings, clk: &mut Clock) {
         let (n, m) = (self.n, self.m);
         self.tm.copy_from_slice(&self.rhs_s);
         jordan_div(&self.pat.blocks, &self.lambda, &mut self.tm);
@@ -1117,9 +1139,9 @@ impl DenseIpm {
             if k == 0 {
                 self.profile.solves_time += clk.lap();
             }
-            if k == st.refinement_steps {
+            let Some(tol) = tol.filter(|_| k < st.refinement_steps) else {
                 break;
-            }
+            };
             // r1 = d_x − PΔx − AᵀΔz, r2 = t − AΔx + W²Δz.
             sym_upper_mul(&self.p_colptr, &self.p_rowval, p, &self.dx, &mut self.tn3);
             for i in 0..n {

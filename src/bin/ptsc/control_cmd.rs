@@ -275,7 +275,7 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 /// ratio, Clarabel on both sides), then conic and QP with the dense interior-point
 /// solver (the QP's equality rows removed by its null-space reduction) and their
 /// ratio. Same settings otherwise. The configurations' timed passes take turns
-/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic|qp|conic_dense|qp_dense` runs one of them.
+/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense) runs only those.
 pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence, SequenceKind};
     use ptsc::control::SolverBackend;
@@ -291,7 +291,7 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
         ];
         let mut runs = Vec::new();
         for (fname, form, backend) in configs {
-            if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| o != fname) {
+            if std::env::var("PTSC_BENCH_ONLY").is_ok_and(|o| !o.split(',').any(|x| x == fname)) {
                 continue;
             }
             let mut base = ControllerSettings { solver: backend, dense_equality_rows: fname == "qp_dense", ..settings.clone() };
