@@ -51,19 +51,24 @@ fn skipped_levels_keep_the_priority_guarantees() {
                     if la.skipped {
                         skipped += 1;
                         assert_eq!(la.iterations, 0, "{what}");
-                        // Held at zero error within ε_k (plus the solver's feasibility tolerance,
-                        // tol_feas · S_j = ε_k / 100) …
+                        // Held at zero error within ε_k, up to the solver's primal feasibility
+                        // tolerance: ‖r_z‖ ≤ tol_feas · (‖b‖ + ‖x‖ + ‖s‖) of the whole level problem,
+                        // which is at least tol_feas · ‖[τ; F]‖ (and is otherwise ε_k / 100 of
+                        // this level's own scale) …
                         // The QP holds each row in a box |w_r e_r| ≤ ε_k (√m_k ε_k in norm), and its
                         // rows that eq. (12) fixes (the support feet) are not held but the same either way.
+                        let x_norm = (a.tau.iter().map(|t| t * t).sum::<f64>() + a.forces.iter().map(|f| f.norm_squared()).sum::<f64>()).sqrt();
+                        let feas = ControllerSettings::default().tol_feas * x_norm;
                         let bound = match form {
-                            Formulation::Conic => la.hold_epsilon * 1.02,
+                            Formulation::Conic => la.hold_epsilon * 1.02 + feas,
                             Formulation::Qp => lb.error_norm + (skipping.level_rows()[k].len() as f64).sqrt() * la.hold_epsilon * 1.02,
                         };
                         assert!(la.error_norm <= bound, "{what}: level {k} error {} > {bound} (ε {})", la.error_norm, la.hold_epsilon);
                         // … which is what solving it gives: z*_k ≤ ε_k / 10 (it was exact), moved by at most ε_k,
                         // up to the solver's tolerance, which is relative to the whole problem's scale
-                        // (a warm-started dense solve may stop at z* ≈ 1.1 ε_k, Solved).
-                        assert!(lb.error_norm <= 2.0 * lb.hold_epsilon + 1e-9, "{what}: level {k} was skipped but its optimum is {} ({:?}, {} iterations)", lb.error_norm, lb.status, lb.iterations);
+                        // (a warm-started dense solve may stop at z* ≈ 2 ε_k, Solved: an exact level's
+                        // optimum is the apex of its cone, where interior-point iterates converge slowest).
+                        assert!(lb.error_norm <= 2.0 * lb.hold_epsilon + feas, "{what}: level {k} was skipped but its optimum is {} ({:?}, {} iterations)", lb.error_norm, lb.status, lb.iterations);
                     }
                 }
                 // The last level's optimum over feasible sets that differ by ε: equal to within a fraction of it.

@@ -657,8 +657,12 @@ impl DenseIpm {
             for i in 0..m {
                 self.s[i] = b[i] - self.tm[i];
             }
+            // z a tenth as far as s: the new data moves the slacks (s = b − Ax changes
+            // with b and A), while the multipliers change little from step to step.
+            // Measured (`ptsc bench control`): last level's iterations 4.6 → 3.9 on the
+            // kick, 7.2 → 6.7 in balance, against pushing both by κ.
             push_into_cone(&self.pat.blocks, &mut self.s, st.warm_start, &mut self.tm2);
-            push_into_cone(&self.pat.blocks, &mut self.z, st.warm_start, &mut self.tm2);
+            push_into_cone(&self.pat.blocks, &mut self.z, DUAL_PUSH * st.warm_start, &mut self.tm2);
             self.started = true;
             self.profile.start += clk.lap();
         } else {
@@ -820,7 +824,8 @@ impl DenseIpm {
             self.profile.step += clk.lap();
             self.newton(p, 1.0 - sigma, Some(ref_tol), st, &mut clk);
             let alpha_max = max_step(&self.pat.blocks, &self.s, &self.ds).min(max_step(&self.pat.blocks, &self.z, &self.dz));
-            let alpha = (st.step_fraction * alpha_max).min(1.0);
+            let frac = st.step_fraction;
+            let alpha = (frac * alpha_max).min(1.0);
             if !(alpha.is_finite() && alpha >= 0.0) {
                 fail!(almost, SolveStatus::NumericalError);
             }
@@ -1205,6 +1210,9 @@ fn soc_jnorm(v: &[f64]) -> f64 {
         f64::NAN
     }
 }
+
+/// The warm start pushes z off the cones' boundaries by this fraction of s's push.
+const DUAL_PUSH: f64 = 0.1;
 
 /// y = P x for P given by its upper triangle (CSC).
 fn sym_upper_mul(colptr: &[usize], rowval: &[usize], nz: &[f64], x: &[f64], y: &mut [f64]) {

@@ -210,12 +210,13 @@ pub struct ControllerSettings {
     pub skip_achieved_levels: bool,
     /// Dense solver only: start each level's solve from that level's solution at the
     /// previous step (the problems change little from one control step to the next),
-    /// with every cone's s and z pushed off its boundary by this fraction of its own
-    /// size; 0 starts cold (the least-squares point) every time. A warm start that
-    /// fails falls back to Clarabel like any dense failure. Measured (`ptsc bench
-    /// control`): 0.3 cuts the last level's iterations from ~12.6 to 4.6 on the kick
-    /// sequence and to 7.3 on balance (9.3 before an unloaded contact point's friction
-    /// cone was moved off its apex by the friction cones' typical size, not its own);
+    /// with every cone's s pushed off its boundary by this fraction of its own size
+    /// (at least of the typical size of its kind, so that an unloaded contact point's
+    /// friction cone leaves its apex) and z by a tenth of that; 0 starts cold (the
+    /// least-squares point) every time. A warm start that fails falls back to Clarabel
+    /// like any dense failure. Measured (`ptsc bench control`): 0.3 cuts the last
+    /// level's iterations from ~12.6 to 3.9 on the kick sequence and to 6.7 on balance
+    /// (4.6 and 7.2 with z pushed as far as s, 9.3 in balance before the apex rule);
     /// 0.1 and below fail more often. Default 0.3.
     pub dense_warm_start: f64,
     /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
