@@ -26,6 +26,7 @@
 //! directly (their A rows are W Λ and their b entries W b_t).
 
 use super::settings::{ConicObjective, ErrorVariables, PriorityHold};
+use super::dense_ipm::dot4 as dot;
 use super::solver::{Cone, Sink};
 use nalgebra::{DMatrix, DVector};
 use std::ops::Range;
@@ -37,6 +38,9 @@ pub(crate) struct ConicContext<'a> {
     pub nc: usize,
     pub level_rows: &'a [Range<usize>],
     pub weight: &'a DVector<f64>,
+    /// With [`ConicObjective::Squared`] and eliminated errors: [W_k Λ_k  W_k b_k] of the
+    /// level being written, in its first m_k rows (columns 0..=nu + 3·nc).
+    pub weighted: &'a DMatrix<f64>,
     /// [Λ_tτ⁻¹ Λ_ts⁻¹], m × (nu + 3·npoints); the first nu + 3·nc columns are used.
     pub lambda: &'a DMatrix<f64>,
     pub b_t: &'a DVector<f64>,
@@ -100,24 +104,22 @@ impl ConicContext<'_> {
                 }
             }
             (ConicObjective::Squared, _) => {
-                // Columns of Λ are contiguous (column-major): P_ij = Σ_r w_r² Λ_ri Λ_rj
-                // and q_j = −Σ_r w_r² b_r Λ_rj as dot products over the level's rows.
-                let m = self.lambda.nrows();
-                let lam = self.lambda.as_slice();
-                let col = |c: usize| &lam[c * m + rows.start..c * m + rows.end];
-                let w = &self.weight.as_slice()[rows.clone()];
-                let b = &self.b_t.as_slice()[rows.clone()];
+                // V = [W_k Λ_k  W_k b_k] (column-major, contiguous columns):
+                // P_ij = V_iᵀV_j, q_j = −V_jᵀ(W_k b_k).
+                let stride = self.weighted.nrows();
+                let v = self.weighted.as_slice();
+                let col = |c: usize| &v[c * stride..c * stride + rows.len()];
+                let wb = col(nx);
                 for j in 0..nx {
                     let cj = col(j);
                     for i in 0..=j {
-                        let ci = col(i);
-                        let mut s: f64 = w.iter().zip(ci).zip(cj).map(|((w, a), b)| w * w * a * b).sum();
+                        let mut s = dot(col(i), cj);
                         if i == j && is_force(j) {
                             s += rho;
                         }
                         p.entry(i, j, s);
                     }
-                    q[j] = -w.iter().zip(b).zip(cj).map(|((w, b), a)| w * w * b * a).sum::<f64>();
+                    q[j] = -dot(cj, wb);
                 }
             }
         }

@@ -283,7 +283,8 @@ struct Workspace {
     hold_scale: Vec<f64>,
     /// Per stack row: implied by eq. (12) at this support (QP).
     implied: Vec<bool>,
-    /// QP scratch: W_k A_k (m × nv) and A_kᵀ W² A_k (nv × nv).
+    /// Scratch, m × max(nv, nu + 3·np + 1): the QP's W_k A_k, or the squared conic
+    /// objective's [W_k Λ_k  W_k b_k]; and the QP's A_kᵀ W² A_k (nv × nv).
     wa: DMatrix<f64>,
     p_dense: DMatrix<f64>,
     b_scratch: Vec<f64>,
@@ -657,7 +658,7 @@ impl Controller {
             eps: vec![0.0; nlevels],
             hold_scale: vec![1.0; nlevels],
             implied: vec![false; m],
-            wa: DMatrix::zeros(m, nv),
+            wa: DMatrix::zeros(m, nv.max(ncols + 1)),
             task_errors: vec![0.0; m],
             levels: vec![LevelReport::default(); nlevels],
         }
@@ -1127,6 +1128,7 @@ impl Controller {
             nc,
             level_rows: &self.level_rows,
             weight: &self.ws.weight,
+            weighted: &self.ws.wa,
             lambda: &self.ws.lambda,
             b_t: &self.ws.b_t,
             e_star: &self.ws.e_star,
@@ -1238,6 +1240,17 @@ impl Controller {
             ConicObjective::Squared => self.structures[s].last_error.max(self.ws.eps[k]),
             ConicObjective::Epigraph => 1.0,
         };
+        if self.settings.conic_objective == ConicObjective::Squared && self.settings.error_variables == ErrorVariables::Eliminated {
+            // [W_k Λ_k  W_k b_k] for the objective's P and q (ConicContext::objective).
+            let ws = &mut self.ws;
+            let nx = self.nu + 3 * nc;
+            for c in 0..=nx {
+                for (i, r) in self.level_rows[k].clone().enumerate() {
+                    let v = if c < nx { ws.lambda[(r, c)] } else { ws.b_t[r] };
+                    ws.wa[(i, c)] = ws.weight[r] * v;
+                }
+            }
+        }
         {
             let ctx = self.conic_context(nc, rho_scale);
             let mut filler = level.a.filler();
