@@ -2,7 +2,8 @@
 //! level's solve) on models/humanoid26.xml over the kick-like and the
 //! double-support balance reference sequences, conic and QP in one run, each on
 //! Clarabel and on the dense solver (the QP's equality rows by its null-space
-//! reduction, `dense_equality_rows`). `cargo bench --bench control`; after
+//! reduction, `dense_equality_rows`), and the conic once more on Clarabel with its
+//! objective squared (`ConicObjective::Squared`). `cargo bench --bench control`; after
 //! criterion's own report it prints the median and 95th percentile per step of
 //! each and the conic/QP ratios with one solver on both sides, as
 //! `ptsc bench control` does.
@@ -12,7 +13,7 @@ use ptsc::control::presets::{
     apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, HumanoidTasks, SequenceKind,
     SequenceStep,
 };
-use ptsc::control::{Controller, ControllerSettings, Formulation, SolverBackend};
+use ptsc::control::{ConicObjective, Controller, ControllerSettings, Formulation, SolverBackend};
 use ptsc::model::{Data, Model};
 use std::hint::black_box;
 use std::time::Instant;
@@ -26,10 +27,10 @@ struct Runner {
 }
 
 impl Runner {
-    fn new(model: &Model, form: Formulation, solver: SolverBackend, seq: &[SequenceStep]) -> Runner {
+    fn new(model: &Model, form: Formulation, solver: SolverBackend, conic_objective: ConicObjective, seq: &[SequenceStep]) -> Runner {
         let gains = HumanoidGains::default();
         let dense_equality_rows = solver == SolverBackend::Dense;
-        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, ..ControllerSettings::default() };
+        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, conic_objective, ..ControllerSettings::default() };
         let (ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &gains, HumanoidStack::Kick).expect("controller");
         let mut r = Runner { ctrl, ids, gains, data: Data::new(model), next: 0 };
         for _ in 0..seq.len() {
@@ -61,14 +62,16 @@ fn bench(c: &mut Criterion) {
         let seq = reference_sequence(&model, kind, 0.005).expect("sequence");
         let mut group = c.benchmark_group(format!("control_{name}"));
         let mut stats = Vec::new();
+        let (epigraph, squared) = (ConicObjective::Epigraph, ConicObjective::Squared);
         let configs = [
-            ("conic_clarabel", Formulation::Conic, SolverBackend::Clarabel),
-            ("qp_clarabel", Formulation::Qp, SolverBackend::Clarabel),
-            ("conic_dense", Formulation::Conic, SolverBackend::Dense),
-            ("qp_dense", Formulation::Qp, SolverBackend::Dense),
+            ("conic_clarabel", Formulation::Conic, SolverBackend::Clarabel, epigraph),
+            ("qp_clarabel", Formulation::Qp, SolverBackend::Clarabel, epigraph),
+            ("conic_dense", Formulation::Conic, SolverBackend::Dense, epigraph),
+            ("qp_dense", Formulation::Qp, SolverBackend::Dense, epigraph),
+            ("conic_squared_clarabel", Formulation::Conic, SolverBackend::Clarabel, squared),
         ];
-        for (fname, form, solver) in configs {
-            let mut runner = Runner::new(&model, form, solver, &seq);
+        for (fname, form, solver, objective) in configs {
+            let mut runner = Runner::new(&model, form, solver, objective, &seq);
             group.bench_function(fname, |b| b.iter(|| runner.step(&model, &seq)));
             // Per-step distribution over whole passes of the sequence.
             let start = Instant::now();
@@ -82,7 +85,7 @@ fn bench(c: &mut Criterion) {
         summary.push((name, stats));
     }
     for (name, s) in summary {
-        for (solver, c, q) in [("Clarabel", s[0], s[1]), ("dense", s[2], s[3])] {
+        for (solver, c, q) in [("Clarabel", s[0], s[1]), ("dense", s[2], s[3]), ("Clarabel, conic objective squared", s[4], s[1])] {
             println!(
                 "control_{name}, both on {solver}: conic median {:.1} µs p95 {:.1} µs | QP median {:.1} µs p95 {:.1} µs | conic/QP {:.3} (median), {:.3} (p95)",
                 c.0, c.1, q.0, q.1, c.0 / q.0, c.1 / q.1
