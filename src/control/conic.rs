@@ -1,6 +1,7 @@
 //! The conic formulation of one priority level (eqs. 20-23, Table I), in
 //! Clarabel's standard form `Ax + s = b, s ∈ K` with `q = [0 … 0 1]` and `P = 0`
-//! (the last level: ρ on F_sp's diagonal, see [`super::ControllerSettings::force_regularization`]).
+//! (the last level: ρ on F_sp's diagonal, see [`super::ControllerSettings::force_regularization`]),
+//! or, with [`ConicObjective::Squared`], P and q of ½‖W_k e_k‖² and no z.
 //!
 //! Variables, in this order:
 //!
@@ -9,7 +10,7 @@
 //! | τ | nu | actuator commands |
 //! | F_sp | 3·nc | contact point forces, world axes, point after point (x, y, z) |
 //! | e | R_k | only with [`ErrorVariables::Explicit`]: errors of every task row of levels 1..=k |
-//! | z | 1 | the level's objective (eq. 20) |
+//! | z | 1 | the level's objective (eq. 20; [`ConicObjective::Epigraph`] only) |
 //!
 //! Rows (cones), in this order:
 //!
@@ -18,7 +19,7 @@
 //! | zero | R_k (explicit e only) | eq. (21): Λ_tτ⁻¹τ + Λ_ts⁻¹F + e = b_t |
 //! | zero | R_{k−1} ([`PriorityHold::Exact`] only) | eq. (22): W e = W e* for every earlier row |
 //! | nonneg | one per finite torque limit | τ ≤ τ̄, −τ ≤ −τ̲ |
-//! | soc | 1 + m_k | (z, W_k e_k): eq. (21)'s cone, ‖W_k e_k‖ ≤ z |
+//! | soc | 1 + m_k | (z, W_k e_k): eq. (21)'s cone, ‖W_k e_k‖ ≤ z ([`ConicObjective::Epigraph`] only) |
 //! | soc | 1 + m_j per earlier level j ([`PriorityHold::Relaxed`]) | c_j (ε_j, W_j(e_j − e*_j)), c_j > 0 a row scaling |
 //! | soc | 3 per contact point | (μ f_z, f_x, f_y): eq. (23), about world z |
 //!
@@ -132,7 +133,6 @@ impl ConicContext<'_> {
         let nx = self.nu + 3 * self.nc;
         let explicit = self.errors == ErrorVariables::Explicit;
         let e_col = |r: usize| nx + r;
-        let z = self.nvars(k).wrapping_sub(1);
         let held = 0..self.level_rows[k].start;
         let exact = matches!(self.hold, PriorityHold::Exact);
         let mut row = 0;
@@ -187,6 +187,7 @@ impl ConicContext<'_> {
         }
         // The level's own cone: (z, W_k e_k) (the epigraph of eq. 20-21).
         if self.epigraph() {
+            let z = self.nvars(k) - 1;
             a.entry(row, z, -1.0);
             b.push(0.0);
             row += 1;

@@ -1091,9 +1091,6 @@ impl Controller {
         ws.chol.solve_columns(&mut ws.x, ncols + 1);
         // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
         // row its leg's path, a momentum row every dof), and eq. (17):
-        // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇.
-        // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
-        // row its leg's path, a momentum row every dof), and eq. (17):
         // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇. Row d of X is copied out contiguous
         // (Xᵀ) first, so that each row of Λ is a sum of contiguous axpys
         // (with the zero-skipping tree solve, 16–20 vs 26 µs for this whole function on
