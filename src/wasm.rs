@@ -14,7 +14,7 @@
 
 use crate::error::Error;
 use crate::world::{
-    formulation_from_name, formulation_name, solver_from_name, solver_name, terrain_kind_from_name, terrain_kind_name, Behavior, World, WorldSettings,
+    conic_objective_from_name, conic_objective_name, formulation_from_name, formulation_name, solver_from_name, solver_name, terrain_kind_from_name, terrain_kind_name, Behavior, World, WorldSettings,
     CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE, TELEMETRY_FIELDS,
 };
 use crate::model::GeomShape;
@@ -34,7 +34,7 @@ fn serde_err(e: serde_wasm_bindgen::Error) -> String {
 }
 
 /// The keys `DemoOptions` accepts (serde-wasm-bindgen ignores unknown keys, so they are checked by hand).
-const OPTION_NAMES: [&str; 15] = [
+const OPTION_NAMES: [&str; 16] = [
     "mjcf",
     "controller",
     "terrain",
@@ -46,6 +46,7 @@ const OPTION_NAMES: [&str; 15] = [
     "formulation",
     "solver",
     "denseEqualityRows",
+    "conicObjective",
     "compare",
     "armsLocked",
     "behavior",
@@ -99,6 +100,8 @@ export interface DemoOptions {
   solver?: "clarabel" | "dense";
   /** With solver "dense": solve the QP's levels too (their equality rows reduced to their null space), so that both formulations run on one solver; slightly less accurate than Clarabel on the QP. Default false (the QP on Clarabel). */
   denseEqualityRows?: boolean;
+  /** The conic levels' objective: "epigraph" (Table I: min z with ‖W e‖ ≤ z, the default) or "squared" (min ½‖W e‖²: the same minimizer without the objective cone; about twice as fast on Clarabel, less accurate at exactly achievable levels). */
+  conicObjective?: "epigraph" | "squared";
   /** Also solve the other formulation every control step, without applying it. Default false. */
   compare?: boolean;
   /** Pin the arms to their nominal pose. Default false. */
@@ -191,6 +194,7 @@ struct DemoOptions {
     formulation: Option<String>,
     solver: Option<String>,
     dense_equality_rows: Option<bool>,
+    conic_objective: Option<String>,
     compare: Option<bool>,
     arms_locked: Option<bool>,
     behavior: Option<String>,
@@ -251,6 +255,9 @@ impl DemoOptions {
         }
         if let Some(b) = self.dense_equality_rows {
             s.dense_equality_rows = b;
+        }
+        if let Some(o) = &self.conic_objective {
+            s.conic_objective = conic_objective_from_name(o)?;
         }
         if let Some(b) = self.compare {
             s.compare = b;
@@ -371,6 +378,7 @@ struct OptionsOut {
     formulation: &'static str,
     solver: &'static str,
     dense_equality_rows: bool,
+    conic_objective: &'static str,
     compare: bool,
     arms_locked: bool,
     behavior: &'static str,
@@ -652,6 +660,7 @@ impl Demo {
             formulation: formulation_name(s.formulation),
             solver: solver_name(s.solver),
             dense_equality_rows: s.dense_equality_rows,
+            conic_objective: conic_objective_name(s.conic_objective),
             compare: s.compare,
             arms_locked: s.arms_locked,
             behavior: self.world.behavior().name(),

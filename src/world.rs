@@ -27,7 +27,7 @@
 pub use crate::behavior::Behavior;
 use crate::behavior::{BehaviorLayer, BehaviorSettings, Sensors, STATE_NAMES};
 use crate::control::presets::HumanoidTasks;
-use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
+use crate::control::{ConicObjective, ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
 use crate::dynamics::{center_of_mass, forward_kinematics, forward_kinematics_pose};
 use crate::error::{Error, InputError};
 use crate::model::{Data, Model};
@@ -57,6 +57,23 @@ pub fn solver_name(s: SolverBackend) -> &'static str {
     match s {
         SolverBackend::Clarabel => "clarabel",
         SolverBackend::Dense => "dense",
+    }
+}
+
+/// "epigraph" or "squared".
+pub fn conic_objective_name(o: ConicObjective) -> &'static str {
+    match o {
+        ConicObjective::Epigraph => "epigraph",
+        ConicObjective::Squared => "squared",
+    }
+}
+
+/// Parses "epigraph" or "squared".
+pub fn conic_objective_from_name(name: &str) -> Result<ConicObjective, InputError> {
+    match name {
+        "epigraph" => Ok(ConicObjective::Epigraph),
+        "squared" => Ok(ConicObjective::Squared),
+        _ => Err(InputError::Invalid(format!("unknown conic objective '{name}': expected epigraph or squared"))),
     }
 }
 
@@ -137,6 +154,9 @@ pub struct WorldSettings {
     /// With the dense solver, solve the QP's levels (equality rows) with it too
     /// ([`ControllerSettings::dense_equality_rows`]). Default false.
     pub dense_equality_rows: bool,
+    /// The conic levels' objective: Table I's epigraph or the squared error
+    /// ([`ControllerSettings::conic_objective`]). Default epigraph.
+    pub conic_objective: ConicObjective,
     /// Run the PTSC controller; false leaves the robot passive (zero torques). Default true.
     pub controller: bool,
     /// Telemetry rows kept between two [`World::take_telemetry`] calls; further rows
@@ -161,6 +181,7 @@ impl Default for WorldSettings {
             controller_friction: 0.6,
             solver: ControllerSettings::default().solver,
             dense_equality_rows: ControllerSettings::default().dense_equality_rows,
+            conic_objective: ControllerSettings::default().conic_objective,
             controller: true,
             telemetry_capacity: 8192,
         }
@@ -439,6 +460,7 @@ fn build_controller(
         friction_coefficient: settings.controller_friction,
         solver: settings.solver,
         dense_equality_rows: settings.dense_equality_rows,
+        conic_objective: settings.conic_objective,
         ..ControllerSettings::default()
     };
     Ok(crate::behavior::humanoid_controller(model, cs, &behavior_settings(settings))?)
@@ -1121,7 +1143,8 @@ impl World {
             || settings.behavior != self.settings.behavior
             || settings.controller_friction != self.settings.controller_friction
             || settings.solver != self.settings.solver
-            || settings.dense_equality_rows != self.settings.dense_equality_rows;
+            || settings.dense_equality_rows != self.settings.dense_equality_rows
+            || settings.conic_objective != self.settings.conic_objective;
         // Build everything that can fail before changing anything.
         let initial_q = if rebuild {
             let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;

@@ -187,6 +187,13 @@ async function main() {
     check('"QP on it too" solves the QP on the dense solver', dq.o.denseEqualityRows === true && solvedBy.length > 0 && solvedBy.every((x) => x === 'dense'), JSON.stringify({ dense: dq.o.denseEqualityRows, solvedBy }));
     await page.uncheck('#opt-dense-qp');
     await page.selectOption('#opt-formulation', 'conic');
+    // The squared conic objective: the option reaches the controller, which keeps solving.
+    await page.selectOption('#opt-objective', 'squared');
+    await sleep(300);
+    const sq = await page.evaluate(() => ({ o: window.ptsc.demo.options(), s: window.ptsc.demo.status() }));
+    const sqSolved = sq.s.levels.filter((l) => !l.skipped);
+    check('"min ½‖We‖²" switches the conic objective and the controller keeps solving', sq.o.conicObjective === 'squared' && sq.s.message === null && !sq.s.fell && sqSolved.length > 0 && sqSolved.every((l) => l.iterations > 0), JSON.stringify({ objective: sq.o.conicObjective, message: sq.s.message, iterations: sqSolved.map((l) => l.iterations) }));
+    await page.selectOption('#opt-objective', 'epigraph');
     await page.selectOption('#opt-control-hz', '200');
     await page.uncheck('#opt-arms-locked');
 

@@ -76,6 +76,7 @@ function readOptions() {
     formulation: $('opt-formulation').value,
     solver: $('opt-solver').value,
     denseEqualityRows: $('opt-dense-qp').checked,
+    conicObjective: $('opt-objective').value,
     compare: $('opt-compare').checked,
     armsLocked: $('opt-arms-locked').checked,
     controlHz: Number($('opt-control-hz').value),
@@ -200,6 +201,7 @@ class App {
     option('opt-formulation', 'formulation', (el) => el.value);
     option('opt-solver', 'solver', (el) => el.value);
     option('opt-dense-qp', 'denseEqualityRows', (el) => el.checked);
+    option('opt-objective', 'conicObjective', (el) => el.value);
     option('opt-compare', 'compare', (el) => el.checked);
     option('opt-arms-locked', 'armsLocked', (el) => el.checked);
     option('opt-control-hz', 'controlHz', (el) => Number(el.value));
