@@ -1545,3 +1545,44 @@ fn chol_solve(u: &[f64], n: usize, v: &mut [f64]) {
     }
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::{chol_solve, cholesky_upper};
+
+    /// The blocked factorization against nalgebra's Cholesky, on seeded SPD matrices of
+    /// every size modulo the block (and sparse rows, which take the skip paths).
+    #[test]
+    fn cholesky_upper_matches_nalgebra() {
+        let mut seed = 12345u64;
+        let mut uniform = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        for n in [1usize, 2, 3, 4, 5, 7, 8, 9, 33, 45, 46] {
+            let b = nalgebra::DMatrix::from_fn(n, n + 3, |i, j| if (i + j) % 5 == 0 { 0.0 } else { uniform() });
+            let a = &b * b.transpose() + nalgebra::DMatrix::identity(n, n) * 1e-3;
+            // Upper triangle, row-major.
+            let mut nm = vec![0.0; n * n];
+            for i in 0..n {
+                for j in i..n {
+                    nm[i * n + j] = a[(i, j)];
+                }
+            }
+            let mut u = vec![0.0; n * n];
+            assert!(cholesky_upper(&nm, &mut u, n, 0.0, 0.0), "n = {n}");
+            let l = a.clone().cholesky().expect("SPD").l();
+            for i in 0..n {
+                for j in i..n {
+                    let d = (u[i * n + j] - l[(j, i)]).abs();
+                    assert!(d < 1e-12 * (1.0 + l[(j, i)].abs()), "n = {n}: U[{i},{j}] = {} vs {}", u[i * n + j], l[(j, i)]);
+                }
+            }
+            let rhs: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+            let mut x = rhs.clone();
+            chol_solve(&u, n, &mut x);
+            let r = &a * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(rhs);
+            assert!(r.amax() < 1e-9, "n = {n}: residual {}", r.amax());
+        }
+    }
+}
