@@ -18,7 +18,8 @@ pub enum BenchTarget {
     },
     /// The full control step (dynamics quantities and every level's solve) over the
     /// recorded kick-like and double-support balance sequences, conic and QP side by
-    /// side: median and 95th percentile per step (µs) and the conic/QP ratio.
+    /// side (on Clarabel, on the dense solver, and the conic with its objective squared
+    /// on Clarabel): median and 95th percentile per step (µs) and the conic/QP ratios.
     Control {
         #[arg(long, default_value = "models/humanoid26.xml")]
         model: PathBuf,

@@ -272,9 +272,10 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 }
 
 /// `ptsc bench control`: both sequences; conic and QP with Clarabel (and their
-/// ratio, Clarabel on both sides), then conic and QP with the dense interior-point
-/// solver (the QP's equality rows removed by its null-space reduction) and their
-/// ratio. Same settings otherwise. The configurations' timed passes take turns
+/// ratio, Clarabel on both sides), the conic with its objective squared on Clarabel
+/// (`ConicObjective::Squared`, and its ratio to the QP), then conic and QP with the
+/// dense interior-point solver (the QP's equality rows removed by its null-space
+/// reduction) and their ratio. Same settings otherwise. The configurations' timed passes take turns
 /// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense) runs only those.
 pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence, SequenceKind};
