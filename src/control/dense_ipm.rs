@@ -1464,64 +1464,30 @@ fn cholesky_upper(nm: &[f64], u: &mut [f64], n: usize, rel: f64, abs: f64) -> bo
         u[i * n + i..(i + 1) * n].copy_from_slice(&nm[i * n + i..(i + 1) * n]);
         u[i * n + i] += rel * u[i * n + i].abs() + abs;
     }
-    // Right-looking, four pivots at a time: the pivots' rows are factored among
-    // themselves, then the trailing upper triangle takes one rank-four update
-    // (each of its entries loaded and stored once per four pivots, not once per pivot).
-    let mut kb = 0;
-    while kb < n {
-        let bend = (kb + 4).min(n);
-        for k in kb..bend {
-            let d = u[k * n + k];
-            if !(d > 0.0 && d.is_finite()) {
-                return false;
+    for k in 0..n {
+        let d = u[k * n + k];
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        let r = d.sqrt();
+        let inv = 1.0 / r;
+        u[k * n + k] = r;
+        for x in &mut u[k * n + k + 1..(k + 1) * n] {
+            *x *= inv;
+        }
+        // Right-looking update of the trailing upper triangle, one contiguous row at a time.
+        let (head, tail) = u.split_at_mut((k + 1) * n);
+        let rowk = &head[k * n..(k + 1) * n];
+        for i in k + 1..n {
+            let f = rowk[i];
+            if f == 0.0 {
+                continue;
             }
-            let r = d.sqrt();
-            let inv = 1.0 / r;
-            u[k * n + k] = r;
-            for x in &mut u[k * n + k + 1..(k + 1) * n] {
-                *x *= inv;
-            }
-            let (head, tail) = u.split_at_mut((k + 1) * n);
-            let rowk = &head[k * n..(k + 1) * n];
-            for i in k + 1..bend {
-                let f = rowk[i];
-                let rowi = &mut tail[(i - k - 1) * n + i..(i - k) * n];
-                for (x, &y) in rowi.iter_mut().zip(&rowk[i..]) {
-                    *x -= f * y;
-                }
+            let rowi = &mut tail[(i - k - 1) * n + i..(i - k) * n];
+            for (x, &y) in rowi.iter_mut().zip(&rowk[i..]) {
+                *x -= f * y;
             }
         }
-        let (head, tail) = u.split_at_mut(bend * n);
-        let panel = &head[kb * n..bend * n];
-        let row = |p: usize| &panel[p * n..(p + 1) * n];
-        for i in bend..n {
-            let rowi = &mut tail[(i - bend) * n + i..(i - bend + 1) * n];
-            match bend - kb {
-                4 => {
-                    let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
-                    let (f0, f1, f2, f3) = (r0[i], r1[i], r2[i], r3[i]);
-                    if f0 == 0.0 && f1 == 0.0 && f2 == 0.0 && f3 == 0.0 {
-                        continue;
-                    }
-                    for (j, x) in rowi.iter_mut().enumerate() {
-                        let j = i + j;
-                        *x -= f0 * r0[j] + f1 * r1[j] + f2 * r2[j] + f3 * r3[j];
-                    }
-                }
-                b => {
-                    for p in 0..b {
-                        let rp = row(p);
-                        let f = rp[i];
-                        if f != 0.0 {
-                            for (x, &y) in rowi.iter_mut().zip(&rp[i..]) {
-                                *x -= f * y;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        kb = bend;
     }
     true
 }
@@ -1550,8 +1516,8 @@ fn chol_solve(u: &[f64], n: usize, v: &mut [f64]) {
 mod tests {
     use super::{chol_solve, cholesky_upper};
 
-    /// The blocked factorization against nalgebra's Cholesky, on seeded SPD matrices of
-    /// every size modulo the block (and sparse rows, which take the skip paths).
+    /// The factorization against nalgebra's Cholesky, on seeded SPD matrices of several
+    /// sizes (with zero entries, which take the skip path).
     #[test]
     fn cholesky_upper_matches_nalgebra() {
         let mut seed = 12345u64;
