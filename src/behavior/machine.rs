@@ -511,11 +511,21 @@ impl BehaviorLayer {
                     c.com_velocity = z;
                     c.com_acceleration = z;
                 }
-                if st.upright_momentum_gain != 0.0 && (land || self.landed) {
+                // Locked arms leave the pose no freedom in double support: the
+                // pelvis is turned upright through momentum in every Balance (see
+                // `locked_upright_momentum_gain`); free arms only after a landing.
+                let upright_gain = if st.arms_locked {
+                    st.locked_upright_momentum_gain
+                } else if land || self.landed {
+                    st.upright_momentum_gain
+                } else {
+                    0.0
+                };
+                if upright_gain != 0.0 {
                     // ẑ_p × ẑ: the axis (times the sine of the angle) that turns the pelvis upright.
                     let (w, x, y, zq) = (s.q[3], s.q[4], s.q[5], s.q[6]);
                     let up = Vector3::new(2.0 * (x * zq + w * y), 2.0 * (y * zq - w * x), 1.0 - 2.0 * (x * x + y * y));
-                    c.angular_momentum = st.upright_momentum_gain * up.cross(&Vector3::z());
+                    c.angular_momentum = upright_gain * up.cross(&Vector3::z());
                 }
                 // A foot in the air (in Balance: the kick's foot that brushed
                 // the ground and bounced, a foot lifted by a push; in Land: the

@@ -109,6 +109,19 @@ pub struct BehaviorSettings {
     /// succeed on flat ground, 83 on uneven courses); K = 5 gives 99 / 99
     /// (seed 1) and 98 / 99 (seed 2). Default 5.
     pub upright_momentum_gain: f64,
+    /// The same desired k_G,d = K ẑ_p × ẑ with the arms locked
+    /// ([`BehaviorSettings::arms_locked`]), and then in every Balance and Land
+    /// state, not only after a landing. With the arms pinned in the first level,
+    /// double support leaves the pose task no freedom at all (feet 12 and arms 8
+    /// of the 26 DoF, k_G and l_G the other 6), so the pelvis's pitch is only what
+    /// momentum control leaves it: with k_G,d = 0 it drifted 10° back, the knees
+    /// straightened to 3–5° and the feet rocked heel to toe (2400–3400 slip steps
+    /// in `ptsc run --behavior balance --arms-locked` at 200 Hz / 1 kHz; free arms
+    /// 13–18), and the locked jump fell after landing. The squat and thrust keep
+    /// k_G,d = 0, so the Fig. 9 comparison is the paper's. Measured with
+    /// `ptsc robustness --behavior jump --terrain flat --arms-locked --set
+    /// locked_upright_momentum_gain=K`: see the README. Default 60.
+    pub locked_upright_momentum_gain: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
 }
@@ -137,6 +150,7 @@ impl Default for BehaviorSettings {
             level_kd: 20.0,
             level_tilt: 0.026,
             upright_momentum_gain: 5.0,
+            locked_upright_momentum_gain: 45.0,
             kick: KickSettings::default(),
             jump: JumpSettings::default(),
         }
@@ -377,6 +391,7 @@ impl BehaviorSettings {
             "level_kd" => &mut b.level_kd,
             "level_tilt" => &mut b.level_tilt,
             "upright_momentum_gain" => &mut b.upright_momentum_gain,
+            "locked_upright_momentum_gain" => &mut b.locked_upright_momentum_gain,
             "kick.balance_time" => &mut k.balance_time,
             "kick.settle_speed" => &mut k.settle_speed,
             "kick.settle_timeout" => &mut k.settle_timeout,
@@ -446,6 +461,7 @@ impl BehaviorSettings {
             ("level_kd", self.level_kd),
             ("level_tilt", self.level_tilt),
             ("upright_momentum_gain", self.upright_momentum_gain),
+            ("locked_upright_momentum_gain", self.locked_upright_momentum_gain),
             ("kick.balance_time", k.balance_time),
             ("kick.settle_speed", k.settle_speed),
             ("kick.settle_timeout", k.settle_timeout),

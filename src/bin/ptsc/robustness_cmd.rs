@@ -64,6 +64,15 @@ pub struct RobustnessArgs {
     /// the names are the `BehaviorSettings` fields, `jump.`/`kick.` for the nested ones).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Pin the arms to their nominal pose (Fig. 9's comparison) in every run.
+    #[arg(long)]
+    pub arms_locked: bool,
+    /// Jump only: run every perturbed jump a second time with the arms locked
+    /// (the same perturbations and course) and report in how many the locked
+    /// torso's pitch excursion in Thrust exceeds the free one's (Fig. 9), with
+    /// both medians. The success counts are the free runs'.
+    #[arg(long, conflicts_with = "arms_locked")]
+    pub compare_arms: bool,
 }
 
 /// The default behavior settings with the `--set` overrides, validated.
@@ -161,7 +170,12 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
         Some(path) => Some(std::io::BufWriter::new(std::fs::File::create(path)?)),
         None => None,
     };
+    if args.compare_arms && behaviors != [Behavior::Jump] {
+        return Err("--compare-arms needs --behavior jump".into());
+    }
     for &behavior in behaviors {
+        // Fig. 9 pairs: (free, locked) torso pitch excursion in Thrust (deg), runs with a Thrust in both.
+        let mut excursions: Vec<(f64, f64)> = Vec::new();
         let mut rng = SmallRng::seed_from_u64(args.seed ^ (behavior as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
         let mut ok = 0;
         let mut fell = 0;
@@ -181,11 +195,21 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
                 terrain_seed: course,
                 ground_friction: mu,
                 behavior: b,
+                arms_locked: args.arms_locked,
                 ..WorldSettings::default()
             };
             let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
-            let s = ScenarioSettings { world, behavior, initial_q: Some(q), record, ..ScenarioSettings::default() };
+            let mut s = ScenarioSettings { world, behavior, initial_q: Some(q), record, ..ScenarioSettings::default() };
             let (sum, rows, _) = run_scenario(&s)?;
+            if args.compare_arms {
+                s.world.arms_locked = true;
+                s.record = false;
+                let locked = run_scenario(&s)?.0;
+                let (free, locked) = (sum.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg);
+                if free.is_finite() && locked.is_finite() {
+                    excursions.push((free, locked));
+                }
+            }
             if args.only.is_some() {
                 println!("{}", serde_json::to_string_pretty(&sum)?);
                 if let Some(path) = &args.out {
@@ -230,8 +254,9 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
         }
         let runs = if args.only.is_some() { 1 } else { args.runs };
         println!(
-            "robustness {}: {ok}/{runs} succeeded ({:.1}%), {fell} falls; {} Hz, terrain {:?}, joints ±{}°, gains ±{:.0}%, μ_sim ±{}, seed {} ({:.0} s)",
+            "robustness {}{}: {ok}/{runs} succeeded ({:.1}%), {fell} falls; {} Hz, terrain {:?}, joints ±{}°, gains ±{:.0}%, μ_sim ±{}, seed {} ({:.0} s)",
             behavior.name(),
+            if args.arms_locked { " (arms locked)" } else { "" },
             100.0 * ok as f64 / runs as f64,
             args.control_hz,
             args.terrain,
@@ -241,6 +266,24 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
             args.seed,
             started.elapsed().as_secs_f64()
         );
+        if args.compare_arms {
+            print_fig9(&excursions);
+        }
     }
     Ok(())
+}
+
+/// Fig. 9 over the sweep: how often locked arms pitch the torso more in Thrust.
+fn print_fig9(pairs: &[(f64, f64)]) {
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        if v.is_empty() { f64::NAN } else { 0.5 * (v[(v.len() - 1) / 2] + v[v.len() / 2]) }
+    };
+    let more = pairs.iter().filter(|(free, locked)| locked > free).count();
+    println!(
+        "fig9: locked arms pitch the torso more in Thrust in {more}/{} runs; median excursion free {:.1} deg, locked {:.1} deg",
+        pairs.len(),
+        median(pairs.iter().map(|p| p.0).collect()),
+        median(pairs.iter().map(|p| p.1).collect()),
+    );
 }
