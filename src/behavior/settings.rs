@@ -118,9 +118,11 @@ pub struct BehaviorSettings {
     /// straightened to 3–5° and the feet rocked heel to toe (2400–3400 slip steps
     /// in `ptsc run --behavior balance --arms-locked` at 200 Hz / 1 kHz; free arms
     /// 13–18), and the locked jump fell after landing. The squat and thrust keep
-    /// k_G,d = 0, so the Fig. 9 comparison is the paper's. Measured with
-    /// `ptsc robustness --behavior jump --terrain flat --arms-locked --set
-    /// locked_upright_momentum_gain=K`: see the README. Default 60.
+    /// k_G,d = 0, so the Fig. 9 comparison is the paper's. Perturbed locked
+    /// jumps that land and balance, of 100 (`ptsc robustness --behavior jump
+    /// --terrain flat --arms-locked --set locked_upright_momentum_gain=K`,
+    /// seed 1): K = 0: 2, 5: 5, 15: 23, 30: 41, 45: 52, 60: 37, 120: 3 of 30
+    /// (seed 2: 30: 44, 45: 52, 60: 46). Default 45.
     pub locked_upright_momentum_gain: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
