@@ -73,15 +73,35 @@ fn jump_lands_and_balances_at_200_hz_and_arms_swing() {
     assert!(locked.torso_pitch_excursion_deg > free.torso_pitch_excursion_deg, "locked {locked:?} free {free:?}");
 }
 
-/// Fig. 9 at 1 kHz too: with the arms pinned the torso rotates more during thrust.
+/// Fig. 9 at 1 kHz too: with the arms pinned the torso rotates more during
+/// thrust. Judged on the medians over five trigger times (0.5 … 0.9 s of
+/// balance first), each jumped once free and once locked: at 1 kHz one run's
+/// thrust is sensitive enough that a rounding-level change in the solver (a
+/// blocked Cholesky, the same factor to rounding) moves the free excursion
+/// between 4° and 7° (`ptsc robustness --behavior jump --terrain flat
+/// --compare-arms --control-hz 1000`: locked more in 93 of 100 perturbed runs).
 #[test]
 fn locked_arms_pitch_the_torso_more_in_thrust_at_1_khz() {
-    let (free, locked) = (jump(1000.0, false), jump(1000.0, true));
-    eprintln!(
-        "1 kHz torso pitch excursion in Thrust: free {:.2} deg, locked {:.2} deg",
-        free.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg
-    );
-    assert!(locked.torso_pitch_excursion_deg > free.torso_pitch_excursion_deg, "locked {locked:?} free {free:?}");
+    let excursion = |locked: bool, warmup: f64| {
+        let s = ScenarioSettings {
+            world: WorldSettings { control_hz: 1000.0, arms_locked: locked, ..WorldSettings::default() },
+            behavior: Behavior::Jump,
+            warmup,
+            ..ScenarioSettings::default()
+        };
+        run(&s).unwrap().0.torso_pitch_excursion_deg
+    };
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let warmups = [0.5, 0.6, 0.7, 0.8, 0.9];
+    let free: Vec<f64> = warmups.iter().map(|&w| excursion(false, w)).collect();
+    let locked: Vec<f64> = warmups.iter().map(|&w| excursion(true, w)).collect();
+    eprintln!("1 kHz torso pitch excursion in Thrust (trigger at {warmups:?} s): free {free:.2?} deg, locked {locked:.2?} deg");
+    assert!(free.iter().chain(&locked).all(|x| x.is_finite()), "a run without a thrust: free {free:?} locked {locked:?}");
+    let (mf, ml) = (median(free), median(locked));
+    assert!(ml > mf, "median excursion locked {ml:.2} deg, free {mf:.2} deg");
 }
 
 fn jump_on(hz: f64, terrain: ptsc::sim::TerrainKind, seed: u64) -> RunSummary {
