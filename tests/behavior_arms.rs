@@ -7,7 +7,7 @@ use ptsc::behavior::{humanoid_controller, Behavior, BehaviorSettings};
 use ptsc::control::presets::{humanoid_stack, HumanoidStack};
 use ptsc::control::{ControllerSettings, TaskKind};
 use ptsc::scenario::{run, ScenarioSettings};
-use ptsc::world::{InitialStance, World, WorldSettings};
+use ptsc::world::{World, WorldSettings};
 use std::collections::BTreeSet;
 
 #[test]
@@ -82,42 +82,6 @@ fn locked_arms_do_not_swing_in_the_thrust() {
         let sum = run(&s).unwrap().0;
         let e = sum.shoulder_excursion_deg;
         assert!(e.left < 3.0 && e.right < 3.0, "{hz} Hz: locked shoulders moved {e:?} in thrust");
-    }
-}
-
-/// Locked arms leave the pose task no freedom in double support (feet and arms
-/// take 20 of the 26 DoF, centroidal momentum the rest), so the pelvis is kept
-/// upright through momentum (`locked_upright_momentum_gain`). Without it the
-/// pelvis drifted 10° back, the knees straightened and the feet rocked heel to
-/// toe for the whole 10 s. Judged as `behavior_balance`'s standing test judges
-/// free arms: μ_sim = μ_ctrl, from the nominal stance, after a 1.5 s settle the
-/// CoM stays within 1 cm and no sole point slips; and the pelvis stays upright.
-#[test]
-fn locked_arms_stand_upright_without_slip() {
-    for hz in [200.0, 1000.0] {
-        let s = ScenarioSettings {
-            world: WorldSettings {
-                control_hz: hz,
-                arms_locked: true,
-                ground_friction: 0.6,
-                controller_friction: 0.6,
-                initial_stance: InitialStance::Nominal,
-                ..WorldSettings::default()
-            },
-            behavior: Behavior::Balance,
-            warmup: 1.5,
-            balance_time: 10.0,
-            ..ScenarioSettings::default()
-        };
-        let sum = run(&s).unwrap().0;
-        eprintln!(
-            "{hz} Hz, arms locked: success {}, drift {:.2e} m, slip steps after the settle {} (whole run {}), pelvis pitch {:.2}..{:.2} deg",
-            sum.success, sum.max_com_drift_m, sum.slip_steps_after_trigger, sum.slip_steps, sum.torso_pitch_min_signed_deg, sum.torso_pitch_max_signed_deg
-        );
-        assert!(sum.success && !sum.fell, "{hz} Hz: not balanced: {sum:?}");
-        assert!(sum.max_com_drift_m < 0.01, "{hz} Hz: CoM drifted {} m", sum.max_com_drift_m);
-        assert_eq!(sum.slip_steps_after_trigger, 0, "{hz} Hz: sole points slipped: {sum:?}");
-        assert!(sum.torso_pitch_max_deg < 2.0, "{hz} Hz: pelvis pitched {} deg", sum.torso_pitch_max_deg);
     }
 }
 

@@ -44,10 +44,11 @@ fn balances_ten_seconds_at_1_khz() {
 /// sole point. (The first ~10 ms of the run, while the preloaded contact
 /// springs settle, flag a few toe points slipping at zero normal force as
 /// they unload; the whole-run count is printed and bounded.)
-fn stands_without_slip_at(hz: f64) {
+fn stands_without_slip_at(hz: f64, arms_locked: bool) -> ptsc::scenario::RunSummary {
     let s = ScenarioSettings {
         world: WorldSettings {
             control_hz: hz,
+            arms_locked,
             ground_friction: 0.6,
             controller_friction: 0.6,
             initial_stance: InitialStance::Nominal,
@@ -60,24 +61,39 @@ fn stands_without_slip_at(hz: f64) {
     };
     let (sum, _, _) = run(&s).unwrap();
     eprintln!(
-        "{hz} Hz, mu_sim = mu_ctrl = 0.6: success {} drift {:.2e} m, slip steps after the settle {}, whole run {}",
-        sum.success, sum.max_com_drift_m, sum.slip_steps_after_trigger, sum.slip_steps
+        "{hz} Hz, arms locked {arms_locked}, mu_sim = mu_ctrl = 0.6: success {} drift {:.2e} m, slip steps after the settle {}, whole run {}, pelvis pitch {:.2}..{:.2} deg",
+        sum.success, sum.max_com_drift_m, sum.slip_steps_after_trigger, sum.slip_steps, sum.torso_pitch_min_signed_deg, sum.torso_pitch_max_signed_deg
     );
     assert_eq!(sum.ground_friction, sum.controller_friction);
-    assert!(sum.success, "{hz} Hz: not balanced: {sum:?}");
+    assert!(sum.success && !sum.fell, "{hz} Hz: not balanced: {sum:?}");
     assert!(sum.max_com_drift_m < 0.01, "{hz} Hz: CoM drifted {} m", sum.max_com_drift_m);
     assert_eq!(sum.slip_steps_after_trigger, 0, "{hz} Hz: the simulator flagged sole points slipping: {sum:?}");
     assert!(sum.slip_steps <= 40, "{hz} Hz: {} slip steps in the settle", sum.slip_steps);
+    sum
 }
 
 #[test]
 fn stands_ten_seconds_without_drift_or_slip_at_200_hz() {
-    stands_without_slip_at(200.0);
+    stands_without_slip_at(200.0, false);
 }
 
 #[test]
 fn stands_ten_seconds_without_drift_or_slip_at_1_khz() {
-    stands_without_slip_at(1000.0);
+    stands_without_slip_at(1000.0, false);
+}
+
+/// The same with the arms locked. They leave the pose task no freedom in
+/// double support (feet and arms take 20 of the 26 DoF, centroidal momentum
+/// the rest), so the pelvis is kept upright through momentum
+/// (`locked_upright_momentum_gain`): without it the pelvis drifted 10–16° back,
+/// the knees straightened and the feet rocked heel to toe for the whole 10 s
+/// (2300 slip steps after the settle at 200 Hz).
+#[test]
+fn stands_ten_seconds_upright_without_slip_with_the_arms_locked() {
+    for hz in [200.0, 1000.0] {
+        let sum = stands_without_slip_at(hz, true);
+        assert!(sum.torso_pitch_max_deg < 2.0, "{hz} Hz: pelvis pitched {} deg", sum.torso_pitch_max_deg);
+    }
 }
 
 /// 0.1 s pushes on the pelvis while balancing (200 Hz). `ptsc run --behavior
