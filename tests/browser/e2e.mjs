@@ -179,6 +179,8 @@ async function main() {
     await sleep(300);
     const o = await page.evaluate(() => window.ptsc.demo.options());
     check('option controls reach the simulation', o.formulation === 'qp' && o.controlHz === 200 && o.armsLocked === true, JSON.stringify({ f: o.formulation, hz: o.controlHz, arms: o.armsLocked }));
+    const ex = await page.evaluate(() => ({ state: window.ptsc.demo.status().state, text: document.getElementById('ex-text').textContent }));
+    check('with the arms locked the explainer says why the pelvis is steered upright', ex.state === 'Balance' && /locked arms/.test(ex.text) && /upright/.test(ex.text), `${ex.state}: ${ex.text.slice(0, 80)}`);
     // Both formulations on the dense solver: the QP's levels are then the dense solver's too.
     await page.check('#opt-dense-qp');
     await sleep(300);

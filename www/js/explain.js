@@ -7,8 +7,13 @@ const TEXT = {
     'The simulator integrates the articulated-body dynamics, eq. (2), with penalty contacts at the feet, hands, knees, pelvis and head.',
   balance:
     'Both feet are held still (zero foot acceleration, the first priority). The linear momentum task, eq. (26), holds the CoM at its target over the ' +
-    'support polygon, and eq. (27) with k_G,d = 0 damps any angular momentum. A PD law to one nominal pose, solved last, keeps the joints from drifting. ' +
+    'support polygon, and eq. (27) with k_G,d = 0 damps any angular momentum (after a jump\'s landing, k_G,d turns the pelvis upright instead). ' +
+    'A PD law to one nominal pose, solved last, keeps the joints from drifting. ' +
     'Push the robot: the arms swing on their own, because only the momentum is controlled.',
+  balance_locked:
+    'Both feet and the locked arms are held (the first priority): together they take 20 of the 26 degrees of freedom, and the momentum tasks, ' +
+    'eqs. (26)–(27), the other 6, so the pose task is left nothing to move. The pelvis is kept upright through momentum instead: ' +
+    'k_G,d = K ẑ_p × ẑ, which turns it back when it tilts (with k_G,d = 0 it drifts back and the knees straighten).',
   shift:
     'Kick, step 1 (Fig. 5): a cubic spline moves the desired CoM over the left (stance) foot. The feet stay fixed, and the CoM task, eq. (26), ' +
     'asks the optimizer for the ground forces that accelerate the body sideways — within the friction cones, eq. (23).',
@@ -29,6 +34,9 @@ const TEXT = {
   thrust:
     'Jump, step 2: the desired CoM position and velocity jump forward and up at once, so the momentum task, eqs. (26)–(27), demands an impulsive ground ' +
     'force. The optimizer finds it inside the friction cones; watch the arms swing up to keep the torso from pitching back (Fig. 9).',
+  thrust_locked:
+    'Jump, step 2: the desired CoM position and velocity jump forward and up at once, so the momentum task, eqs. (26)–(27), demands an impulsive ground ' +
+    'force. With the arms locked nothing else can carry the angular momentum, so the torso pitches more than with free arms (Fig. 9).',
   flight:
     'Jump, step 3: no ground forces are possible, so ḣ_G is fixed by gravity and the momentum task is dropped: priorities (1) feet, (2) pose. ' +
     'The feet follow near-ballistic paths moved forward for landing. The conic formulation, eq. (20), needs no special case for flight.',
@@ -39,9 +47,11 @@ const TEXT = {
     'The robot is down: a contact point other than the soles (hands, knees, pelvis or head) touched the ground. Press Reset to stand it up again.',
 };
 
-export function explainState(name) {
+// `armsLocked`: the states that read differently with the arms pinned (Fig. 9).
+export function explainState(name, { armsLocked = false } = {}) {
   if (!name) return '';
   const key = name.toLowerCase();
+  if (armsLocked && TEXT[`${key}_locked`]) return TEXT[`${key}_locked`];
   if (TEXT[key]) return TEXT[key];
   for (const k of Object.keys(TEXT)) if (key.includes(k)) return TEXT[k];
   return `State “${name}”.`;

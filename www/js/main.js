@@ -520,7 +520,7 @@ class App {
   updateExplainer(s, contacts) {
     $('ex-state').textContent = s.state;
     $('ex-state-time').textContent = `${s.stateTime.toFixed(2)} s`;
-    let text = explainState(s.fell ? 'fallen' : s.state);
+    let text = explainState(s.fell ? 'fallen' : s.state, { armsLocked: $('opt-arms-locked').checked });
     if (s.message) text = `${text} ${s.message}`;
     $('ex-text').textContent = text;
 
