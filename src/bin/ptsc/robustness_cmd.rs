@@ -76,7 +76,7 @@ pub struct RobustnessArgs {
 }
 
 /// The default behavior settings with the `--set` overrides, validated.
-fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::error::Error>> {
+pub fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::error::Error>> {
     let mut b = BehaviorSettings::default();
     for kv in sets {
         let (name, value) = kv.split_once('=').ok_or_else(|| format!("--set {kv}: expected NAME=VALUE"))?;

@@ -73,6 +73,10 @@ pub struct RunArgs {
     /// on the pelvis (N·s) recovered forward, backward and sideways (left); prints them.
     #[arg(long)]
     pub push_sweep: bool,
+    /// Override a behavior setting, as `ptsc robustness --set` does, e.g.
+    /// `--set locked_upright_momentum_gain=0` (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Write the summary as JSON here.
     #[arg(long)]
     pub summary_json: Option<PathBuf>,
@@ -124,6 +128,7 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         control_hz: args.control_hz,
         ground_friction: args.ground_friction.unwrap_or(ptsc::sim::NOMINAL_FRICTION),
         initial_stance: if args.start_nominal { InitialStance::Nominal } else { InitialStance::Neutral },
+        behavior: crate::robustness_cmd::base_settings(&args.set)?,
         ..WorldSettings::default()
     };
     if args.push_sweep {

@@ -1,0 +1,38 @@
+//! The behavior commands of the CLI: `ptsc run --set` and `ptsc robustness
+//! --compare-arms` (Fig. 9 over perturbed jumps), with their input errors.
+
+use std::process::Command;
+
+fn ptsc(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ptsc")).current_dir(env!("CARGO_MANIFEST_DIR")).args(args).output().unwrap();
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+#[test]
+fn run_set_rejects_unknown_and_invalid_settings() {
+    let (ok, _, err) = ptsc(&["run", "--behavior", "balance", "--set", "no_such_gain=1"]);
+    assert!(!ok && err.contains("unknown setting 'no_such_gain'"), "{err}");
+    let (ok, _, err) = ptsc(&["run", "--behavior", "balance", "--set", "com_kp=-1"]);
+    assert!(!ok && err.contains("com_kp"), "{err}");
+    let (ok, _, err) = ptsc(&["run", "--behavior", "balance", "--set", "com_kp"]);
+    assert!(!ok && err.contains("expected NAME=VALUE"), "{err}");
+}
+
+#[test]
+fn compare_arms_pairs_free_and_locked_jumps() {
+    let (ok, _, err) = ptsc(&["robustness", "--behavior", "kick", "--compare-arms", "--runs", "1"]);
+    assert!(!ok && err.contains("--compare-arms needs --behavior jump"), "{err}");
+    let (ok, _, err) = ptsc(&["robustness", "--behavior", "jump", "--compare-arms", "--arms-locked", "--runs", "1"]);
+    assert!(!ok && err.contains("cannot be used with"), "{err}");
+    let (ok, out, err) = ptsc(&["robustness", "--behavior", "jump", "--terrain", "flat", "--compare-arms", "--runs", "2"]);
+    assert!(ok, "{err}");
+    let line = out.lines().find(|l| l.starts_with("fig9:")).unwrap_or_else(|| panic!("no fig9 line in {out}"));
+    // "fig9: locked arms pitch the torso more in Thrust in K/N runs; median excursion free F deg, locked L deg"
+    let counts = line.split(" in ").nth(2).and_then(|s| s.split(' ').next()).unwrap_or_else(|| panic!("{line}"));
+    let (k, n) = counts.split_once('/').unwrap_or_else(|| panic!("{line}"));
+    let (k, n): (usize, usize) = (k.parse().unwrap(), n.parse().unwrap());
+    assert!(n >= 1 && n <= 2 && k <= n, "{line}");
+    let degs: Vec<f64> = line.split_whitespace().filter_map(|w| w.parse().ok()).collect();
+    assert_eq!(degs.len(), 2, "{line}");
+    assert!(degs.iter().all(|d| d.is_finite() && *d > 0.0), "{line}");
+}
