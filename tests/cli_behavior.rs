@@ -31,7 +31,7 @@ fn compare_arms_pairs_free_and_locked_jumps() {
     let counts = line.split(" in ").nth(2).and_then(|s| s.split(' ').next()).unwrap_or_else(|| panic!("{line}"));
     let (k, n) = counts.split_once('/').unwrap_or_else(|| panic!("{line}"));
     let (k, n): (usize, usize) = (k.parse().unwrap(), n.parse().unwrap());
-    assert!(n >= 1 && n <= 2 && k <= n, "{line}");
+    assert!((1..=2).contains(&n) && k <= n, "{line}");
     let degs: Vec<f64> = line.split_whitespace().filter_map(|w| w.parse().ok()).collect();
     assert_eq!(degs.len(), 2, "{line}");
     assert!(degs.iter().all(|d| d.is_finite() && *d > 0.0), "{line}");
