@@ -275,10 +275,7 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
 
 /// Fig. 9 over the sweep: how often locked arms pitch the torso more in Thrust.
 fn print_fig9(pairs: &[(f64, f64)]) {
-    let median = |mut v: Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        if v.is_empty() { f64::NAN } else { 0.5 * (v[(v.len() - 1) / 2] + v[v.len() / 2]) }
-    };
+    let median = |mut v: Vec<f64>| if v.is_empty() { f64::NAN } else { crate::control_cmd::median_p95(&mut v).0 };
     let more = pairs.iter().filter(|(free, locked)| locked > free).count();
     println!(
         "fig9: locked arms pitch the torso more in Thrust in {more}/{} runs; median excursion free {:.1} deg, locked {:.1} deg",
