@@ -38,9 +38,10 @@ setup:
 test: setup test-native build-wasm test-wasm test-mujoco test-browser
 	@echo "==> make test: all steps passed"
 
-# 1. Every native test (unit, integration, doc), optimized: see ARCHITECTURE.md.
+# 1. Every native test (unit, integration, doc), optimized without LTO
+#    (profile opt-test in Cargo.toml; binaries in target/opt-test/).
 test-native: setup
-	$(STEP) "Native tests: cargo test --release" cargo test --release
+	$(STEP) "Native tests: cargo test --profile opt-test" cargo test --profile opt-test
 
 # 2. The library must build for the browser.
 build-wasm: setup

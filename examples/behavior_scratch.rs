@@ -1,6 +1,9 @@
-//! Diagnostics (ignored): runs a behavior with settings overridden from the
+//! Diagnostics: runs a behavior with settings overridden from the
 //! environment and prints its telemetry every 20 ms and its summary.
 //! `B=kick|jump HZ=200 SET="jump.thrust_vz=1.4,arm_weight=0.5" PRINT=1`.
+//!
+//!     cargo run --release --example behavior_scratch -- print_run|print_momentum|flight_momentum_conservation|print_slips|print_first_fall_contact
+
 use ptsc::behavior::{Behavior, BehaviorSettings, STATE_NAMES};
 use ptsc::scenario::{run, ScenarioSettings};
 use ptsc::world::{WorldSettings, TELEMETRY_STRIDE};
@@ -9,8 +12,6 @@ fn set(b: &mut BehaviorSettings, key: &str, x: f64) {
     *b.field_mut(key).unwrap_or_else(|| panic!("unknown setting {key}")) = x;
 }
 
-#[test]
-#[ignore]
 fn print_run() {
     let b = match std::env::var("B").as_deref() {
         Ok("kick") => Behavior::Kick,
@@ -57,8 +58,6 @@ fn print_run() {
     }
 }
 
-#[test]
-#[ignore]
 fn print_momentum() {
     use ptsc::dynamics::ccrba;
     use ptsc::model::Data;
@@ -90,8 +89,6 @@ fn print_momentum() {
     }
 }
 
-#[test]
-#[ignore]
 fn flight_momentum_conservation() {
     use ptsc::dynamics::ccrba;
     use ptsc::model::Data;
@@ -123,8 +120,6 @@ fn flight_momentum_conservation() {
     }
 }
 
-#[test]
-#[ignore]
 fn print_slips() {
     use ptsc::world::World;
     let hz: f64 = std::env::var("HZ").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
@@ -146,8 +141,6 @@ fn print_slips() {
     eprintln!("total {}", w.sole_slip_steps());
 }
 
-#[test]
-#[ignore]
 fn print_first_fall_contact() {
     use ptsc::sim::ContactKind;
     use ptsc::world::World;
@@ -171,5 +164,16 @@ fn print_first_fall_contact() {
             eprintln!("t={:.3} state {} hits {:?} soles {:?}", sim.time(), w.state_name(), hits, soles);
             break;
         }
+    }
+}
+
+fn main() {
+    match std::env::args().nth(1).as_deref() {
+        Some("print_run") => print_run(),
+        Some("print_momentum") => print_momentum(),
+        Some("flight_momentum_conservation") => flight_momentum_conservation(),
+        Some("print_slips") => print_slips(),
+        Some("print_first_fall_contact") => print_first_fall_contact(),
+        _ => eprintln!("usage: behavior_scratch print_run|print_momentum|flight_momentum_conservation|print_slips|print_first_fall_contact"),
     }
 }

@@ -16,7 +16,7 @@ MODEL="${MODEL:-models/humanoid26.xml}"
 N="${MUJOCO_STATES:-20}"
 SEED="${MUJOCO_SEED:-1}"
 OUT="${MUJOCO_OUT:-target/mujoco-reference}"
-PTSC="target/release/ptsc"
+PTSC="target/opt-test/ptsc"
 SCRIPT=tools/mujoco_reference.py
 
 if [ ! -f "$SCRIPT" ]; then
@@ -26,12 +26,12 @@ fi
 [ -x .venv/bin/python ] || die ".venv missing: run scripts/setup.sh python (needs tools/requirements.txt)"
 
 say "MuJoCo cross-check: $N random states, seed $SEED, model $MODEL"
-# target/release/ptsc as `cargo test --release` builds it (a no-op right after
-# it). Not `cargo build --release --bin ptsc`: that builds the crate with other
+# target/opt-test/ptsc as `cargo test --profile opt-test` builds it (a no-op right
+# after it). Not `cargo build --profile opt-test --bin ptsc`: that builds the crate with other
 # features of serde (criterion's dev-dependency adds some), and cargo rebuilds
 # this cdylib crate every time the two alternate (~2 min). (So this step, run
 # alone, needs every test target to compile, as `make test` does anyway.)
-timed cargo test --release --no-run
+timed cargo test --profile opt-test --no-run
 timed .venv/bin/python "$SCRIPT" --selftest 5 --seed "$SEED" --model "$MODEL"
 rm -rf "$OUT"
 timed .venv/bin/python "$SCRIPT" --random "$N" --seed "$SEED" --out "$OUT" --model "$MODEL"

@@ -50,7 +50,7 @@
 //!   Δt·λ = 2.44 at b = 1000, which is unstable (measured: toe chatter, and
 //!   0.5 ms runs that diverge from 0.1 ms runs), and 0.98 at b = 400; a
 //!   landing from 0.3 m then has the same peak penetration (2.3 cm) and pelvis
-//!   path (within 2 mm) at Δt = 0.5, 0.25 and 0.1 ms (tests/sim_humanoid.rs);
+//!   path (within 2 mm) at Δt = 0.5, 0.25 and 0.1 ms (tests/sim/humanoid.rs);
 //! * `ContactSettings::damping_limit` (1.8) caps every body's damping
 //!   automatically from λ_max at the neutral pose (with all its points in
 //!   contact, a conservative count), so light bodies of other models, or a

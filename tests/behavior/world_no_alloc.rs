@@ -4,20 +4,16 @@
 
 use ptsc::control::{Formulation, SolverBackend};
 use ptsc::world::{World, WorldSettings};
-mod alloc_counter;
-
-#[global_allocator]
-static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
 fn allocations_in(world: &mut World, steps: usize) -> usize {
-    let before = alloc_counter::allocations();
+    let before = crate::support::alloc::allocations();
     world.step(steps).unwrap();
     // The per-frame views the page reads, too.
     world.take_telemetry();
     world.geom_poses();
     world.contact_view();
     world.support_polygon();
-    alloc_counter::allocations() - before
+    crate::support::alloc::allocations() - before
 }
 
 fn check(name: &str, settings: WorldSettings) {
@@ -35,7 +31,7 @@ fn check(name: &str, settings: WorldSettings) {
 /// allocates nothing per solve. One test: the counter is process-wide.
 ///
 /// Not asserted: a whole kick. Switching between stacks and support sets the
-/// controller has seen allocates nothing (tests/control_stack_switch_no_alloc.rs),
+/// controller has seen allocates nothing (tests/control/stack_switch_no_alloc.rs),
 /// but in a closed-loop kick or jump the dense solver now and then (measured:
 /// 0–2 times a run) ends a level without a solution and that level falls back
 /// to Clarabel, whose first use builds a solver (266 allocations) and which

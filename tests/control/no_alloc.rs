@@ -8,10 +8,6 @@
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
 use ptsc::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, SolverBackend};
 use ptsc::model::Data;
-mod alloc_counter;
-
-#[global_allocator]
-static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
 /// Allocations of one Clarabel `solve()` on a persistent solver after an in-place update.
 fn clarabel_allocations_per_solve() -> usize {
@@ -26,9 +22,9 @@ fn clarabel_allocations_per_solve() -> usize {
     solver.solve();
     let b = vec![0.0, 2.0, 0.0];
     solver.update_b(&b).unwrap();
-    let before = alloc_counter::allocations();
+    let before = crate::support::alloc::allocations();
     solver.solve();
-    alloc_counter::allocations() - before
+    crate::support::alloc::allocations() - before
 }
 
 #[test]
@@ -63,7 +59,7 @@ fn control_steps_do_not_allocate() {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
             ctrl.step(&model, &s.q, &s.v, s.support).unwrap();
         }
-        let before = alloc_counter::allocations();
+        let before = crate::support::alloc::allocations();
         let mut ok = 0;
         let mut solves = 0;
         let mut clarabel_solves = 0;
@@ -76,7 +72,7 @@ fn control_steps_do_not_allocate() {
             solves += out.levels.iter().filter(solved).count();
             clarabel_solves += out.levels.iter().filter(solved).filter(|l| l.backend == SolverBackend::Clarabel).count();
         }
-        let allocations = alloc_counter::allocations() - before;
+        let allocations = crate::support::alloc::allocations() - before;
         assert_eq!(ok, seq.len(), "{form:?} {solver:?}: every step should solve");
         if solver == SolverBackend::Dense && (form == Formulation::Conic || dense_equality_rows) {
             assert_eq!(clarabel_solves, 0, "the dense backend should solve every {form:?} level");

@@ -2,7 +2,6 @@
 //! the tree LᵀL solve against a dense inverse, and Λ_tτ⁻¹, Λ_ts⁻¹, b_t
 //! (eqs. 17-19) against A_t H⁻¹ S_aᵀ, A_t H⁻¹ J_spᵀ with an explicitly inverted H.
 
-mod common;
 
 use nalgebra::{DMatrix, DVector};
 use ptsc::control::presets::{hold_current_pose, humanoid_controller, HumanoidGains, HumanoidStack};
@@ -11,9 +10,7 @@ use ptsc::dynamics::{crba, forward_kinematics, frame_jacobian, nonlinear_effects
 use ptsc::model::{Data, Model};
 use rand::Rng;
 
-fn humanoid() -> Model {
-    ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").expect("humanoid26 loads")
-}
+use crate::support::humanoid;
 
 fn max_abs(m: &[f64]) -> f64 {
     m.iter().fold(0.0f64, |a, x| a.max(x.abs()))
@@ -21,21 +18,21 @@ fn max_abs(m: &[f64]) -> f64 {
 
 #[test]
 fn tree_cholesky_solves_like_a_dense_inverse() {
-    let mut models: Vec<Model> = (0..5).map(|s| common::random_tree(40 + s, 5 + 3 * s as usize, s % 2 == 1)).collect();
+    let mut models: Vec<Model> = (0..5).map(|s| crate::support::random::random_tree(40 + s, 5 + 3 * s as usize, s % 2 == 1)).collect();
     models.push(humanoid());
     for model in &models {
         let mut data = Data::new(model);
         let mut chol = TreeCholesky::new(model);
         for seed in 0..4 {
-            let (q, _, _) = common::random_state(model, seed);
+            let (q, _, _) = crate::support::random::random_state(model, seed);
             let h = crba(model, &mut data, &q).clone();
             assert!(chol.factor(&h), "{}: H not factored", model.name);
-            let mut rng = common::rng(seed + 9);
+            let mut rng = crate::support::random::rng(seed + 9);
             let b: Vec<f64> = (0..model.nv).map(|_| rng.random_range(-3.0..3.0)).collect();
             let mut x = b.clone();
             chol.solve_in_place(&mut x);
             let reference = h.clone().lu().solve(&DVector::from_column_slice(&b)).expect("H invertible");
-            let err = common::rel_err(&x, reference.as_slice());
+            let err = crate::support::random::rel_err(&x, reference.as_slice());
             assert!(err < 1e-10, "{}: LᵀL solve differs from the dense solve by {err}", model.name);
         }
     }
@@ -62,7 +59,7 @@ fn lambda_blocks_and_b_t_match_a_dense_inverse() {
     let mut jac = DMatrix::zeros(6, model.nv);
     let point_sites: Vec<usize> = ctrl.point_names().iter().map(|n| model.site_id(n).unwrap()).collect();
     for seed in 0..6u64 {
-        let (q, v, _) = common::random_state(&model, 100 + seed);
+        let (q, v, _) = crate::support::random::random_state(&model, 100 + seed);
         hold_current_pose(&model, &mut ctrl, &ids, &q, None).unwrap();
         let support = [Support::all(2), Support::only(0), Support::only(1)][seed as usize % 3];
         ctrl.step(&model, &q, &v, support).unwrap();

@@ -10,9 +10,7 @@ use ptsc::control::presets::{
 use ptsc::control::{ControlOutput, ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend, Support};
 use ptsc::model::{Data, Model};
 
-fn humanoid() -> Model {
-    ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap()
-}
+use crate::support::humanoid;
 
 const CONFIGS: [(Formulation, SolverBackend); 3] =
     [(Formulation::Conic, SolverBackend::Clarabel), (Formulation::Conic, SolverBackend::Dense), (Formulation::Qp, SolverBackend::Clarabel)];

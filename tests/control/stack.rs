@@ -7,7 +7,6 @@
 //! which belongs with the simulator and the behavior layer (`tests/control_*`
 //! would have to depend on `sim`; it should live with the world's tests).
 
-mod common;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use ptsc::control::presets::{hold_current_pose, humanoid_controller, humanoid_stack, HumanoidGains, HumanoidStack, HumanoidTasks};
@@ -17,9 +16,7 @@ use ptsc::error::ControlError;
 use ptsc::model::{Data, Model};
 use rand::Rng;
 
-fn humanoid() -> Model {
-    ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").expect("humanoid26 loads")
-}
+use crate::support::humanoid;
 
 const FORMS: [Formulation; 2] = [Formulation::Conic, Formulation::Qp];
 const SUPPORTS: [Support; 3] = [Support(3), Support(1), Support(2)];
@@ -39,7 +36,7 @@ fn stance(model: &Model) -> Vec<f64> {
 
 /// A state near the neutral stance: small joint angles, a slightly tilted base, small rates.
 fn near_stance(model: &Model, seed: u64) -> (Vec<f64>, Vec<f64>) {
-    let mut rng = common::rng(seed);
+    let mut rng = crate::support::random::rng(seed);
     let mut dq = vec![0.0; model.nv];
     dq.iter_mut().for_each(|x| *x = rng.random_range(-0.15..0.15));
     dq[3..6].iter_mut().for_each(|x| *x = 0.0);
@@ -164,7 +161,7 @@ fn lower_levels_do_not_disturb_higher_ones() {
             let run = |with_lower: bool| -> (Vec<f64>, f64) {
                 let (mut ctrl, ids) = controller(&model, form, HumanoidStack::Balance);
                 // Without the last level's force tie-break, which the one-level stack would
-                // give level 1 and the two-level stack not (tests/control_force_tiebreak.rs).
+                // give level 1 and the two-level stack not (tests/control/force_tiebreak.rs).
                 let settings = ControllerSettings { force_regularization: 0.0, ..ctrl.settings().clone() };
                 ctrl.set_settings(settings).unwrap();
                 // Level 1: a sideways CoM acceleration of 12 m/s², beyond μ g: not achievable.
@@ -525,7 +522,7 @@ fn bad_inputs_are_errors_not_panics() {
     assert!(ctrl.set_stack(&model, PriorityStack::new(vec![])).is_err());
     assert!(ctrl.set_settings(ControllerSettings { friction_coefficient: -1.0, ..ControllerSettings::default() }).is_err());
     assert!(ctrl.set_settings(ControllerSettings { pyramid_sides: 2, ..ControllerSettings::default() }).is_err());
-    let other = common::random_tree(1, 4, false);
+    let other = crate::support::random::random_tree(1, 4, false);
     assert!(matches!(ctrl.step(&other, &other.neutral(), &vec![0.0; other.nv], Support(0)), Err(ControlError::Step(_))));
     // And it still works after all that.
     ctrl.set_stack(&model, humanoid_stack(&ids, HumanoidStack::Balance)).unwrap();

@@ -8,10 +8,6 @@
 
 use ptsc::control::presets::{hold_current_pose, humanoid_controller, humanoid_stack, HumanoidGains, HumanoidStack};
 use ptsc::control::{ControlStatus, ControllerSettings, Formulation, SolverBackend, Support, TaskId};
-mod alloc_counter;
-
-#[global_allocator]
-static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
 #[test]
 fn switching_back_to_a_cached_stack_does_not_allocate() {
@@ -49,9 +45,9 @@ fn switching_back_to_a_cached_stack_does_not_allocate() {
     };
     // Warm-up: builds every stack's layout and every (stack, support) structure.
     assert_eq!(pass(&mut ctrl), 3 * schedule.len(), "warm-up: every step solved by the dense backend");
-    let before = alloc_counter::allocations();
+    let before = crate::support::alloc::allocations();
     let ok = pass(&mut ctrl);
-    let allocations = alloc_counter::allocations() - before;
+    let allocations = crate::support::alloc::allocations() - before;
     assert_eq!(ok, 3 * schedule.len(), "every step solved by the dense backend");
     assert_eq!(allocations, 0, "{allocations} allocations in a pass of {} stack switches and {} steps", schedule.len(), 3 * schedule.len());
     // A controller that prebuilt every (stack, support) allocates nothing from its first step on.
@@ -62,15 +58,15 @@ fn switching_back_to_a_cached_stack_does_not_allocate() {
         fresh.set_stack_levels(&model, l).unwrap();
         fresh.prebuild(&model, &supports).unwrap();
     }
-    let before = alloc_counter::allocations();
+    let before = crate::support::alloc::allocations();
     let ok = pass(&mut fresh);
-    let allocations = alloc_counter::allocations() - before;
+    let allocations = crate::support::alloc::allocations() - before;
     assert_eq!(ok, 3 * schedule.len(), "prebuilt: every step solved by the dense backend");
     assert_eq!(allocations, 0, "prebuilt: {allocations} allocations in the first pass");
     // set_stack with an owned stack allocates only what the caller built.
     let owned = humanoid_stack(&ids, HumanoidStack::Kick);
-    let before = alloc_counter::allocations();
+    let before = crate::support::alloc::allocations();
     ctrl.set_stack(&model, owned).unwrap();
     ctrl.step(&model, &q, &v, Support::all(2)).unwrap();
-    assert_eq!(alloc_counter::allocations() - before, 0, "set_stack of a cached stack");
+    assert_eq!(crate::support::alloc::allocations() - before, 0, "set_stack of a cached stack");
 }

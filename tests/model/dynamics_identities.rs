@@ -1,9 +1,8 @@
 //! Identities of the dynamics algorithms on seeded random trees (all joint kinds,
 //! multi-joint bodies, welded bodies, armature) and on the humanoid.
 
-mod common;
 
-use common::{random_state, random_tree, rel_err};
+use crate::support::random::{random_state, random_tree, rel_err};
 use nalgebra::{DMatrix, DVector, Vector3};
 use ptsc::dynamics::*;
 use ptsc::model::{Data, Model, MujocoConversion};
@@ -70,9 +69,9 @@ fn rnea_inverts_aba_with_external_forces() {
         let mut data = Data::new(&model);
         for s in 0..SEEDS {
             let (q, v, tau) = random_state(&model, s);
-            let mut rng = common::rng(s + 77);
+            let mut rng = crate::support::random::rng(s + 77);
             let fext: Vec<Force> = (0..model.nbodies())
-                .map(|_| Force::new(common::random_vector(&mut rng, 5.0), common::random_vector(&mut rng, 20.0)))
+                .map(|_| Force::new(crate::support::random::random_vector(&mut rng, 5.0), crate::support::random::random_vector(&mut rng, 20.0)))
                 .collect();
             let qdd = aba_with_external_forces(&model, &mut data, &q, &v, &tau, Some(&fext)).clone();
             let back = rnea_with_external_forces(&model, &mut data, &q, &v, qdd.as_slice(), Some(&fext)).clone();

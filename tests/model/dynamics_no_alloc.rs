@@ -1,27 +1,22 @@
 //! The per-step algorithms allocate nothing once `Data` is built (counting allocator).
 
-mod common;
 
 use nalgebra::DMatrix;
 use ptsc::dynamics::*;
 use ptsc::model::Data;
-mod alloc_counter;
-
-#[global_allocator]
-static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
 #[test]
 fn dynamics_algorithms_do_not_allocate() {
     let models = vec![
-        common::random_tree(3, 12, true),
+        crate::support::random::random_tree(3, 12, true),
         ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").expect("humanoid26 loads"),
     ];
     for model in &models {
-        let (q, v, a) = common::random_state(model, 1);
+        let (q, v, a) = crate::support::random::random_state(model, 1);
         let mut data = Data::new(model);
         let mut jac = DMatrix::zeros(6, model.nv);
         let mut q_next = q.clone();
-        let before = alloc_counter::allocations();
+        let before = crate::support::alloc::allocations();
         for _ in 0..3 {
             forward_kinematics(model, &mut data, &q, &v);
             update_sites(model, &mut data);
@@ -42,7 +37,7 @@ fn dynamics_algorithms_do_not_allocate() {
             model.integrate(&q, &v, 1e-3, &mut q_next);
             model.normalize(&mut q_next);
         }
-        let after = alloc_counter::allocations();
+        let after = crate::support::alloc::allocations();
         assert_eq!(after - before, 0, "{}: {} allocations in the loop", model.name, after - before);
     }
 }

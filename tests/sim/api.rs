@@ -1,7 +1,6 @@
 //! The simulator's interface: pushes, determinism, state handling, and errors
 //! for bad input instead of panics.
 
-mod sim_common;
 
 use nalgebra::{Matrix3, Vector3};
 use ptsc::error::{InputError, SimError};
@@ -10,7 +9,8 @@ use ptsc::sim::{
     BodyPoints, ContactPoints, FootPoints, SimSettings, SimStatus, Simulator, SitePoint, Terrain, MAX_PUSHES,
 };
 use ptsc::spatial::{Inertia, Transform};
-use sim_common::*;
+use crate::support::humanoid;
+use crate::support::sim::*;
 
 fn floating_box() -> Simulator {
     let model = box_model(Vector3::new(0.0, 0.0, 5.0), Matrix3::identity(), Vector3::zeros());

@@ -2,11 +2,10 @@
 //! resting without drift, centre of pressure, sliding and sticking on slopes,
 //! per-region friction.
 
-mod sim_common;
 
 use nalgebra::{Matrix3, Vector3};
 use ptsc::sim::{FrictionPatch, NormalModel, Rect, Simulator, Terrain};
-use sim_common::*;
+use crate::support::sim::*;
 
 const G: f64 = 9.81;
 

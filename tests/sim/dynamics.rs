@@ -3,8 +3,6 @@
 //! trajectory, and energy and momentum conservation with their first-order
 //! error scaling.
 
-mod common;
-mod sim_common;
 
 use nalgebra::{Matrix3, Vector3};
 use ptsc::dynamics::{aba_with_external_forces, centroidal_momentum, forward_kinematics, kinetic_energy};
@@ -12,7 +10,8 @@ use ptsc::model::{Data, Model};
 use ptsc::sim::{BodyPoints, ContactPoints, FootPoints, SimSettings, Simulator, Terrain};
 use ptsc::spatial::Force;
 use rand::Rng;
-use sim_common::*;
+use crate::support::humanoid;
+use crate::support::sim::*;
 
 fn no_contacts(timestep: f64) -> SimSettings {
     SimSettings {
@@ -30,12 +29,12 @@ fn without_gravity(mut model: Model) -> Model {
 
 #[test]
 fn one_step_equals_v_plus_dt_times_aba_with_the_push_wrenches() {
-    let mut models: Vec<Model> = (0..5).map(|s| common::random_tree(300 + s, 3 + 3 * s as usize, s % 2 == 1)).collect();
+    let mut models: Vec<Model> = (0..5).map(|s| crate::support::random::random_tree(300 + s, 3 + 3 * s as usize, s % 2 == 1)).collect();
     models.push(humanoid());
     for model in &models {
         for seed in 0..4 {
-            let (q, v, _) = common::random_state(model, seed);
-            let mut rng = common::rng(seed + 11);
+            let (q, v, _) = crate::support::random::random_state(model, seed);
+            let mut rng = crate::support::random::rng(seed + 11);
             let dt = 1e-3;
             let mut sim = Simulator::new(model.clone(), no_contacts(dt), Terrain::flat()).expect("simulator");
             sim.set_state(&q, &v).expect("valid state");
@@ -45,7 +44,7 @@ fn one_step_equals_v_plus_dt_times_aba_with_the_push_wrenches() {
             let mut f_ext = vec![Force::ZERO; model.nbodies()];
             for _ in 0..3 {
                 let b = rng.random_range(1..model.nbodies());
-                let (p, f, t) = (common::random_vector(&mut rng, 0.3), common::random_vector(&mut rng, 20.0), common::random_vector(&mut rng, 5.0));
+                let (p, f, t) = (crate::support::random::random_vector(&mut rng, 0.3), crate::support::random::random_vector(&mut rng, 20.0), crate::support::random::random_vector(&mut rng, 5.0));
                 sim.push_wrench(b, p, f, t, 1.0).expect("push");
                 let r = data.world_from_body[b].rotation;
                 let fb = r.transpose() * f;
@@ -68,11 +67,11 @@ fn one_step_equals_v_plus_dt_times_aba_with_the_push_wrenches() {
             let zero_ctrl = vec![0.0; model.nu()];
             sim.step(&zero_ctrl).expect("step");
             let want: Vec<f64> = v.iter().zip(qacc.iter()).map(|(v, a)| v + dt * a).collect();
-            let err = common::rel_err(sim.v(), &want);
+            let err = crate::support::random::rel_err(sim.v(), &want);
             assert!(err < 1e-11, "{} seed {seed}: v⁺ differs from v + Δt·ABA by {err}", model.name);
             let mut q_want = q.clone();
             model.integrate_in_place(&mut q_want, &want, dt);
-            let err_q = common::rel_err(sim.q(), &q_want);
+            let err_q = crate::support::random::rel_err(sim.q(), &q_want);
             assert!(err_q < 1e-12, "{} seed {seed}: q⁺ differs by {err_q}", model.name);
         }
     }
@@ -110,7 +109,7 @@ fn free_fall_of_a_box_matches_the_discrete_and_analytic_parabolas() {
 #[test]
 fn free_fall_com_of_a_moving_humanoid_is_first_order_accurate() {
     let model = humanoid();
-    let (mut q, v, _) = common::random_state(&model, 5);
+    let (mut q, v, _) = crate::support::random::random_state(&model, 5);
     q[2] += 20.0; // far above the ground
     let duration = 0.5;
     let mut errors = Vec::new();
@@ -151,8 +150,8 @@ fn free_fall_com_of_a_moving_humanoid_is_first_order_accurate() {
 #[test]
 fn energy_and_momentum_without_gravity_are_conserved_to_first_order() {
     for seed in 0..4u64 {
-        let model = without_gravity(common::random_tree(400 + seed, 6, seed % 2 == 0));
-        let (q, v, _) = common::random_state(&model, seed);
+        let model = without_gravity(crate::support::random::random_tree(400 + seed, 6, seed % 2 == 0));
+        let (q, v, _) = crate::support::random::random_state(&model, seed);
         let v: Vec<f64> = v.iter().map(|x| x * 0.5).collect();
         let omega = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let duration = 1.0;

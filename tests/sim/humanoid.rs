@@ -2,13 +2,13 @@
 //! points that catch a fall, standing on both feet, joint limits, saturation,
 //! sole lattices.
 
-mod sim_common;
 
 use nalgebra::Vector3;
 use ptsc::dynamics::{forward_kinematics_pose, update_sites};
 use ptsc::model::{Data, Model};
 use ptsc::sim::{BodyPoints, ContactKind, ContactPoints, SimSettings, Simulator, Terrain};
-use sim_common::*;
+use crate::support::humanoid;
+use crate::support::sim::*;
 
 struct Drop {
     deepest: f64,

@@ -1,48 +1,12 @@
 //! `Simulator::step` allocates nothing once the simulator is built (counting allocator):
 //! with contacts on uneven terrain, pushes starting and ending, saturation and limits.
 
-mod sim_common;
-
 use nalgebra::Vector3;
 use ptsc::sim::{ContactPoints, SimSettings, Simulator, Terrain};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Counts allocations made by the thread that set `COUNTING` (the test harness's
-/// own threads allocate while a test runs, and must not be counted).
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn count() {
-    if COUNTING.with(|c| c.get()) {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn step_does_not_allocate() {
-    let model = sim_common::humanoid();
+    let model = crate::support::humanoid();
     for (terrain, lattice) in [(Terrain::uneven(2), 2), (Terrain::slippery(), 3)] {
         let settings = SimSettings {
             contact_points: ContactPoints {
@@ -62,8 +26,7 @@ fn step_does_not_allocate() {
             .iter()
             .map(|a| if a.name.ends_with("knee") { -400.0 } else { 0.0 })
             .collect();
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
-        COUNTING.with(|c| c.set(true));
+        let before = crate::support::alloc::allocations();
         for k in 0..3000 {
             if k % 500 == 0 {
                 sim.push("pelvis", Vector3::new(50.0, 0.0, 0.0), 0.05).expect("push");
@@ -79,8 +42,7 @@ fn step_does_not_allocate() {
             let out = sim.step(&ctrl).expect("step");
             std::hint::black_box(out.ground_wrench);
         }
-        COUNTING.with(|c| c.set(false));
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        let after = crate::support::alloc::allocations();
         assert!(sim.has_fallen(), "the run exercised the body points");
         assert_eq!(after - before, 0, "{} allocations in 3000 steps", after - before);
     }

@@ -70,9 +70,6 @@ pub fn rotation_y(angle: f64) -> Matrix3<f64> {
         .into_inner()
 }
 
-pub fn humanoid() -> Model {
-    ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").expect("models/humanoid26.xml loads")
-}
 
 /// Joint-space PD towards `target` on every actuated dof of humanoid26 (actuator i on dof 6 + i).
 #[allow(clippy::too_many_arguments)]

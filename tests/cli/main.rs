@@ -1,0 +1,4 @@
+//! The `ptsc` command line, run as a user runs it (`CARGO_BIN_EXE_ptsc`).
+
+mod behavior;
+mod control;

@@ -1,0 +1,10 @@
+//! The model layer: rigid-body dynamics identities (rnea(aba(τ)) = τ, energy,
+//! finite differences, MuJoCo's conventions), the MJCF loader, and the
+//! dynamics' "nothing allocates" test.
+
+#[path = "../support/mod.rs"]
+mod support;
+
+mod dynamics_identities;
+mod dynamics_no_alloc;
+mod mjcf_loader;
