@@ -9,7 +9,7 @@ use ptsc::scenario::{run, ScenarioSettings};
 use ptsc::world::{WorldSettings, TELEMETRY_STRIDE};
 
 fn set(b: &mut BehaviorSettings, key: &str, x: f64) {
-    *b.field_mut(key).unwrap_or_else(|| panic!("unknown setting {key}")) = x;
+    b.set(key, x).unwrap_or_else(|e| panic!("{e}"));
 }
 
 fn print_run() {
@@ -29,7 +29,8 @@ fn print_run() {
     let print = std::env::var("PRINT").is_ok();
     let rates: Vec<f64> = std::env::var("HZ").unwrap_or("200,1000".into()).split(',').map(|s| s.parse().unwrap()).collect();
     for hz in rates {
-        let mut world = WorldSettings { control_hz: hz, arms_locked: locked, terrain, terrain_seed: seed, ..WorldSettings::default() };
+        let mut world = WorldSettings { control_hz: hz, terrain, terrain_seed: seed, ..WorldSettings::default() };
+        world.behavior.arms_locked = locked;
         if let Ok(n) = std::env::var("LATTICE") { world.sim.contact_points.sole_lattice = n.parse().unwrap(); }
         for kv in sets.split(',').filter(|s| !s.is_empty()) {
             let (k, v) = kv.split_once('=').unwrap();
@@ -94,7 +95,7 @@ fn flight_momentum_conservation() {
     use ptsc::model::Data;
     use ptsc::sim::{SimSettings, Simulator, Terrain};
     use ptsc::world::World;
-    let w = World::humanoid(WorldSettings { controller: false, ..WorldSettings::default() }).unwrap();
+    let w = World::humanoid(WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
     let model = w.model().clone();
     let mut sim = Simulator::new(model.clone(), SimSettings::default(), Terrain::flat()).unwrap();
     let mut q = model.qpos0.clone();

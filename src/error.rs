@@ -25,6 +25,9 @@ pub enum InputError {
     NonFinite { what: String, index: usize },
     #[error("unknown {kind} '{name}'")]
     UnknownName { kind: &'static str, name: String },
+    /// A name that is not one of a fixed set of choices (see [`crate::names`]).
+    #[error("unknown {kind} '{name}': expected one of {}", expected.join(", "))]
+    UnknownChoice { kind: &'static str, name: String, expected: &'static [&'static str] },
     #[error("{0}")]
     Invalid(String),
 }
@@ -84,6 +87,8 @@ pub enum Error {
     Control(#[from] ControlError),
     #[error(transparent)]
     Sim(#[from] SimError),
+    #[error(transparent)]
+    Settings(#[from] crate::settings::SettingsError),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -97,4 +102,14 @@ pub fn check_vector(what: &str, values: &[f64], expected: usize) -> Result<(), I
         return Err(InputError::NonFinite { what: what.to_string(), index });
     }
     Ok(())
+}
+
+/// User input quoted in an error message, cut to 64 characters (an attribute
+/// or a name may be megabytes long).
+pub fn clip(s: &str) -> String {
+    const MAX: usize = 64;
+    match s.char_indices().nth(MAX) {
+        None => s.to_string(),
+        Some((i, _)) => format!("{}… ({} bytes)", &s[..i], s.len()),
+    }
 }

@@ -21,7 +21,9 @@ pub mod dynamics;
 pub mod error;
 pub mod mjcf;
 pub mod model;
+pub mod names;
 pub mod scenario;
+pub mod settings;
 pub mod sim;
 pub mod spatial;
 #[cfg(target_arch = "wasm32")]

@@ -13,14 +13,11 @@
 //! * No input from JS can reach a panic: every value is checked first.
 
 use crate::error::Error;
-use crate::world::{
-    conic_objective_from_name, conic_objective_name, formulation_from_name, formulation_name, solver_from_name, solver_name, terrain_kind_from_name, terrain_kind_name, Behavior, World, WorldSettings,
-    CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE, TELEMETRY_FIELDS,
-};
+use crate::world::{options, Behavior, World, WorldSettings, CONTACT_FIELDS, CONTACT_STRIDE, DEMO_OPTIONS_TS, OPTION_NAMES, POSE_STRIDE, TELEMETRY_FIELDS};
 use crate::model::GeomShape;
 use crate::sim::ContactKind;
 use js_sys::Float64Array;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 fn js_err(e: impl std::fmt::Display) -> JsError {
@@ -33,85 +30,51 @@ fn serde_err(e: serde_wasm_bindgen::Error) -> String {
     s.strip_prefix("Error: ").unwrap_or(&s).to_string()
 }
 
-/// The keys `DemoOptions` accepts (serde-wasm-bindgen ignores unknown keys, so they are checked by hand).
-const OPTION_NAMES: [&str; 16] = [
-    "mjcf",
-    "controller",
-    "terrain",
-    "terrainSeed",
-    "muSlippery",
-    "muController",
-    "controlHz",
-    "simTimestep",
-    "formulation",
-    "solver",
-    "denseEqualityRows",
-    "conicObjective",
-    "compare",
-    "armsLocked",
-    "behavior",
-    "telemetryCapacity",
-];
-
-fn check_option_names(value: &JsValue, context: &str) -> Result<(), JsError> {
-    if !value.is_object() || js_sys::Array::is_array(value) {
-        return Err(JsError::new(&format!("{context}: expected an object of options, got {}", describe(value))));
+/// A JS options object as (name, value) pairs, after checking that it is a
+/// plain object (not an array, a Map or a class instance, whose entries would
+/// be silently ignored) and that every key is an option. `undefined` and
+/// `null` values count as absent.
+fn option_entries(value: &JsValue, context: &str) -> Result<Vec<(String, serde_json::Value)>, JsError> {
+    let plain = value.is_object() && {
+        let proto = js_sys::Object::get_prototype_of(value);
+        proto.is_null() || proto == js_sys::Object::get_prototype_of(&js_sys::Object::new())
+    };
+    if !plain {
+        return Err(JsError::new(&format!("{context}: expected a plain object of options, got {}", describe(value))));
     }
     let object: &js_sys::Object = value.unchecked_ref();
-    for key in js_sys::Object::keys(object).iter() {
-        let k = key.as_string().unwrap_or_default();
-        if !OPTION_NAMES.contains(&k.as_str()) {
-            return Err(JsError::new(&format!(
-                "{context}: unknown option '{k}'; known options: {}",
-                OPTION_NAMES.join(", ")
-            )));
+    let mut entries = Vec::new();
+    for pair in js_sys::Object::entries(object).iter() {
+        let pair: js_sys::Array = pair.unchecked_into();
+        let key = pair.get(0).as_string().unwrap_or_default();
+        if !OPTION_NAMES.contains(&key.as_str()) {
+            return Err(js_err(format!("{context}: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&key) })));
         }
+        let v = pair.get(1);
+        if v.is_undefined() || v.is_null() {
+            continue;
+        }
+        let v: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| js_err(format!("{context}: option '{key}': {}", serde_err(e))))?;
+        entries.push((key, v));
     }
-    Ok(())
+    Ok(entries)
+}
+
+/// A string parameter of a method: anything else is refused with a TypeError-like message.
+fn string_param(value: &JsValue, what: &str) -> Result<String, JsError> {
+    value.as_string().ok_or_else(|| JsError::new(&format!("{what} must be a string, got {}", describe(value))))
 }
 
 fn describe(value: &JsValue) -> String {
     value.js_typeof().as_string().unwrap_or_else(|| "?".to_string())
 }
 
+// The options interface comes from the options table (crate::world::options).
+#[wasm_bindgen(typescript_custom_section)]
+const TS_OPTIONS: &'static str = DEMO_OPTIONS_TS;
+
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
-/** Options of `new Demo(options)` and `demo.setOption(name, value)`; every field is optional. */
-export interface DemoOptions {
-  /** MJCF text of the robot (constructor only). Default: the embedded models/humanoid26.xml. */
-  mjcf?: string;
-  /** Run the PTSC controller (false: a passive robot, zero torques). Default true. */
-  controller?: boolean;
-  /** Terrain preset. Default "flat". */
-  terrain?: "flat" | "uneven" | "slippery";
-  /** Seed of the uneven course (integer ≥ 0). Default 1. */
-  terrainSeed?: number;
-  /** Friction of the slippery patch in the simulator, 0..5. Default 0.4. */
-  muSlippery?: number;
-  /** Friction the controller assumes, (0, 5]. Default 0.6. */
-  muController?: number;
-  /** Control rate (Hz); must divide the simulation rate. Default 1000. */
-  controlHz?: number;
-  /** Simulation step (s), 1e-5..0.005. Default 0.0005. */
-  simTimestep?: number;
-  /** "conic" (eq. 20) or "qp" (eq. 10). Default "conic". */
-  formulation?: "conic" | "qp";
-  /** Solver of the conic levels: "dense" (the crate's dense interior-point method, the default, faster) or "clarabel" (sparse, the reference; it also solves what the dense one does not). */
-  solver?: "clarabel" | "dense";
-  /** With solver "dense": solve the QP's levels too (their equality rows reduced to their null space), so that both formulations run on one solver; slightly less accurate than Clarabel on the QP. Default false (the QP on Clarabel). */
-  denseEqualityRows?: boolean;
-  /** The conic levels' objective: "epigraph" (Table I: min z with ‖W e‖ ≤ z, the default) or "squared" (min ½‖W e‖²: the same minimizer without the objective cone; about twice as fast on Clarabel, less accurate at exactly achievable levels). */
-  conicObjective?: "epigraph" | "squared";
-  /** Also solve the other formulation every control step, without applying it. Default false. */
-  compare?: boolean;
-  /** Pin the arms to their nominal pose. Default false. */
-  armsLocked?: boolean;
-  /** Behavior to start (constructor) or switch to (setOption). Default "balance". */
-  behavior?: "balance" | "kick" | "jump";
-  /** Telemetry rows kept between two `telemetry()` calls. Default 8192. */
-  telemetryCapacity?: number;
-}
-
 export interface GeomInfo {
   name: string;
   /** Index into `model.bodies`. */
@@ -179,99 +142,41 @@ export interface DemoStatus {
 }
 "#;
 
-/// The options object (see `DemoOptions` in the TypeScript declarations).
-#[derive(Deserialize, Default, Debug)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+/// The options of `new Demo(options)`: the settings over the defaults, the MJCF text and the behavior to start.
 struct DemoOptions {
+    settings: WorldSettings,
     mjcf: Option<String>,
-    controller: Option<bool>,
-    terrain: Option<String>,
-    terrain_seed: Option<f64>,
-    mu_slippery: Option<f64>,
-    mu_controller: Option<f64>,
-    control_hz: Option<f64>,
-    sim_timestep: Option<f64>,
-    formulation: Option<String>,
-    solver: Option<String>,
-    dense_equality_rows: Option<bool>,
-    conic_objective: Option<String>,
-    compare: Option<bool>,
-    arms_locked: Option<bool>,
-    behavior: Option<String>,
-    telemetry_capacity: Option<f64>,
-}
-
-fn whole_number(what: &str, x: f64, max: f64) -> Result<f64, Error> {
-    if x.is_finite() && x >= 0.0 && x <= max && x.fract() == 0.0 {
-        Ok(x)
-    } else {
-        Err(Error::Input(crate::error::InputError::Invalid(format!("{what} must be a whole number in 0..{max}, got {x}"))))
-    }
+    behavior: Option<Behavior>,
 }
 
 impl DemoOptions {
-    fn parse(value: JsValue) -> Result<DemoOptions, JsError> {
+    fn parse(value: &JsValue) -> Result<DemoOptions, JsError> {
+        let mut out = DemoOptions { settings: WorldSettings::default(), mjcf: None, behavior: None };
         if value.is_undefined() || value.is_null() {
-            return Ok(DemoOptions::default());
+            return Ok(out);
         }
-        check_option_names(&value, "Demo options")?;
-        serde_wasm_bindgen::from_value(value).map_err(|e| js_err(format!("Demo options: {}", serde_err(e))))
-    }
-
-    /// The settings with these options applied over `base`.
-    fn apply(&self, base: &WorldSettings) -> Result<WorldSettings, Error> {
-        let mut s = base.clone();
-        if let Some(b) = self.controller {
-            s.controller = b;
-        }
-        if let Some(t) = &self.terrain {
-            s.terrain = terrain_kind_from_name(t)?;
-        }
-        if let Some(x) = self.terrain_seed {
-            s.terrain_seed = whole_number("terrainSeed", x, 9_007_199_254_740_991.0)? as u64;
-        }
-        if let Some(x) = self.mu_slippery {
-            s.slippery_friction = x;
-        }
-        if let Some(x) = self.mu_controller {
-            s.controller_friction = x;
-        }
-        if let Some(x) = self.control_hz {
-            s.control_hz = x;
-        }
-        if let Some(x) = self.sim_timestep {
-            if !(x.is_finite() && (1e-5..=0.005).contains(&x)) {
-                return Err(Error::Input(crate::error::InputError::Invalid(format!(
-                    "simTimestep must be in 1e-5..0.005 s, got {x}"
-                ))));
+        for (name, v) in option_entries(value, "Demo options")? {
+            match name.as_str() {
+                "mjcf" => match v {
+                    serde_json::Value::String(s) => out.mjcf = Some(s),
+                    other => return Err(JsError::new(&format!("Demo options: option 'mjcf' must be a string of MJCF, got {}", json_kind(&other)))),
+                },
+                "behavior" => out.behavior = Some(options::behavior(v).map_err(|e| js_err(format!("Demo options: {e}")))?),
+                _ => options::set(&mut out.settings, &name, v).map_err(|e| js_err(format!("Demo options: {e}")))?,
             }
-            s.sim.timestep = x;
         }
-        if let Some(f) = &self.formulation {
-            s.formulation = formulation_from_name(f)?;
-        }
-        if let Some(f) = &self.solver {
-            s.solver = solver_from_name(f)?;
-        }
-        if let Some(b) = self.dense_equality_rows {
-            s.dense_equality_rows = b;
-        }
-        if let Some(o) = &self.conic_objective {
-            s.conic_objective = conic_objective_from_name(o)?;
-        }
-        if let Some(b) = self.compare {
-            s.compare = b;
-        }
-        if let Some(b) = self.arms_locked {
-            s.arms_locked = b;
-        }
-        if let Some(x) = self.telemetry_capacity {
-            s.telemetry_capacity = whole_number("telemetryCapacity", x, 1e6)? as usize;
-        }
-        if let Some(b) = &self.behavior {
-            Behavior::from_name(b)?;
-        }
-        Ok(s)
+        Ok(out)
+    }
+}
+
+fn json_kind(v: &serde_json::Value) -> &'static str {
+    match v {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
     }
 }
 
@@ -365,73 +270,6 @@ struct TerrainHeader {
     ny: usize,
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct OptionsOut {
-    controller: bool,
-    terrain: &'static str,
-    terrain_seed: u64,
-    mu_slippery: f64,
-    mu_controller: f64,
-    control_hz: f64,
-    sim_timestep: f64,
-    formulation: &'static str,
-    solver: &'static str,
-    dense_equality_rows: bool,
-    conic_objective: &'static str,
-    compare: bool,
-    arms_locked: bool,
-    behavior: &'static str,
-    telemetry_capacity: usize,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct TaskOut<'a> {
-    name: &'a str,
-    error: f64,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct LevelOut<'a> {
-    priority: usize,
-    tasks: Vec<TaskOut<'a>>,
-    iterations: u32,
-    skipped: bool,
-    solver: &'static str,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct StatusOut<'a> {
-    time: f64,
-    state: &'static str,
-    state_time: f64,
-    behavior: &'static str,
-    fell: bool,
-    controller: bool,
-    message: Option<&'a str>,
-    com: [f64; 3],
-    com_velocity: [f64; 3],
-    com_ground: [f64; 3],
-    cop: Option<[f64; 3]>,
-    com_in_support: Option<bool>,
-    support_margin: Option<f64>,
-    support_height: f64,
-    pelvis_height: f64,
-    foot_contact: [bool; 2],
-    contacts_active: usize,
-    sole_contacts_active: usize,
-    levels: Vec<LevelOut<'a>>,
-    control_hz: f64,
-    formulation: &'static str,
-    last_solve_ms: f64,
-    control_steps: u64,
-    sim_steps: u64,
-    telemetry_dropped: u64,
-}
-
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
     // json_compatible: None becomes null, maps become plain objects.
     value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(js_err)
@@ -471,7 +309,13 @@ struct BenchHeader {
 /// controller are built before the loop; inside it nothing allocates but the
 /// preallocated sample buffers' pushes.
 #[wasm_bindgen(js_name = benchControl, unchecked_return_type = "BenchControlResult")]
-pub fn bench_control(sequence: &str, formulation: &str, passes: u32) -> Result<JsValue, JsError> {
+pub fn bench_control(
+    #[wasm_bindgen(unchecked_param_type = "\"kick\" | \"balance\"")] sequence: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "string")] formulation: JsValue,
+    passes: u32,
+) -> Result<JsValue, JsError> {
+    let (sequence, formulation) = (string_param(&sequence, "benchControl: the sequence")?, string_param(&formulation, "benchControl: the configuration")?);
+    let (sequence, formulation) = (sequence.as_str(), formulation.as_str());
     use crate::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
     use crate::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, SolverBackend};
     let (sequence, kind) = match sequence {
@@ -554,17 +398,17 @@ impl Demo {
     /// Builds the world from `options` (see `DemoOptions`; `undefined` for the defaults).
     #[wasm_bindgen(constructor)]
     pub fn new(#[wasm_bindgen(unchecked_param_type = "DemoOptions | undefined")] options: JsValue) -> Result<Demo, JsError> {
-        let opts = DemoOptions::parse(options)?;
-        let settings = opts.apply(&WorldSettings::default()).map_err(js_err)?;
+        let opts = DemoOptions::parse(&options)?;
+        let settings = opts.settings;
         let world = match &opts.mjcf {
             None => World::humanoid(settings),
             Some(xml) => crate::mjcf::load_str(xml, "options.mjcf").map_err(Error::from).and_then(|m| World::new(m, settings)),
         }
         .map_err(js_err)?;
         let mut demo = Demo { world };
-        if let Some(b) = &opts.behavior {
-            if b != "balance" {
-                demo.world.trigger_name(b).map_err(js_err)?;
+        if let Some(b) = opts.behavior {
+            if b != Behavior::Balance {
+                demo.world.trigger(b).map_err(js_err)?;
             }
         }
         Ok(demo)
@@ -645,52 +489,52 @@ impl Demo {
         Ok(obj)
     }
 
-    /// The current options (all fields filled in).
+    /// The current options (all fields filled in but `mjcf`).
     #[wasm_bindgen(unchecked_return_type = "DemoOptions")]
     pub fn options(&self) -> Result<JsValue, JsError> {
         let s = self.world.settings();
-        to_js(&OptionsOut {
-            controller: s.controller,
-            terrain: terrain_kind_name(s.terrain),
-            terrain_seed: s.terrain_seed,
-            mu_slippery: s.slippery_friction,
-            mu_controller: s.controller_friction,
-            control_hz: s.control_hz,
-            sim_timestep: s.sim.timestep,
-            formulation: formulation_name(s.formulation),
-            solver: solver_name(s.solver),
-            dense_equality_rows: s.dense_equality_rows,
-            conic_objective: conic_objective_name(s.conic_objective),
-            compare: s.compare,
-            arms_locked: s.arms_locked,
-            behavior: self.world.behavior().name(),
-            telemetry_capacity: s.telemetry_capacity,
-        })
+        let obj = js_sys::Object::new();
+        for name in OPTION_NAMES {
+            let value = match *name {
+                "behavior" => serde_json::Value::from(self.world.behavior().name()),
+                _ => match options::get(s, name) {
+                    Some(v) => v,
+                    None => continue,
+                },
+            };
+            js_sys::Reflect::set(&obj, &(*name).into(), &to_js(&value)?).map_err(|_| JsError::new("options: could not build the result object"))?;
+        }
+        Ok(obj.into())
     }
 
     /// Changes one option (a key of `DemoOptions`). Returns true if the world was
     /// rebuilt and reset (terrain, its seed or friction, the simulation step).
     /// On error (unknown name, bad value) nothing changes.
     #[wasm_bindgen(js_name = setOption)]
-    pub fn set_option(&mut self, name: &str, value: JsValue) -> Result<bool, JsError> {
+    pub fn set_option(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "keyof DemoOptions")] name: JsValue,
+        value: JsValue,
+    ) -> Result<bool, JsError> {
+        let name = string_param(&name, "setOption: the option name")?;
         if name == "mjcf" {
             return Err(JsError::new("setOption: 'mjcf' can only be given to the constructor (make a new Demo)"));
         }
-        if !OPTION_NAMES.contains(&name) {
-            return Err(JsError::new(&format!("setOption: unknown option '{name}'; known options: {}", OPTION_NAMES.join(", "))));
+        if !OPTION_NAMES.contains(&name.as_str()) {
+            return Err(js_err(format!("setOption: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&name) })));
         }
         if value.is_undefined() || value.is_null() {
             return Err(JsError::new(&format!("setOption('{name}'): a value is needed, got {}", describe(&value))));
         }
-        let obj = js_sys::Object::new();
-        js_sys::Reflect::set(&obj, &name.into(), &value).map_err(|_| JsError::new("setOption: could not build the options object"))?;
-        let opts: DemoOptions =
-            serde_wasm_bindgen::from_value(obj.into()).map_err(|e| js_err(format!("setOption('{name}'): {}", serde_err(e))))?;
-        if let Some(b) = &opts.behavior {
-            self.world.trigger_name(b).map_err(js_err)?;
+        let value: serde_json::Value =
+            serde_wasm_bindgen::from_value(value).map_err(|e| js_err(format!("setOption('{name}'): {}", serde_err(e))))?;
+        if name == "behavior" {
+            let b = options::behavior(value).map_err(|e| js_err(format!("setOption: {e}")))?;
+            self.world.trigger(b).map_err(js_err)?;
             return Ok(false);
         }
-        let settings = opts.apply(self.world.settings()).map_err(|e| js_err(format!("setOption('{name}'): {e}")))?;
+        let mut settings = self.world.settings().clone();
+        options::set(&mut settings, &name, value).map_err(|e| js_err(format!("setOption: {e}")))?;
         self.world.set_settings(settings).map_err(|e| js_err(format!("setOption('{name}'): {e}")))
     }
 
@@ -713,14 +557,22 @@ impl Demo {
     }
 
     /// Starts a behavior: "balance", "kick" or "jump". Throws if it does not exist (yet).
-    pub fn trigger(&mut self, name: &str) -> Result<(), JsError> {
-        self.world.trigger_name(name).map_err(js_err)
+    pub fn trigger(&mut self, #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue) -> Result<(), JsError> {
+        let name = string_param(&name, "trigger: the behavior")?;
+        self.world.trigger_name(&name).map_err(js_err)
     }
 
     /// Pushes body `body` (a name from `info().model.bodies`) with `force` [N, world
     /// axes, 3 numbers] for `duration` s, at `point` (world coordinates, 3 numbers;
     /// omitted: the body's centre of mass).
-    pub fn push(&mut self, body: &str, force: Vec<f64>, duration: f64, point: Option<Vec<f64>>) -> Result<(), JsError> {
+    pub fn push(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] body: JsValue,
+        force: Vec<f64>,
+        duration: f64,
+        point: Option<Vec<f64>>,
+    ) -> Result<(), JsError> {
+        let body = string_param(&body, "push: the body")?;
         let three = |what: &str, v: &[f64]| -> Result<[f64; 3], JsError> {
             <[f64; 3]>::try_from(v).map_err(|_| JsError::new(&format!("push: {what} must have 3 numbers, got {}", v.len())))
         };
@@ -729,7 +581,7 @@ impl Demo {
             Some(p) => Some(three("point", &p)?),
             None => None,
         };
-        self.world.push(body, f, duration, p).map_err(js_err)
+        self.world.push(&body, f, duration, p).map_err(js_err)
     }
 
     /// Back to the initial stance at t = 0 (keeps the options).
@@ -795,47 +647,10 @@ impl Demo {
         unsafe { Float64Array::view(s) }
     }
 
-    /// A small record for the HUD and the explainer (once per frame).
+    /// A small record for the HUD and the explainer (once per frame): the
+    /// world's status ([`crate::world::WorldStatus`]) with camelCase names.
     #[wasm_bindgen(unchecked_return_type = "DemoStatus")]
     pub fn status(&mut self) -> Result<JsValue, JsError> {
-        let s = self.world.status();
-        let levels = s
-            .levels
-            .iter()
-            .map(|l| LevelOut {
-                priority: l.priority,
-                tasks: l.tasks.iter().map(|t| TaskOut { name: &t.name, error: t.error }).collect(),
-                iterations: l.iterations,
-                skipped: l.skipped,
-                solver: l.solver,
-            })
-            .collect();
-        to_js(&StatusOut {
-            time: s.time,
-            state: s.state,
-            state_time: s.state_time,
-            behavior: s.behavior,
-            fell: s.fell,
-            controller: s.controller,
-            message: s.message.as_deref(),
-            com: s.com,
-            com_velocity: s.com_velocity,
-            com_ground: s.com_ground,
-            cop: s.cop,
-            com_in_support: s.com_in_support,
-            support_margin: s.support_margin,
-            support_height: s.support_height,
-            pelvis_height: s.pelvis_height,
-            foot_contact: s.foot_contact,
-            contacts_active: s.contacts_active,
-            sole_contacts_active: s.sole_contacts_active,
-            levels,
-            control_hz: s.control_hz,
-            formulation: s.formulation,
-            last_solve_ms: s.last_solve_ms,
-            control_steps: s.control_steps,
-            sim_steps: s.sim_steps,
-            telemetry_dropped: s.telemetry_dropped,
-        })
+        to_js(&self.world.status())
     }
 }

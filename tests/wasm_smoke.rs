@@ -284,7 +284,7 @@ fn kick_completes_and_returns_to_balance_in_wasm() {
 #[wasm_bindgen_test]
 fn bench_control_export_times_every_step() {
     use wasm_bindgen::JsCast;
-    let r = ptsc::wasm::bench_control("kick", "qp", 2).unwrap_or_else(|_| panic!("benchControl(kick, qp, 2) threw"));
+    let r = ptsc::wasm::bench_control("kick".into(), "qp".into(), 2).unwrap_or_else(|_| panic!("benchControl(kick, qp, 2) threw"));
     let get = |k: &str| js_sys::Reflect::get(&r, &k.into()).expect(k);
     let steps = get("steps").as_f64().expect("steps");
     let total: js_sys::Float64Array = get("totalUs").dyn_into().expect("totalUs is a Float64Array");
@@ -293,8 +293,8 @@ fn bench_control_export_times_every_step() {
     assert!(steps >= 200.0, "the kick sequence is 1.2 s at 200 Hz, got {steps} steps");
     assert!(times.iter().all(|t| t.is_finite() && *t > 0.0), "every step time is positive and finite");
     assert_eq!(get("notOk").as_f64(), Some(0.0), "every level of every step solved");
-    assert!(ptsc::wasm::bench_control("walk", "qp", 2).is_err());
-    assert!(ptsc::wasm::bench_control("kick", "lp", 2).is_err());
-    assert!(ptsc::wasm::bench_control("kick", "qp", 1).is_err());
+    assert!(ptsc::wasm::bench_control("walk".into(), "qp".into(), 2).is_err());
+    assert!(ptsc::wasm::bench_control("kick".into(), "lp".into(), 2).is_err());
+    assert!(ptsc::wasm::bench_control("kick".into(), "qp".into(), 1).is_err());
     assert!(ptsc::wasm::wasm_memory_bytes() >= 65536.0);
 }

@@ -93,7 +93,7 @@ fn rest3(p: Vector3<f64>) -> Cubic3 {
 impl BehaviorLayer {
     /// A layer for the humanoid (`models/humanoid26.xml` naming), balancing.
     pub fn new(model: &Model, settings: BehaviorSettings) -> Result<BehaviorLayer, ControlError> {
-        settings.validate().map_err(|m| ControlError::Setting { setting: "behavior", message: m })?;
+        settings.validate().map_err(|e| ControlError::Setting { setting: "behavior", message: e.to_string() })?;
         let feet = presets::humanoid_feet(model)?;
         let knee = |n: &str| -> Result<usize, ControlError> { Ok(model.bodies[model.joint_body(n)?].joint.idx_q) };
         let body = Body {

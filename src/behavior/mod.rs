@@ -11,7 +11,7 @@
 //!
 //! No upper-body motion is authored: the pose task's nominal configuration,
 //! gains and weights are set once, when the controller is built, and never
-//! touched by any state (`tests/behavior_arms.rs` asserts it); arm motion
+//! touched by any state (`tests/behavior/arms.rs` asserts it); arm motion
 //! emerges from momentum control. With [`BehaviorSettings::arms_locked`] a
 //! joint task in the first priority level pins the arms instead (Fig. 9's
 //! comparison).
@@ -32,7 +32,7 @@ pub use settings::{BehaviorSettings, JumpSettings, KickSettings, Side};
 
 use crate::control::presets::{self, HumanoidGains, HumanoidStack, HumanoidTasks};
 use crate::control::{Controller, ControllerSettings, FrameTarget, Support, TaskKind};
-use crate::error::{ControlError, InputError};
+use crate::error::ControlError;
 use crate::model::Model;
 use crate::spatial::{Matrix3, Vector3};
 
@@ -44,23 +44,10 @@ pub enum Behavior {
     Jump,
 }
 
+crate::named_enum!(Behavior, "behavior" { Balance => "balance", Kick => "kick", Jump => "jump" });
+
 impl Behavior {
     pub const ALL: [Behavior; 3] = [Behavior::Balance, Behavior::Kick, Behavior::Jump];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Behavior::Balance => "balance",
-            Behavior::Kick => "kick",
-            Behavior::Jump => "jump",
-        }
-    }
-
-    /// Parses "balance", "kick" or "jump".
-    pub fn from_name(name: &str) -> Result<Behavior, InputError> {
-        Behavior::ALL.into_iter().find(|b| b.name() == name).ok_or_else(|| {
-            InputError::Invalid(format!("unknown behavior '{name}': expected one of balance, kick, jump"))
-        })
-    }
 }
 
 /// The states of every state machine. The telemetry's `state` column is an
@@ -78,14 +65,21 @@ pub enum State {
     Land = 8,
 }
 
-/// Names of [`State`], in index order.
-pub const STATE_NAMES: [&str; 9] = ["Balance", "Shift", "Lift", "Kick", "Return", "Squat", "Thrust", "Flight", "Land"];
+crate::named_enum!(State, "state" {
+    Balance => "Balance",
+    Shift => "Shift",
+    Lift => "Lift",
+    Kick => "Kick",
+    Return => "Return",
+    Squat => "Squat",
+    Thrust => "Thrust",
+    Flight => "Flight",
+    Land => "Land",
+});
 
-impl State {
-    pub fn name(self) -> &'static str {
-        STATE_NAMES[self as usize]
-    }
-}
+/// Names of [`State`], in index order (the telemetry's `state` column indexes it).
+pub const STATE_NAMES: &[&str] = <State as crate::names::Named>::NAMES;
+
 
 /// What the layer may sense: the state and the foot switches (left, right).
 #[derive(Clone, Copy, Debug)]

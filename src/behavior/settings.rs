@@ -1,8 +1,10 @@
 //! Every timing, gain, distance and weight of the behaviors, in plain structs
 //! with `Default`. The defaults are the ones that reproduce the paper's
-//! behaviors on `models/humanoid26.xml` (see the tests `tests/behavior_*.rs`).
+//! behaviors on `models/humanoid26.xml` (see the tests `tests/behavior/`).
 
 use crate::control::presets::HumanoidStack;
+use crate::settings::{self, SettingsError};
+use serde::{Deserialize, Serialize};
 
 /// Which foot does something (the kicking foot).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -10,6 +12,8 @@ pub enum Side {
     Left,
     Right,
 }
+
+crate::named_enum!(Side, "side" { Left => "left", Right => "right" });
 
 impl Side {
     /// Index of the foot in the controller (left 0, right 1).
@@ -23,33 +27,43 @@ impl Side {
 
 /// Settings shared by every behavior: the nominal pose, the gains of the
 /// balance regime and of swinging feet, the arm weights.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct BehaviorSettings {
     /// Knee flexion of the nominal pose (rad, ≥ 0; hips and ankles take −half
     /// each so the feet stay flat under the hips). Straight knees sit on the
     /// joint limit and make the legs singular. Default 0.3.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub nominal_knee: f64,
     /// Elbow flexion of the nominal pose (rad; the elbow's range is 0..150°). Default 0.3.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub nominal_elbow: f64,
     /// CoM PD of the balance regime, eq. (26) (1/s², 1/s). Default 40, 12.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub com_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub com_kd: f64,
     /// Angular-momentum damping, eq. (27) (1/s). Default 10.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub angular_momentum_kd: f64,
     /// Weight of the k_G rows relative to the l_G rows (1) where both share a
     /// level (the stance stack of balance and the jump): the jump's thrust asks
     /// for more linear momentum rate than the feet can give without turning
     /// the body, and this says how much CoM tracking to trade for less
     /// rotation (N·m against N). Set once, constant. Default 10.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub angular_momentum_weight: f64,
     /// Pose PD to the nominal pose (1/s², 1/s). Default 60, 15. Constant in every state.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub pose_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub pose_kd: f64,
     /// Pose weight of the shoulder and elbow rows, relative to 1 for the other
     /// joints (eq. 16, W): low, so the arms are free to move. Default 0.3
     /// (at 0.1 the arms spin as reaction wheels: over 100° in the kick, whose
     /// returning foot then lands ~0.4 m behind at 1 kHz, and whole turns in the jump).
     /// Constant in every state of every behavior.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub arm_weight: f64,
     /// Pin the arms to the nominal pose (Fig. 9's comparison): a joint task on
     /// the shoulders and elbows, PD with the pose gains, in the first priority
@@ -57,10 +71,13 @@ pub struct BehaviorSettings {
     /// Default false.
     pub arms_locked: bool,
     /// PD of a foot that follows a trajectory, eqs. (24)-(25) (1/s², 1/s). Default 200, 28.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub swing_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub swing_kd: f64,
     /// Time over which the balance regime moves the desired CoM from where it
     /// was at entry to the middle of the support polygon (s, cubic). Default 0.8.
+    #[serde(deserialize_with = "settings::positive")]
     pub settle_time: f64,
     /// A change of the foot switches moves the balance regime's CoM goal only
     /// once it has lasted this long (s); the goal then blends to the new
@@ -68,16 +85,20 @@ pub struct BehaviorSettings {
     /// jumping. A foot that brushes the ground and bounces off (the kick's
     /// returning foot) would otherwise swing the goal between one foot and the
     /// middle of both. Default 0.05.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub contact_debounce: f64,
     /// In Balance, a foot whose switch is open is lowered at this speed (m/s),
     /// kept flat, until its switch closes, instead of being held in the air.
     /// Default 0.15.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub touchdown_speed: f64,
     /// Orientation PD of a support foot toward its sole rotation latched when
     /// it became the only support (the kick's stance foot, from Shift to the
     /// end of Return) (1/s², 1/s): see [`super::FootCommand::Support`]. 0, 0
     /// is a plain zero-acceleration hold. Default 100, 20.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub support_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub support_kd: f64,
     /// In the kick's Balance states, orientation PD of each foot whose switch is closed toward
     /// level (its sole's normal vertical, its yaw kept) (1/s², 1/s); 0, 0
@@ -91,10 +112,13 @@ pub struct BehaviorSettings {
     /// jumping between heel and toe) until the robot fell; the kick sweep
     /// (`ptsc robustness --behavior kick --set level_kp=30 --set level_kd=10`)
     /// then makes 98 / 94 of 100 (seeds 1 / 2) instead of 98 / 97.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub level_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub level_kd: f64,
     /// Dead band of that levelling (rad): a foot tilted less is held as it is,
     /// one tilted more is turned back to this tilt. Default 0.026 (1.5°).
+    #[serde(deserialize_with = "settings::nonneg")]
     pub level_tilt: f64,
     /// After a jump's landing (Land and the Balance that follows): the desired
     /// centroidal angular momentum k_G,d = K ẑ_p × ẑ (N·m·s per unit tilt; ẑ_p
@@ -108,6 +132,7 @@ pub struct BehaviorSettings {
     /// perturbed jumps standing pitched 10–30° with the arms creeping (83 of 100
     /// succeed on flat ground, 83 on uneven courses); K = 5 gives 99 / 99
     /// (seed 1) and 98 / 99 (seed 2). Default 5.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub upright_momentum_gain: f64,
     /// The same desired k_G,d = K ẑ_p × ẑ with the arms locked
     /// ([`BehaviorSettings::arms_locked`]), and then in every Balance and Land
@@ -123,6 +148,7 @@ pub struct BehaviorSettings {
     /// --terrain flat --arms-locked --set locked_upright_momentum_gain=K`,
     /// seed 1): K = 0: 2, 5: 5, 15: 23, 30: 41, 45: 52, 60: 37, 120: 3 of 30
     /// (seed 2: 30: 44, 45: 52, 60: 46). Default 45.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub locked_upright_momentum_gain: f64,
     pub kick: KickSettings,
     pub jump: JumpSettings,
@@ -161,40 +187,57 @@ impl Default for BehaviorSettings {
 
 /// The dynamic kick (Fig. 5). All transitions are on time, as in the paper,
 /// except that Return ends when the kicking foot's switch closes.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct KickSettings {
     /// The kicking foot. Default right (the paper's).
     pub foot: Side,
     /// Balance before the kick starts (s). Default 0.3.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub balance_time: f64,
     /// After `balance_time`, Shift waits until the robot is settled: CoM speed
     /// below `settle_speed` (m/s) and the balance blend done (`settle_time`),
     /// or until `settle_timeout` s more have passed. Defaults 0.02 m/s, 2 s.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub settle_speed: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub settle_timeout: f64,
     /// Shift: CoM to the stance foot's centre, cubic (s). Default 0.8.
+    #[serde(deserialize_with = "settings::positive")]
     pub shift_time: f64,
     /// Where over the stance foot the CoM goes: fraction of the way from the
     /// feet's middle to the stance foot's centre (1 = its centre). Default 1.0.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub shift_fraction: f64,
     /// Lift: the kicking foot rises by `lift_height` and moves back by `lift_back` (m), cubic (s). Default 0.5 s, 0.12 m, 0.05 m.
+    #[serde(deserialize_with = "settings::positive")]
     pub lift_time: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub lift_height: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub lift_back: f64,
     /// Kick: virtual-leg angle θ_d (rad, from the downward vertical, positive
     /// forward) swings back to `theta_back`, forward to `theta_forward`, then
     /// back to where it started, in three rest-to-rest cubics (s). Defaults
     /// −0.35 rad, 0.7 rad; 0.3 s, 0.35 s, 0.5 s.
+    #[serde(deserialize_with = "settings::finite")]
     pub theta_back: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub theta_forward: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub windup_time: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub swing_time: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub recover_time: f64,
     /// γ in k_G,des = [0, γ I_yy,0 θ̇_d, 0] (dimensionless). Default 0.8, the paper's.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub gamma: f64,
     /// Return: the foot back to its place on the ground, cubic (s). Default 0.6.
     /// The state also ends after `return_timeout` more seconds without a switch.
+    #[serde(deserialize_with = "settings::positive")]
     pub return_time: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub return_timeout: f64,
 }
 
@@ -223,23 +266,32 @@ impl Default for KickSettings {
 }
 
 /// The standing broad jump (Fig. 8).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct JumpSettings {
     /// Balance before the squat (s). Default 0.3.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub balance_time: f64,
     /// Squat: CoM lowered by `squat_depth` (m) and moved back by `squat_back`
     /// (m; negative: forward, toward the toes, so the thrust's force line can
     /// pass near the CoM), cubic (s). Default 0.6 s, 0.15 m, −0.04 m.
+    #[serde(deserialize_with = "settings::positive")]
     pub squat_time: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub squat_depth: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub squat_back: f64,
     /// Thrust: at entry the desired CoM position is incremented by
     /// (`thrust_dx`, 0, `thrust_dz`) (m) and the desired CoM velocity set to
     /// (`thrust_vx`, 0, `thrust_vz`) (m/s); the desired position then advances
     /// with that velocity. Defaults 0.1, 0.1 m; 0.6, 1.6 m/s.
+    #[serde(deserialize_with = "settings::finite")]
     pub thrust_dx: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub thrust_dz: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub thrust_vx: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub thrust_vz: f64,
     /// Desired centroidal angular momentum about y during thrust (N·m·s;
     /// negative: backward), tracked with the k_G damping of eq. (27). In
@@ -249,11 +301,14 @@ pub struct JumpSettings {
     /// pitch over Flight, 200 Hz / 1 kHz): 0 → −3.9..20.0° / 3.5..21.9°
     /// (k_G,y at takeoff is only −0.5 N·m·s: the tuck, not the takeoff, turns
     /// the body), −5 → −6.4..6.3° / 0.8..12.2°, −10 lands pitched back. Default −5.
+    #[serde(deserialize_with = "settings::finite")]
     pub thrust_pitch_momentum: f64,
     /// CoM PD during thrust (1/s², 1/s). Default 60, 8 (a softer velocity
     /// gain: the discontinuous velocity step then asks for a force the feet
     /// can give with the CoP inside the soles).
+    #[serde(deserialize_with = "settings::nonneg")]
     pub thrust_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub thrust_kd: f64,
     /// Flight begins when both knees are straighter than this (rad), or both
     /// switches open, or after `thrust_timeout` s. Default 0.9 rad, 0.5 s.
@@ -272,12 +327,15 @@ pub struct JumpSettings {
     /// 1, 2): 80 and 81 succeed, 2 and 3 fall, against 53 and 60, 29 and 19
     /// with 0.7 and the fixed landing offset; the rest never stand still for
     /// 2 s within 10 s (see `landed_stack`).
+    #[serde(deserialize_with = "settings::nonneg")]
     pub knee_threshold: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub thrust_timeout: f64,
     /// The knee criterion also needs each knee extended by at least this much
     /// since Thrust began (rad): a squat that leaves the knees straighter than
     /// `knee_threshold` (seen with the arms pinned by a first-level arm task)
     /// would otherwise end Thrust at its first step, with no push. Default 0.2.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub thrust_min_extension: f64,
     /// Flight: the feet, ballistic with the CoM, are moved smoothly (cubic over
     /// `tuck_fraction` of the predicted flight time) to `land_forward` +
@@ -293,23 +351,34 @@ pub struct JumpSettings {
     /// at a small cost in the flat sweep (seeds 1 and 2: 92 and 93 of 100,
     /// against 93 and 97 at 0).
     /// Defaults 0.03 m, 0.3 s, 0.06 m, 0.8.
+    #[serde(deserialize_with = "settings::finite")]
     pub land_forward: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub land_velocity_gain: f64,
+    #[serde(deserialize_with = "settings::finite")]
     pub land_lift: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub tuck_fraction: f64,
     /// PD of the feet's flight trajectories (1/s², 1/s). Softer than
     /// `swing_kp`/`swing_kd`: at takeoff the legs are nearly straight, and
     /// stiff level-1 foot tasks there make the free arms spin as reaction
     /// wheels. Default 80, 18.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub flight_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub flight_kd: f64,
     /// Touchdown is ignored for the first `min_flight_time` s of flight. Default 0.05.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub min_flight_time: f64,
     /// Land: softened CoM PD (1/s², 1/s) for `land_time` s, desired CoM over the
     /// middle of the support, `land_depth` (m) below standing height. Defaults 15, 10; 0.7 s; 0.1 m.
+    #[serde(deserialize_with = "settings::nonneg")]
     pub land_kp: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub land_kd: f64,
+    #[serde(deserialize_with = "settings::positive")]
     pub land_time: f64,
+    #[serde(deserialize_with = "settings::nonneg")]
     pub land_depth: f64,
     /// Priorities of the Balance regime after a landing (the other jump states
     /// keep Fig. 8's stance order (1) feet, (2) k_G and l_G, (3) pose).
@@ -367,170 +436,31 @@ impl Default for JumpSettings {
 }
 
 impl BehaviorSettings {
-    /// The `f64` setting named `name` — a field name, `kick.`/`jump.` for the nested
-    /// ones (`ptsc robustness --set NAME=VALUE`) — or None.
-    pub fn field_mut(&mut self, name: &str) -> Option<&mut f64> {
-        let b = self;
-        let (k, j) = (&mut b.kick, &mut b.jump);
-        Some(match name {
-            "nominal_knee" => &mut b.nominal_knee,
-            "nominal_elbow" => &mut b.nominal_elbow,
-            "com_kp" => &mut b.com_kp,
-            "com_kd" => &mut b.com_kd,
-            "angular_momentum_kd" => &mut b.angular_momentum_kd,
-            "angular_momentum_weight" => &mut b.angular_momentum_weight,
-            "pose_kp" => &mut b.pose_kp,
-            "pose_kd" => &mut b.pose_kd,
-            "arm_weight" => &mut b.arm_weight,
-            "swing_kp" => &mut b.swing_kp,
-            "swing_kd" => &mut b.swing_kd,
-            "settle_time" => &mut b.settle_time,
-            "contact_debounce" => &mut b.contact_debounce,
-            "touchdown_speed" => &mut b.touchdown_speed,
-            "support_kp" => &mut b.support_kp,
-            "support_kd" => &mut b.support_kd,
-            "level_kp" => &mut b.level_kp,
-            "level_kd" => &mut b.level_kd,
-            "level_tilt" => &mut b.level_tilt,
-            "upright_momentum_gain" => &mut b.upright_momentum_gain,
-            "locked_upright_momentum_gain" => &mut b.locked_upright_momentum_gain,
-            "kick.balance_time" => &mut k.balance_time,
-            "kick.settle_speed" => &mut k.settle_speed,
-            "kick.settle_timeout" => &mut k.settle_timeout,
-            "kick.shift_time" => &mut k.shift_time,
-            "kick.shift_fraction" => &mut k.shift_fraction,
-            "kick.lift_time" => &mut k.lift_time,
-            "kick.lift_height" => &mut k.lift_height,
-            "kick.lift_back" => &mut k.lift_back,
-            "kick.theta_back" => &mut k.theta_back,
-            "kick.theta_forward" => &mut k.theta_forward,
-            "kick.windup_time" => &mut k.windup_time,
-            "kick.swing_time" => &mut k.swing_time,
-            "kick.recover_time" => &mut k.recover_time,
-            "kick.gamma" => &mut k.gamma,
-            "kick.return_time" => &mut k.return_time,
-            "kick.return_timeout" => &mut k.return_timeout,
-            "jump.balance_time" => &mut j.balance_time,
-            "jump.squat_time" => &mut j.squat_time,
-            "jump.squat_depth" => &mut j.squat_depth,
-            "jump.squat_back" => &mut j.squat_back,
-            "jump.thrust_dx" => &mut j.thrust_dx,
-            "jump.thrust_dz" => &mut j.thrust_dz,
-            "jump.thrust_vx" => &mut j.thrust_vx,
-            "jump.thrust_vz" => &mut j.thrust_vz,
-            "jump.thrust_pitch_momentum" => &mut j.thrust_pitch_momentum,
-            "jump.thrust_kp" => &mut j.thrust_kp,
-            "jump.thrust_kd" => &mut j.thrust_kd,
-            "jump.knee_threshold" => &mut j.knee_threshold,
-            "jump.thrust_timeout" => &mut j.thrust_timeout,
-            "jump.thrust_min_extension" => &mut j.thrust_min_extension,
-            "jump.land_forward" => &mut j.land_forward,
-            "jump.land_velocity_gain" => &mut j.land_velocity_gain,
-            "jump.land_lift" => &mut j.land_lift,
-            "jump.tuck_fraction" => &mut j.tuck_fraction,
-            "jump.flight_kp" => &mut j.flight_kp,
-            "jump.flight_kd" => &mut j.flight_kd,
-            "jump.min_flight_time" => &mut j.min_flight_time,
-            "jump.land_kp" => &mut j.land_kp,
-            "jump.land_kd" => &mut j.land_kd,
-            "jump.land_time" => &mut j.land_time,
-            "jump.land_depth" => &mut j.land_depth,
-            _ => return None,
-        })
+    /// Sets the number named `name` — a field name, `kick.`/`jump.` for the
+    /// nested ones (`ptsc run --set NAME=VALUE`) — and checks every range;
+    /// on error nothing changes.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), SettingsError> {
+        settings::set("behavior", self, name, value)
     }
 
-    /// Checks every number is finite and in its range; the message names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        let k = &self.kick;
-        let j = &self.jump;
-        let nonneg = [
-            ("nominal_knee", self.nominal_knee),
-            ("nominal_elbow", self.nominal_elbow),
-            ("com_kp", self.com_kp),
-            ("com_kd", self.com_kd),
-            ("angular_momentum_kd", self.angular_momentum_kd),
-            ("angular_momentum_weight", self.angular_momentum_weight),
-            ("pose_kp", self.pose_kp),
-            ("pose_kd", self.pose_kd),
-            ("arm_weight", self.arm_weight),
-            ("swing_kp", self.swing_kp),
-            ("swing_kd", self.swing_kd),
-            ("contact_debounce", self.contact_debounce),
-            ("touchdown_speed", self.touchdown_speed),
-            ("support_kp", self.support_kp),
-            ("support_kd", self.support_kd),
-            ("level_kp", self.level_kp),
-            ("level_kd", self.level_kd),
-            ("level_tilt", self.level_tilt),
-            ("upright_momentum_gain", self.upright_momentum_gain),
-            ("locked_upright_momentum_gain", self.locked_upright_momentum_gain),
-            ("kick.balance_time", k.balance_time),
-            ("kick.settle_speed", k.settle_speed),
-            ("kick.settle_timeout", k.settle_timeout),
-            ("kick.shift_fraction", k.shift_fraction),
-            ("kick.lift_height", k.lift_height),
-            ("kick.gamma", k.gamma),
-            ("kick.return_timeout", k.return_timeout),
-            ("jump.balance_time", j.balance_time),
-            ("jump.squat_depth", j.squat_depth),
-            ("jump.thrust_kp", j.thrust_kp),
-            ("jump.thrust_kd", j.thrust_kd),
-            ("jump.knee_threshold", j.knee_threshold),
-            ("jump.thrust_min_extension", j.thrust_min_extension),
-            ("jump.min_flight_time", j.min_flight_time),
-            ("jump.flight_kp", j.flight_kp),
-            ("jump.flight_kd", j.flight_kd),
-            ("jump.land_kp", j.land_kp),
-            ("jump.land_velocity_gain", j.land_velocity_gain),
-            ("jump.land_kd", j.land_kd),
-            ("jump.land_depth", j.land_depth),
-        ];
-        for (name, x) in nonneg {
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(format!("behavior setting {name} must be finite and ≥ 0, got {x}"));
-            }
+    /// The names [`BehaviorSettings::set`] takes.
+    pub fn names(&self) -> Vec<String> {
+        settings::number_names(self)
+    }
+
+    /// Checks every number is finite and in its range (the rules on the
+    /// fields) and the constraints between fields; the error names the field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        settings::validate("behavior", self)?;
+        let invalid = |setting: &str, message: &str| SettingsError::Invalid { what: "behavior", setting: setting.into(), message: message.into() };
+        if self.jump.landed_stack == HumanoidStack::Flight {
+            return Err(invalid("jump.landed_stack", "must be a stance stack (balance or kick), got flight"));
         }
-        let positive = [
-            ("settle_time", self.settle_time),
-            ("kick.shift_time", k.shift_time),
-            ("kick.lift_time", k.lift_time),
-            ("kick.windup_time", k.windup_time),
-            ("kick.swing_time", k.swing_time),
-            ("kick.recover_time", k.recover_time),
-            ("kick.return_time", k.return_time),
-            ("jump.squat_time", j.squat_time),
-            ("jump.thrust_timeout", j.thrust_timeout),
-            ("jump.tuck_fraction", j.tuck_fraction),
-            ("jump.land_time", j.land_time),
-        ];
-        for (name, x) in positive {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(format!("behavior setting {name} must be finite and > 0, got {x}"));
-            }
+        if self.nominal_knee > 2.5 {
+            return Err(invalid("nominal_knee", "must be at most 2.5 rad"));
         }
-        let finite = [
-            ("kick.lift_back", k.lift_back),
-            ("kick.theta_back", k.theta_back),
-            ("kick.theta_forward", k.theta_forward),
-            ("jump.squat_back", j.squat_back),
-            ("jump.thrust_dx", j.thrust_dx),
-            ("jump.thrust_dz", j.thrust_dz),
-            ("jump.thrust_vx", j.thrust_vx),
-            ("jump.thrust_vz", j.thrust_vz),
-            ("jump.thrust_pitch_momentum", j.thrust_pitch_momentum),
-            ("jump.land_forward", j.land_forward),
-            ("jump.land_lift", j.land_lift),
-        ];
-        for (name, x) in finite {
-            if !x.is_finite() {
-                return Err(format!("behavior setting {name} must be finite, got {x}"));
-            }
-        }
-        if j.landed_stack == HumanoidStack::Flight {
-            return Err("behavior setting jump.landed_stack must be a stance stack (Balance or Kick), got Flight".into());
-        }
-        if self.nominal_knee > 2.5 || self.nominal_elbow > 2.5 {
-            return Err("behavior settings nominal_knee and nominal_elbow must be at most 2.5 rad".into());
+        if self.nominal_elbow > 2.5 {
+            return Err(invalid("nominal_elbow", "must be at most 2.5 rad"));
         }
         Ok(())
     }
@@ -538,16 +468,48 @@ impl BehaviorSettings {
 
 #[cfg(test)]
 mod field_tests {
-    use super::BehaviorSettings;
+    use super::{BehaviorSettings, HumanoidStack};
 
     #[test]
     fn settings_are_reachable_by_name() {
         let mut b = BehaviorSettings::default();
-        *b.field_mut("jump.knee_threshold").unwrap() = 0.7;
-        *b.field_mut("com_kp").unwrap() = 11.0;
+        b.set("jump.knee_threshold", 0.7).unwrap();
+        b.set("com_kp", 11.0).unwrap();
         assert_eq!((b.jump.knee_threshold, b.com_kp), (0.7, 11.0));
-        assert!(b.field_mut("jump.no_such_setting").is_none());
-        *b.field_mut("kick.gamma").unwrap() = f64::NAN;
-        assert!(b.validate().is_err(), "a NaN set by name is caught by validate");
+        let err = b.set("jump.no_such_setting", 1.0).unwrap_err().to_string();
+        assert!(err.contains("unknown setting 'jump.no_such_setting'") && err.contains("kick.gamma"), "{err}");
+        let err = b.set("kick.gamma", f64::NAN).unwrap_err().to_string();
+        assert!(err.contains("kick.gamma"), "a NaN set by name is refused, naming it: {err}");
+        assert_eq!(b.kick.gamma, BehaviorSettings::default().kick.gamma, "a refused set changes nothing");
+        let err = b.set("jump.squat_time", 0.0).unwrap_err().to_string();
+        assert!(err.contains("jump.squat_time") && err.contains("> 0"), "{err}");
+        assert!(b.set("arms_locked", 1.0).is_err(), "not a number");
+        // Every number reachable by name, and set() on the default value leaves the struct as it was.
+        let names = BehaviorSettings::default().names();
+        assert!(names.len() >= 60, "{names:?}");
+        for n in &names {
+            let mut c = BehaviorSettings::default();
+            let v = serde_json::to_value(&c).unwrap();
+            let x = n.split('.').fold(&v, |v, k| &v[k]).as_f64().unwrap();
+            c.set(n, x).unwrap();
+            assert_eq!(c, BehaviorSettings::default(), "{n}");
+        }
+    }
+
+    #[test]
+    fn validate_names_the_field_of_each_rule() {
+        let mut b = BehaviorSettings::default();
+        b.com_kp = -1.0;
+        assert!(b.validate().unwrap_err().to_string().contains("com_kp"));
+        let mut b = BehaviorSettings::default();
+        b.jump.land_time = 0.0;
+        assert!(b.validate().unwrap_err().to_string().contains("jump.land_time"));
+        let mut b = BehaviorSettings::default();
+        b.kick.theta_back = f64::INFINITY;
+        assert!(b.validate().unwrap_err().to_string().contains("kick.theta_back"));
+        let mut b = BehaviorSettings::default();
+        b.jump.landed_stack = HumanoidStack::Flight;
+        assert!(b.validate().unwrap_err().to_string().contains("jump.landed_stack"));
+        assert_eq!(BehaviorSettings::default().validate(), Ok(()));
     }
 }

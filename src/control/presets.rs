@@ -17,6 +17,8 @@ pub enum HumanoidStack {
     Flight,
 }
 
+crate::named_enum!(HumanoidStack, "priority stack" { Balance => "balance", Kick => "kick", Flight => "flight" });
+
 /// Ids of the humanoid's tasks in its controller.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct HumanoidTasks {

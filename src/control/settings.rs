@@ -11,6 +11,8 @@ pub enum Formulation {
     Qp,
 }
 
+crate::named_enum!(Formulation, "formulation" { Conic => "conic", Qp => "qp" });
+
 /// How the task errors e appear in the conic problem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ErrorVariables {
@@ -32,6 +34,12 @@ pub enum ErrorVariables {
     Accelerations,
 }
 
+crate::named_enum!(ErrorVariables, "error-variable form" {
+    Eliminated => "eliminated",
+    Explicit => "explicit",
+    Accelerations => "accelerations",
+});
+
 /// How a conic level states its objective, the size of its weighted error ‖W_k e_k‖.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConicObjective {
@@ -51,12 +59,14 @@ pub enum ConicObjective {
     /// The price is the QP's accuracy class: a squared objective meets the gap
     /// tolerance at errors up to √(2 tol_gap) where the optimum is exact (the
     /// epigraph at tol_gap), so exact levels come back with ‖W e‖ ~ 1e-3 instead of
-    /// ~1e-9 (tests/control_conic_objective.rs). The last level's tie-break is
+    /// ~1e-9 (tests/control/conic_objective.rs). The last level's tie-break is
     /// ρ·z*, z* that level's error at its previous solve, so that it weighs
     /// against the error as the epigraph's ρ does (∇½‖We‖² = z ∇‖We‖). Not with
     /// [`ErrorVariables::Accelerations`]. Slower on the dense solver in balance.
     Squared,
 }
+
+crate::named_enum!(ConicObjective, "conic objective" { Epigraph => "epigraph", Squared => "squared" });
 
 /// How a level holds the errors of the levels above it (eq. 22).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -122,6 +132,8 @@ pub enum SolverBackend {
     /// solver does not solve (reported in [`super::LevelReport::backend`] and `retried`).
     Dense,
 }
+
+crate::named_enum!(SolverBackend, "solver" { Clarabel => "clarabel", Dense => "dense" });
 
 /// Settings of the prioritized task-space controller.
 #[derive(Clone, Debug, PartialEq)]
@@ -192,7 +204,7 @@ pub struct ControllerSettings {
     /// points to their friction limits (the simulator flagged slips). ρ > 0 makes
     /// the optimum unique, the least-norm forces of the optimal set: the two
     /// solvers then agree to ~2 N and no level's error moves beyond its hold ε
-    /// (tests/control_force_tiebreak.rs). ρ = 0 is the paper's problem. The earlier
+    /// (tests/control/force_tiebreak.rs). ρ = 0 is the paper's problem. The earlier
     /// levels are unchanged. Default 1e-6.
     pub force_regularization: f64,
     /// Skip the solve of a level that the previous step with the same stack and

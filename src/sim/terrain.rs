@@ -127,6 +127,8 @@ pub enum TerrainKind {
     Slippery,
 }
 
+crate::named_enum!(TerrainKind, "terrain" { Flat => "flat", Uneven => "uneven", Slippery => "slippery" });
+
 /// The terrain: ground plane plus height fields, raised blocks, and friction regions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Terrain {

@@ -44,7 +44,7 @@ fn the_pose_task_is_constant_in_every_state() {
     };
     let d = BehaviorSettings::default();
     assert!(arm_rows(&w).iter().all(|&x| x == d.arm_weight));
-    let locked = World::humanoid(WorldSettings { arms_locked: true, ..WorldSettings::default() }).unwrap();
+    let locked = World::humanoid(WorldSettings { behavior: BehaviorSettings { arms_locked: true, ..BehaviorSettings::default() }, ..WorldSettings::default() }).unwrap();
     let rows = arm_rows(&locked);
     assert_eq!(rows.len(), 8);
     assert!(rows.iter().all(|&x| x == d.arm_weight));
@@ -75,7 +75,11 @@ fn locked_arms_are_a_first_level_task_in_every_stack() {
 fn locked_arms_do_not_swing_in_the_thrust() {
     for hz in [200.0, 1000.0] {
         let s = ScenarioSettings {
-            world: WorldSettings { control_hz: hz, arms_locked: true, ..WorldSettings::default() },
+            world: WorldSettings {
+                control_hz: hz,
+                behavior: BehaviorSettings { arms_locked: true, ..BehaviorSettings::default() },
+                ..WorldSettings::default()
+            },
             behavior: Behavior::Jump,
             ..ScenarioSettings::default()
         };

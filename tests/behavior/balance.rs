@@ -6,7 +6,8 @@
 //! drift and the simulator flags no sole point slipping; pushes on the pelvis
 //! of a few N·s are recovered and a large one is detected as a fall.
 
-use ptsc::behavior::Behavior;
+use ptsc::behavior::{Behavior, BehaviorSettings};
+use ptsc::control::ControllerSettings;
 use ptsc::scenario::{push_run, run, PushSweepSettings, ScenarioSettings};
 use ptsc::world::{InitialStance, WorldSettings};
 
@@ -48,9 +49,9 @@ fn stands_without_slip_at(hz: f64, arms_locked: bool) -> ptsc::scenario::RunSumm
     let s = ScenarioSettings {
         world: WorldSettings {
             control_hz: hz,
-            arms_locked,
+            behavior: BehaviorSettings { arms_locked, ..BehaviorSettings::default() },
             ground_friction: 0.6,
-            controller_friction: 0.6,
+            controller: ControllerSettings { friction_coefficient: 0.6, ..ControllerSettings::default() },
             initial_stance: InitialStance::Nominal,
             ..WorldSettings::default()
         },

@@ -3,13 +3,13 @@
 //! CoM rise, the shoulder swing during Thrust, and torso pitch with free and
 //! locked arms (Fig. 9).
 
-use ptsc::behavior::Behavior;
+use ptsc::behavior::{Behavior, BehaviorSettings};
 use ptsc::scenario::{run, RunSummary, ScenarioSettings};
 use ptsc::world::{WorldSettings, TELEMETRY_STRIDE};
 
 fn jump(hz: f64, arms_locked: bool) -> RunSummary {
     let s = ScenarioSettings {
-        world: WorldSettings { control_hz: hz, arms_locked, ..WorldSettings::default() },
+        world: WorldSettings { control_hz: hz, behavior: BehaviorSettings { arms_locked, ..BehaviorSettings::default() }, ..WorldSettings::default() },
         behavior: Behavior::Jump,
         ..ScenarioSettings::default()
     };
@@ -84,7 +84,11 @@ fn jump_lands_and_balances_at_200_hz_and_arms_swing() {
 fn locked_arms_pitch_the_torso_more_in_thrust_at_1_khz() {
     let excursion = |locked: bool, warmup: f64| {
         let s = ScenarioSettings {
-            world: WorldSettings { control_hz: 1000.0, arms_locked: locked, ..WorldSettings::default() },
+            world: WorldSettings {
+                control_hz: 1000.0,
+                behavior: BehaviorSettings { arms_locked: locked, ..BehaviorSettings::default() },
+                ..WorldSettings::default()
+            },
             behavior: Behavior::Jump,
             warmup,
             ..ScenarioSettings::default()

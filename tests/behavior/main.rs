@@ -10,4 +10,5 @@ mod arms;
 mod balance;
 mod jump;
 mod kick;
+mod names;
 mod world_no_alloc;

@@ -2,7 +2,7 @@
 //! the controller balancing and without it, in both formulations and in compare
 //! mode: the loop the page runs every frame.
 
-use ptsc::control::{Formulation, SolverBackend};
+use ptsc::control::{ControllerSettings, Formulation, SolverBackend};
 use ptsc::world::{World, WorldSettings};
 
 fn allocations_in(world: &mut World, steps: usize) -> usize {
@@ -38,12 +38,14 @@ fn check(name: &str, settings: WorldSettings) {
 /// allocates in every solve.
 #[test]
 fn world_step_does_not_allocate() {
-    check("passive", WorldSettings { controller: false, ..WorldSettings::default() });
-    check("conic, dense", WorldSettings { solver: SolverBackend::Dense, control_hz: 200.0, ..WorldSettings::default() });
+    let dense = ControllerSettings { solver: SolverBackend::Dense, ..ControllerSettings::default() };
+    check("passive", WorldSettings { run_controller: false, ..WorldSettings::default() });
+    check("conic, dense", WorldSettings { controller: dense.clone(), control_hz: 200.0, ..WorldSettings::default() });
     // Compare mode on one dense solver: the QP in the shadow, its equality rows by the null-space reduction.
-    let both = WorldSettings { solver: SolverBackend::Dense, dense_equality_rows: true, compare: true, control_hz: 200.0, ..WorldSettings::default() };
+    let one_solver = ControllerSettings { dense_equality_rows: true, ..dense };
+    let both = WorldSettings { controller: one_solver.clone(), compare: true, control_hz: 200.0, ..WorldSettings::default() };
     check("conic + shadow qp, dense", both.clone());
-    check("qp, dense", WorldSettings { formulation: Formulation::Qp, ..both });
+    check("qp, dense", WorldSettings { controller: ControllerSettings { formulation: Formulation::Qp, ..one_solver }, ..both });
 }
 
 /// With Clarabel: measured 4 allocations per control step, all inside
@@ -52,6 +54,7 @@ fn world_step_does_not_allocate() {
 #[ignore = "Clarabel allocates inside its solve (timers); the world and the controller add none"]
 fn world_step_with_clarabel_does_not_allocate() {
     check("conic", WorldSettings::default());
-    check("qp", WorldSettings { formulation: Formulation::Qp, ..WorldSettings::default() });
+    let qp = ControllerSettings { formulation: Formulation::Qp, ..ControllerSettings::default() };
+    check("qp", WorldSettings { controller: qp, ..WorldSettings::default() });
     check("conic + shadow qp", WorldSettings { compare: true, ..WorldSettings::default() });
 }

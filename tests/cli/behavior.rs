@@ -36,3 +36,16 @@ fn compare_arms_pairs_free_and_locked_jumps() {
     assert_eq!(degs.len(), 2, "{line}");
     assert!(degs.iter().all(|d| d.is_finite() && *d > 0.0), "{line}");
 }
+
+/// `--set` takes exactly the settings' serde names, and says which they are.
+#[test]
+fn set_lists_the_behavior_settings_names() {
+    let (ok, _, err) = ptsc(&["run", "--behavior", "balance", "--set", "no_such_gain=1"]);
+    assert!(!ok);
+    let listed: std::collections::BTreeSet<&str> =
+        err.split("settings are: ").nth(1).unwrap_or_else(|| panic!("{err}")).trim().split(", ").collect();
+    let names = ptsc::behavior::BehaviorSettings::default().names();
+    let names: std::collections::BTreeSet<&str> = names.iter().map(String::as_str).collect();
+    assert_eq!(listed, names);
+    assert!(names.contains("kick.gamma") && names.contains("locked_upright_momentum_gain"), "{names:?}");
+}

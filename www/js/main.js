@@ -70,18 +70,20 @@ async function boot() {
   return { mod, wasm, demo };
 }
 
+// Every control with a data-option attribute is bound to the Demo option of
+// that name (`DemoOptions` in pkg/ptsc.d.ts): a checkbox gives a boolean, a
+// number input (or a select of numbers, data-type="number") a number, the rest
+// a string. Adding a control for an option needs only its element in index.html.
+const optionControls = () => [...document.querySelectorAll('[data-option]')];
+
+function controlValue(el) {
+  if (el.type === 'checkbox') return el.checked;
+  if (el.type === 'number' || el.dataset.type === 'number') return Number(el.value);
+  return el.value;
+}
+
 function readOptions() {
-  return {
-    terrain: $('opt-terrain').value,
-    formulation: $('opt-formulation').value,
-    solver: $('opt-solver').value,
-    denseEqualityRows: $('opt-dense-qp').checked,
-    conicObjective: $('opt-objective').value,
-    compare: $('opt-compare').checked,
-    armsLocked: $('opt-arms-locked').checked,
-    controlHz: Number($('opt-control-hz').value),
-    muSlippery: Number($('opt-mu-slippery').value),
-  };
+  return Object.fromEntries(optionControls().map((el) => [el.dataset.option, controlValue(el)]));
 }
 
 // --- the app ---------------------------------------------------------------
@@ -191,21 +193,14 @@ class App {
     $('btn-reset').addEventListener('click', () => this.reset());
     $('btn-push').addEventListener('click', () => this.pushTorso());
     $('opt-speed').addEventListener('change', (e) => (this.speed = Number(e.target.value)));
-    const option = (id, name, value) =>
-      $(id).addEventListener('change', (e) => {
-        const didReset = guarded(`Option ${name}`, () => this.demo.setOption(name, value(e.target)));
+    for (const el of optionControls()) {
+      const name = el.dataset.option;
+      el.addEventListener('change', () => {
+        const didReset = guarded(`Option ${name}`, () => this.demo.setOption(name, controlValue(el)));
         if (didReset) this.onReset();
         else this.info = this.demo.info(); // the control period may have changed
       });
-    option('opt-terrain', 'terrain', (el) => el.value);
-    option('opt-formulation', 'formulation', (el) => el.value);
-    option('opt-solver', 'solver', (el) => el.value);
-    option('opt-dense-qp', 'denseEqualityRows', (el) => el.checked);
-    option('opt-objective', 'conicObjective', (el) => el.value);
-    option('opt-compare', 'compare', (el) => el.checked);
-    option('opt-arms-locked', 'armsLocked', (el) => el.checked);
-    option('opt-control-hz', 'controlHz', (el) => Number(el.value));
-    option('opt-mu-slippery', 'muSlippery', (el) => Number(el.value));
+    }
     const toggle = (id, key) => $(id).addEventListener('change', (e) => (this.renderer.show[key] = e.target.checked));
     toggle('show-cones', 'cones');
     toggle('show-forces', 'forces');

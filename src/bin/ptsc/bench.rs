@@ -28,8 +28,8 @@ pub enum BenchTarget {
         passes: usize,
         /// How the conic formulation carries the task errors: eliminated (default),
         /// explicit (Table I literally) or accelerations (q̈ kept, sparse rows).
-        #[arg(long, value_enum, default_value = "eliminated")]
-        conic_errors: crate::control_cmd::ErrorsArg,
+        #[arg(long, value_parser = crate::args::named::<ptsc::control::ErrorVariables>(), default_value = "eliminated")]
+        conic_errors: ptsc::control::ErrorVariables,
         /// Build a new Clarabel solver for every level of every step (no in-place updates).
         #[arg(long)]
         rebuild_solvers: bool,
@@ -41,8 +41,8 @@ pub enum BenchTarget {
         #[arg(long, default_value_t = 200.0)]
         control_hz: f64,
         /// Solver of both formulations' levels: clarabel or dense (the QP's equality rows by the null-space reduction).
-        #[arg(long, default_value = "clarabel")]
-        solver: String,
+        #[arg(long, value_parser = crate::args::named::<ptsc::control::SolverBackend>(), default_value = "clarabel")]
+        solver: ptsc::control::SolverBackend,
     },
     /// One simulator step of the humanoid standing on both feet (all sole corners in contact).
     Sim {
@@ -60,14 +60,13 @@ pub fn run(target: BenchTarget) -> Result<(), Box<dyn std::error::Error>> {
         BenchTarget::Control { model, passes, conic_errors, rebuild_solvers } => {
             let model = ptsc::mjcf::load_file(&model)?;
             let settings = ptsc::control::ControllerSettings {
-                error_variables: conic_errors.into(),
+                error_variables: conic_errors,
                 persistent_solvers: !rebuild_solvers,
                 ..ptsc::control::ControllerSettings::default()
             };
             crate::control_cmd::bench(&model, passes, &settings)?;
         }
         BenchTarget::ClosedLoop { control_hz, solver } => {
-            let solver = ptsc::world::solver_from_name(&solver)?;
             crate::closed_loop::bench(control_hz, solver)?
         }
         BenchTarget::Sim { model } => {

@@ -25,8 +25,9 @@ fn record(
     max_time: f64,
 ) -> Result<(Vec<f64>, Vec<f64>, bool), Box<dyn std::error::Error>> {
     // One solver for both formulations: with the dense one, the QP's equality rows by its null-space reduction.
-    let dense_equality_rows = solver == SolverBackend::Dense;
-    let settings = WorldSettings { control_hz, compare: true, solver, dense_equality_rows, ..WorldSettings::default() };
+    let mut settings = WorldSettings { control_hz, compare: true, ..WorldSettings::default() };
+    settings.controller.solver = solver;
+    settings.controller.dense_equality_rows = solver == SolverBackend::Dense;
     let mut world = World::humanoid(settings)?;
     world.advance(warmup)?;
     world.take_telemetry();

@@ -18,29 +18,6 @@ pub enum SupportArg {
     None,
 }
 
-#[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum FormulationArg {
-    Conic,
-    Qp,
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum ErrorsArg {
-    Eliminated,
-    Explicit,
-    Accelerations,
-}
-
-impl From<ErrorsArg> for ptsc::control::ErrorVariables {
-    fn from(e: ErrorsArg) -> Self {
-        match e {
-            ErrorsArg::Eliminated => ptsc::control::ErrorVariables::Eliminated,
-            ErrorsArg::Explicit => ptsc::control::ErrorVariables::Explicit,
-            ErrorsArg::Accelerations => ptsc::control::ErrorVariables::Accelerations,
-        }
-    }
-}
-
 #[derive(Args)]
 pub struct ControlArgs {
     #[arg(long, default_value = "models/humanoid26.xml")]
@@ -53,8 +30,8 @@ pub struct ControlArgs {
     #[arg(long, value_enum, default_value = "both")]
     support: SupportArg,
     /// Conic (the paper's, default) or the QP baseline.
-    #[arg(long, value_enum, default_value = "conic")]
-    formulation: FormulationArg,
+    #[arg(long, value_parser = crate::args::named::<Formulation>(), default_value = "conic")]
+    formulation: Formulation,
     /// Directory for `level_1.json`, `level_2.json`, ... (created if missing).
     #[arg(long)]
     dump: PathBuf,
@@ -98,10 +75,7 @@ pub fn run(args: &ControlArgs) -> Result<(), Box<dyn std::error::Error>> {
     let q = state.qpos;
     let mut v = vec![0.0; model.nv];
     MujocoConversion::from_mujoco(&model, &q, &state.qvel, &mut v);
-    let formulation = match args.formulation {
-        FormulationArg::Conic => Formulation::Conic,
-        FormulationArg::Qp => Formulation::Qp,
-    };
+    let formulation = args.formulation;
     let settings = ControllerSettings { formulation, ..ControllerSettings::default() };
     let (mut ctrl, ids) = humanoid_controller(&model, settings, &q, &HumanoidGains::default(), HumanoidStack::Balance)?;
     hold_current_pose(&model, &mut ctrl, &ids, &q, None)?;

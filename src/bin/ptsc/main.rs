@@ -1,5 +1,6 @@
 //! `ptsc`: the command-line tool (model info, dynamics dumps, benchmarks).
 
+mod args;
 mod bench;
 mod closed_loop;
 mod control_cmd;

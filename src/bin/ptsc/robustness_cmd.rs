@@ -35,8 +35,8 @@ pub struct RobustnessArgs {
     #[arg(long, default_value_t = 200.0)]
     pub control_hz: f64,
     /// Terrain: uneven (a random course seed per run, as the issue asks) or flat / slippery.
-    #[arg(long, value_enum, default_value = "uneven")]
-    pub terrain: crate::sim_cmd::TerrainArg,
+    #[arg(long, value_parser = crate::args::named::<ptsc::sim::TerrainKind>(), default_value = "uneven")]
+    pub terrain: ptsc::sim::TerrainKind,
     /// Largest initial joint-angle offset (deg), relative gain change, ground-friction change.
     #[arg(long, default_value_t = 2.0)]
     pub joint_deg: f64,
@@ -81,8 +81,7 @@ pub fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::e
     for kv in sets {
         let (name, value) = kv.split_once('=').ok_or_else(|| format!("--set {kv}: expected NAME=VALUE"))?;
         let value: f64 = value.trim().parse().map_err(|_| format!("--set {kv}: '{}' is not a number", value.trim()))?;
-        let slot = b.field_mut(name.trim()).ok_or_else(|| format!("--set {kv}: unknown setting '{}'", name.trim()))?;
-        *slot = value;
+        b.set(name.trim(), value).map_err(|e| format!("--set {kv}: {e}"))?;
     }
     b.validate()?;
     Ok(b)
@@ -189,20 +188,20 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
             if args.only.is_some_and(|o| o != k) {
                 continue;
             }
+            b.arms_locked = args.arms_locked;
             let world = WorldSettings {
                 control_hz: args.control_hz,
-                terrain: args.terrain.into(),
+                terrain: args.terrain,
                 terrain_seed: course,
                 ground_friction: mu,
                 behavior: b,
-                arms_locked: args.arms_locked,
                 ..WorldSettings::default()
             };
             let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
             let mut s = ScenarioSettings { world, behavior, initial_q: Some(q), record, ..ScenarioSettings::default() };
             let (sum, rows, _) = run_scenario(&s)?;
             if args.compare_arms {
-                s.world.arms_locked = true;
+                s.world.behavior.arms_locked = true;
                 s.record = false;
                 let locked = run_scenario(&s)?.0;
                 let (free, locked) = (sum.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg);

@@ -5,57 +5,50 @@
 //! contact forces). `passive` is the simulator's drop test (`sim_cmd`).
 
 use crate::sim_cmd;
-use clap::{Args, ValueEnum};
+use crate::args::named;
+use clap::Args;
+use ptsc::control::{Formulation, SolverBackend};
+use ptsc::names::Named;
+use ptsc::sim::TerrainKind;
 use ptsc::behavior::{Behavior, STATE_NAMES};
 use ptsc::scenario::{push_sweep as sweep_direction, run as run_scenario, PushSweepSettings, ScenarioSettings};
 use ptsc::world::{InitialStance, WorldSettings, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 use std::io::Write;
 use std::path::PathBuf;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum BehaviorArg {
+/// What `ptsc run` runs: the passive drop test, or one of the behaviors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunBehavior {
     /// No torques: the robot is dropped and collapses (the simulator alone).
     Passive,
-    /// Stand 10 s.
-    Balance,
-    /// The dynamic kick (Fig. 5).
-    Kick,
-    /// The standing broad jump (Fig. 8).
-    Jump,
+    Behavior(Behavior),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FormulationArg {
-    Conic,
-    Qp,
-}
-
-/// Which interior-point solver solves the conic levels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SolverArg {
-    /// Clarabel (sparse KKT), the reference.
-    Clarabel,
-    /// The crate's dense interior-point method (`ptsc::control::dense_ipm`).
-    Dense,
+fn parse_run_behavior(s: &str) -> Result<RunBehavior, String> {
+    if s == "passive" {
+        return Ok(RunBehavior::Passive);
+    }
+    s.parse().map(RunBehavior::Behavior).map_err(|_| format!("expected passive or one of {}", Behavior::NAMES.join(", ")))
 }
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    #[arg(long, value_enum, default_value = "passive")]
-    pub behavior: BehaviorArg,
-    #[arg(long, value_enum, default_value = "flat")]
-    pub terrain: sim_cmd::TerrainArg,
+    /// passive (no torques: the robot is dropped), balance (stand 10 s), kick (Fig. 5) or jump (Fig. 8).
+    #[arg(long, value_parser = parse_run_behavior, default_value = "passive")]
+    pub behavior: RunBehavior,
+    #[arg(long, value_parser = named::<TerrainKind>(), default_value = "flat")]
+    pub terrain: TerrainKind,
     /// Seed of the uneven course's random parts.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Pin the arms to their nominal pose (Fig. 9's comparison).
     #[arg(long)]
     pub arms_locked: bool,
-    #[arg(long, value_enum, default_value = "conic")]
-    pub formulation: FormulationArg,
+    #[arg(long, value_parser = named::<Formulation>(), default_value = "conic")]
+    pub formulation: Formulation,
     /// Solver of the conic levels (the QP's levels always use Clarabel).
-    #[arg(long, value_enum, default_value = "dense")]
-    pub solver: SolverArg,
+    #[arg(long, value_parser = named::<SolverBackend>(), default_value = "dense")]
+    pub solver: SolverBackend,
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
     pub control_hz: f64,
@@ -98,9 +91,8 @@ pub struct RunArgs {
 
 pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
     let behavior = match args.behavior {
-        BehaviorArg::Passive => {
+        RunBehavior::Passive => {
             return sim_cmd::run(&sim_cmd::RunArgs {
-                behavior: sim_cmd::Behavior::Passive,
                 terrain: args.terrain,
                 seed: args.seed,
                 duration: args.duration,
@@ -109,28 +101,20 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
                 model: args.model.clone(),
             })
         }
-        BehaviorArg::Balance => Behavior::Balance,
-        BehaviorArg::Kick => Behavior::Kick,
-        BehaviorArg::Jump => Behavior::Jump,
+        RunBehavior::Behavior(b) => b,
     };
-    let world = WorldSettings {
-        terrain: args.terrain.into(),
+    let mut world = WorldSettings {
+        terrain: args.terrain,
         terrain_seed: args.seed,
-        arms_locked: args.arms_locked,
-        formulation: match args.formulation {
-            FormulationArg::Conic => ptsc::control::Formulation::Conic,
-            FormulationArg::Qp => ptsc::control::Formulation::Qp,
-        },
-        solver: match args.solver {
-            SolverArg::Clarabel => ptsc::control::SolverBackend::Clarabel,
-            SolverArg::Dense => ptsc::control::SolverBackend::Dense,
-        },
         control_hz: args.control_hz,
         ground_friction: args.ground_friction.unwrap_or(ptsc::sim::NOMINAL_FRICTION),
         initial_stance: if args.start_nominal { InitialStance::Nominal } else { InitialStance::Neutral },
         behavior: crate::robustness_cmd::base_settings(&args.set)?,
         ..WorldSettings::default()
     };
+    world.behavior.arms_locked = args.arms_locked;
+    world.controller.formulation = args.formulation;
+    world.controller.solver = args.solver;
     if args.push_sweep {
         if behavior != Behavior::Balance {
             return Err("--push-sweep needs --behavior balance".into());

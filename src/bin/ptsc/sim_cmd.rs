@@ -1,6 +1,6 @@
 //! `ptsc run ...` (headless simulations with a summary) and `ptsc bench sim`.
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use ptsc::dynamics::{center_of_mass, forward_kinematics_pose, update_sites};
 use ptsc::model::{Data, JointKind, Model};
@@ -8,40 +8,10 @@ use ptsc::sim::{ContactKind, SimSettings, Simulator, Terrain, TerrainKind};
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// What drives the robot.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Behavior {
-    /// No torques: the robot is dropped and collapses.
-    Passive,
-}
-
-/// The terrain presets (see `ptsc::sim::Terrain`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TerrainArg {
-    /// Level ground, μ = 1.0.
-    Flat,
-    /// Bumps of ±0.5–2 cm, a 2–4 cm step and a 5–10° ramp 0.3–0.8 m ahead (seeded).
-    Uneven,
-    /// Level ground with a μ = 0.4 patch 0.25–0.95 m ahead.
-    Slippery,
-}
-
-impl From<TerrainArg> for TerrainKind {
-    fn from(t: TerrainArg) -> TerrainKind {
-        match t {
-            TerrainArg::Flat => TerrainKind::Flat,
-            TerrainArg::Uneven => TerrainKind::Uneven,
-            TerrainArg::Slippery => TerrainKind::Slippery,
-        }
-    }
-}
-
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    #[arg(long, value_enum, default_value = "passive")]
-    pub behavior: Behavior,
-    #[arg(long, value_enum, default_value = "flat")]
-    pub terrain: TerrainArg,
+    #[arg(long, value_parser = crate::args::named::<TerrainKind>(), default_value = "flat")]
+    pub terrain: TerrainKind,
     /// Seed of the uneven course's random parts.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -68,7 +38,7 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         return Err("--x must be finite and --drop-height finite and ≥ 0".into());
     }
     let model = ptsc::mjcf::load_file(&args.model)?;
-    let terrain = Terrain::preset(args.terrain.into(), args.seed);
+    let terrain = Terrain::preset(args.terrain, args.seed);
     let mut sim = Simulator::new(model.clone(), SimSettings::default(), terrain.clone())?;
     let mut q = model.neutral();
     let root_free = model.has_floating_base();
@@ -101,14 +71,10 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
     update_sites(&model, &mut data);
     center_of_mass(&model, &mut data);
     let terrain_name = match args.terrain {
-        TerrainArg::Uneven => format!("uneven (seed {})", args.seed),
-        TerrainArg::Flat => "flat".into(),
-        TerrainArg::Slippery => "slippery".into(),
+        TerrainKind::Uneven => format!("uneven (seed {})", args.seed),
+        kind => kind.name().into(),
     };
-    println!(
-        "ptsc run: behavior {:?}, terrain {terrain_name}, model {}",
-        args.behavior, model.name
-    );
+    println!("ptsc run: behavior Passive, terrain {terrain_name}, model {}", model.name);
     println!(
         "  simulated       {:.3} s in {} steps of {} ms; {} contact points",
         sim.time(),

@@ -25,244 +25,22 @@
 //! ```
 
 pub use crate::behavior::Behavior;
-use crate::behavior::{BehaviorLayer, BehaviorSettings, Sensors, STATE_NAMES};
+use crate::behavior::{BehaviorLayer, Sensors, STATE_NAMES};
 use crate::control::presets::HumanoidTasks;
-use crate::control::{ConicObjective, ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
+use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
+use serde::Serialize;
 use crate::dynamics::{center_of_mass, forward_kinematics, forward_kinematics_pose};
-use crate::error::{Error, InputError};
+use crate::error::Error;
 use crate::model::{Data, Model};
-use crate::sim::{ContactKind, SimSettings, Simulator, Terrain, TerrainKind};
+use crate::sim::{ContactKind, Simulator};
 use crate::spatial::{Transform, Vector3};
 use std::sync::Arc;
 
-/// "conic" or "qp".
-pub fn formulation_name(f: Formulation) -> &'static str {
-    match f {
-        Formulation::Conic => "conic",
-        Formulation::Qp => "qp",
-    }
-}
-
-/// Parses "conic" or "qp".
-pub fn formulation_from_name(name: &str) -> Result<Formulation, InputError> {
-    match name {
-        "conic" => Ok(Formulation::Conic),
-        "qp" => Ok(Formulation::Qp),
-        _ => Err(InputError::Invalid(format!("unknown formulation '{name}': expected conic or qp"))),
-    }
-}
-
-/// "clarabel" or "dense".
-pub fn solver_name(s: SolverBackend) -> &'static str {
-    match s {
-        SolverBackend::Clarabel => "clarabel",
-        SolverBackend::Dense => "dense",
-    }
-}
-
-/// "epigraph" or "squared".
-pub fn conic_objective_name(o: ConicObjective) -> &'static str {
-    match o {
-        ConicObjective::Epigraph => "epigraph",
-        ConicObjective::Squared => "squared",
-    }
-}
-
-/// Parses "epigraph" or "squared".
-pub fn conic_objective_from_name(name: &str) -> Result<ConicObjective, InputError> {
-    match name {
-        "epigraph" => Ok(ConicObjective::Epigraph),
-        "squared" => Ok(ConicObjective::Squared),
-        _ => Err(InputError::Invalid(format!("unknown conic objective '{name}': expected epigraph or squared"))),
-    }
-}
-
-/// Parses "clarabel" or "dense".
-pub fn solver_from_name(name: &str) -> Result<SolverBackend, InputError> {
-    match name {
-        "clarabel" => Ok(SolverBackend::Clarabel),
-        "dense" => Ok(SolverBackend::Dense),
-        _ => Err(InputError::Invalid(format!("unknown solver '{name}': expected clarabel or dense"))),
-    }
-}
-
-/// Parses "flat", "uneven" or "slippery".
-pub fn terrain_kind_from_name(name: &str) -> Result<TerrainKind, InputError> {
-    match name {
-        "flat" => Ok(TerrainKind::Flat),
-        "uneven" => Ok(TerrainKind::Uneven),
-        "slippery" => Ok(TerrainKind::Slippery),
-        _ => Err(InputError::Invalid(format!("unknown terrain '{name}': expected one of flat, uneven, slippery"))),
-    }
-}
-
-pub fn terrain_kind_name(kind: TerrainKind) -> &'static str {
-    match kind {
-        TerrainKind::Flat => "flat",
-        TerrainKind::Uneven => "uneven",
-        TerrainKind::Slippery => "slippery",
-    }
-}
-
-/// Where the robot starts (at t = 0 and after a reset), at rest.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum InitialStance {
-    /// The model's neutral configuration (straight legs, arms hanging): the
-    /// controller then crouches into the behaviors' nominal pose in the first
-    /// second, with a transient of the feet on the ground.
-    Neutral,
-    /// The behaviors' nominal pose ([`crate::behavior::nominal_pose`]: knees and
-    /// elbows bent, soles on z = 0): standing still from the start.
-    Nominal,
-}
-
-/// Everything a [`World`] can be told. Plain data; [`WorldSettings::validate`] checks it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct WorldSettings {
-    /// The simulator (step, contacts, joint limits). Default: [`SimSettings::default`] (Δt = 0.5 ms).
-    pub sim: SimSettings,
-    /// Terrain preset. Default [`TerrainKind::Flat`].
-    pub terrain: TerrainKind,
-    /// Seed of the uneven course's random parts. Default 1.
-    pub terrain_seed: u64,
-    /// Friction coefficient of the slippery patch in the *simulator* (dimensionless,
-    /// 0–5). Default 0.4, the paper's. The controller keeps assuming `controller_friction`.
-    pub slippery_friction: f64,
-    /// Friction coefficient of the ground outside every patch in the *simulator*
-    /// (dimensionless, 0–5). Default [`crate::sim::NOMINAL_FRICTION`] (1.0); set it
-    /// to `controller_friction` for a run where μ_sim = μ_ctrl.
-    pub ground_friction: f64,
-    /// The configuration at t = 0 and after a reset. Default [`InitialStance::Neutral`].
-    pub initial_stance: InitialStance,
-    /// Control rate (Hz). The simulation rate must be a whole multiple of it. Default 1000.
-    pub control_hz: f64,
-    /// Conic or QP. Default [`Formulation::Conic`].
-    pub formulation: Formulation,
-    /// Also solve the other formulation on the same state every control step,
-    /// without applying it (Fig. 7's comparison). Default false.
-    pub compare: bool,
-    /// Pin the arms to their nominal pose (Fig. 9, arms locked). Default false.
-    /// This overrides `behavior.arms_locked`.
-    pub arms_locked: bool,
-    /// The behaviors' timings, gains, distances and weights. Default [`BehaviorSettings::default`].
-    pub behavior: BehaviorSettings,
-    /// Friction coefficient the controller plans with, μ_ctrl (dimensionless, > 0). Default 0.6.
-    pub controller_friction: f64,
-    /// Which interior-point solver solves the conic levels. Default
-    /// [`ControllerSettings::default`]'s (see [`SolverBackend`]).
-    pub solver: SolverBackend,
-    /// With the dense solver, solve the QP's levels (equality rows) with it too
-    /// ([`ControllerSettings::dense_equality_rows`]). Default false.
-    pub dense_equality_rows: bool,
-    /// The conic levels' objective: Table I's epigraph or the squared error
-    /// ([`ControllerSettings::conic_objective`]). Default epigraph.
-    pub conic_objective: ConicObjective,
-    /// Run the PTSC controller; false leaves the robot passive (zero torques). Default true.
-    pub controller: bool,
-    /// Telemetry rows kept between two [`World::take_telemetry`] calls; further rows
-    /// are counted in `telemetry_dropped` and lost. Default 8192 (8 s at 1 kHz).
-    pub telemetry_capacity: usize,
-}
-
-impl Default for WorldSettings {
-    fn default() -> Self {
-        WorldSettings {
-            sim: SimSettings::default(),
-            terrain: TerrainKind::Flat,
-            terrain_seed: 1,
-            slippery_friction: crate::sim::SLIPPERY_FRICTION,
-            ground_friction: crate::sim::NOMINAL_FRICTION,
-            initial_stance: InitialStance::Neutral,
-            control_hz: 1000.0,
-            formulation: Formulation::Conic,
-            compare: false,
-            arms_locked: false,
-            behavior: BehaviorSettings::default(),
-            controller_friction: 0.6,
-            solver: ControllerSettings::default().solver,
-            dense_equality_rows: ControllerSettings::default().dense_equality_rows,
-            conic_objective: ControllerSettings::default().conic_objective,
-            controller: true,
-            telemetry_capacity: 8192,
-        }
-    }
-}
-
-fn invalid(msg: String) -> Error {
-    Error::Input(InputError::Invalid(msg))
-}
-
-impl WorldSettings {
-    /// Simulation steps per control period, or an error saying which rates are allowed.
-    pub fn steps_per_control(&self) -> Result<usize, Error> {
-        let dt = self.sim.timestep;
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(invalid(format!("simulation timestep must be finite and > 0 s, got {dt}")));
-        }
-        let hz = self.control_hz;
-        let sim_hz = 1.0 / dt;
-        if !(hz.is_finite() && hz > 0.0) {
-            return Err(invalid(format!("controlHz must be a positive number, got {hz}")));
-        }
-        if hz > sim_hz * (1.0 + 1e-9) {
-            return Err(invalid(format!(
-                "controlHz {hz} is above the simulation rate {sim_hz:.0} Hz (one control step per simulation step at most)"
-            )));
-        }
-        let n = (sim_hz / hz).round();
-        if n < 1.0 || ((sim_hz / n) - hz).abs() > 1e-6 * hz {
-            // The whole-hertz rates that fit, from the simulation rate down to 50 Hz.
-            let fits: Vec<String> = (1..=((sim_hz / 50.0) as usize).max(1))
-                .map(|k| sim_hz / k as f64)
-                .filter(|r| (r - r.round()).abs() < 1e-6)
-                .map(|r| format!("{r:.0}"))
-                .collect();
-            return Err(invalid(format!(
-                "controlHz {hz} does not divide the simulation rate {sim_hz:.0} Hz into whole steps; \
-                 rates that do: {} Hz",
-                fits.join(", ")
-            )));
-        }
-        Ok(n as usize)
-    }
-
-    /// Checks every number; the simulator checks its own settings.
-    pub fn validate(&self) -> Result<(), Error> {
-        self.steps_per_control()?;
-        let mu = self.slippery_friction;
-        if !(mu.is_finite() && (0.0..=5.0).contains(&mu)) {
-            return Err(invalid(format!("muSlippery (the slippery patch's friction) must be in 0..5, got {mu}")));
-        }
-        let mu = self.ground_friction;
-        if !(mu.is_finite() && (0.0..=5.0).contains(&mu)) {
-            return Err(invalid(format!("muGround (the ground's friction outside the patches) must be in 0..5, got {mu}")));
-        }
-        let mu = self.controller_friction;
-        if !(mu.is_finite() && mu > 0.0 && mu <= 5.0) {
-            return Err(invalid(format!("muController must be in (0, 5], got {mu}")));
-        }
-        self.behavior.validate().map_err(invalid)?;
-        if self.telemetry_capacity == 0 || self.telemetry_capacity > 1_000_000 {
-            return Err(invalid(format!(
-                "telemetryCapacity must be 1..1000000 rows, got {}",
-                self.telemetry_capacity
-            )));
-        }
-        Ok(())
-    }
-
-    /// The simulator's terrain for these settings.
-    pub fn build_terrain(&self) -> Terrain {
-        let mut terrain = Terrain::preset(self.terrain, self.terrain_seed);
-        terrain.friction = self.ground_friction;
-        if self.terrain == TerrainKind::Slippery {
-            for p in &mut terrain.friction_patches {
-                p.friction = self.slippery_friction;
-            }
-        }
-        terrain
-    }
-}
+pub mod options;
+mod settings;
+use settings::invalid;
+pub use settings::{InitialStance, WorldSettings};
+pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 
 /// Names of the telemetry columns, in order; one row per control step.
 ///
@@ -324,7 +102,7 @@ pub struct TerrainGrid {
 }
 
 /// One entry of the priority stack, for the explainer: a task and its current error.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TaskReport {
     pub name: String,
     /// ‖e‖ of the task's rows (task-rate units).
@@ -332,7 +110,7 @@ pub struct TaskReport {
 }
 
 /// One priority level (1 = highest) and its tasks.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LevelSummary {
     pub priority: usize,
     pub tasks: Vec<TaskReport>,
@@ -341,19 +119,21 @@ pub struct LevelSummary {
     /// [`crate::control::ControllerSettings::skip_achieved_levels`]).
     pub iterations: u32,
     pub skipped: bool,
-    /// The solver that solved it ("dense" or "clarabel").
-    pub solver: &'static str,
+    /// The solver that solved it.
+    pub solver: SolverBackend,
 }
 
-/// A snapshot for the page's HUD and explainer (built on request, at frame rate; it allocates).
-#[derive(Clone, Debug, PartialEq)]
+/// A snapshot for the page's HUD and explainer (built on request, at frame rate;
+/// it allocates). Serialized with camelCase names, it is the page's `DemoStatus`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct WorldStatus {
     pub time: f64,
     /// Current state of the state machine (its name), and the time spent in it (s).
     pub state: &'static str,
     pub state_time: f64,
     /// The behavior last triggered.
-    pub behavior: &'static str,
+    pub behavior: Behavior,
     /// True once a point on a body other than the feet (hand, knee, pelvis, head) touched the ground ([`World::fell`]).
     pub fell: bool,
     /// Whether a controller drives the robot (false: zero torques, a passive robot).
@@ -379,7 +159,7 @@ pub struct WorldStatus {
     pub sole_contacts_active: usize,
     pub levels: Vec<LevelSummary>,
     pub control_hz: f64,
-    pub formulation: &'static str,
+    pub formulation: Formulation,
     /// Solve time of the last control step (ms), NaN without a controller.
     pub last_solve_ms: f64,
     /// Control steps and simulation steps since the last reset.
@@ -444,33 +224,20 @@ impl BrainReport {
 }
 
 /// The behavior settings the world's arms option applies to.
-fn behavior_settings(settings: &WorldSettings) -> BehaviorSettings {
-    let mut b = settings.behavior.clone();
-    b.arms_locked = settings.arms_locked;
-    b
-}
-
 fn build_controller(
     model: &Model,
     formulation: Formulation,
     settings: &WorldSettings,
 ) -> Result<(Controller, HumanoidTasks), Error> {
-    let cs = ControllerSettings {
-        formulation,
-        friction_coefficient: settings.controller_friction,
-        solver: settings.solver,
-        dense_equality_rows: settings.dense_equality_rows,
-        conic_objective: settings.conic_objective,
-        ..ControllerSettings::default()
-    };
-    Ok(crate::behavior::humanoid_controller(model, cs, &behavior_settings(settings))?)
+    let cs = ControllerSettings { formulation, ..settings.controller.clone() };
+    Ok(crate::behavior::humanoid_controller(model, cs, &settings.behavior)?)
 }
 
 impl PtscBrain {
     fn new(model: &Model, settings: &WorldSettings) -> Result<PtscBrain, Error> {
-        let (controller, tasks) = build_controller(model, settings.formulation, settings)?;
+        let (controller, tasks) = build_controller(model, settings.controller.formulation, settings)?;
         let shadow = if settings.compare {
-            let other = match settings.formulation {
+            let other = match settings.controller.formulation {
                 Formulation::Conic => Formulation::Qp,
                 Formulation::Qp => Formulation::Conic,
             };
@@ -482,8 +249,8 @@ impl PtscBrain {
             controller,
             tasks,
             shadow,
-            formulation: settings.formulation,
-            layer: BehaviorLayer::new(model, behavior_settings(settings))?,
+            formulation: settings.controller.formulation,
+            layer: BehaviorLayer::new(model, settings.behavior.clone())?,
             status: ControlStatus::NotRun,
         })
     }
@@ -596,7 +363,7 @@ impl Brain {
                 priority: k + 1,
                 iterations: c.output().levels.get(k).map_or(0, |l| l.iterations),
                 skipped: c.output().levels.get(k).is_some_and(|l| l.skipped),
-                solver: solver_name(c.output().levels.get(k).map_or(c.settings().solver, |l| l.backend)),
+                solver: c.output().levels.get(k).map_or(c.settings().solver, |l| l.backend),
                 tasks: level
                     .iter()
                     .map(|&id| {
@@ -1044,7 +811,7 @@ impl World {
 
     /// [`World::trigger`] by name ("balance", "kick", "jump").
     pub fn trigger_name(&mut self, name: &str) -> Result<(), Error> {
-        let b = Behavior::from_name(name)?;
+        let b = name.parse::<Behavior>()?;
         self.trigger(b)
     }
 
@@ -1136,15 +903,10 @@ impl World {
                 && (settings.behavior.nominal_knee != self.settings.behavior.nominal_knee
                     || settings.behavior.nominal_elbow != self.settings.behavior.nominal_elbow));
         let recapacity = settings.telemetry_capacity != self.settings.telemetry_capacity;
-        let rebrain = settings.controller != self.settings.controller
-            || settings.formulation != self.settings.formulation
+        let rebrain = settings.run_controller != self.settings.run_controller
+            || settings.controller != self.settings.controller
             || settings.compare != self.settings.compare
-            || settings.arms_locked != self.settings.arms_locked
-            || settings.behavior != self.settings.behavior
-            || settings.controller_friction != self.settings.controller_friction
-            || settings.solver != self.settings.solver
-            || settings.dense_equality_rows != self.settings.dense_equality_rows
-            || settings.conic_objective != self.settings.conic_objective;
+            || settings.behavior != self.settings.behavior;
         // Build everything that can fail before changing anything.
         let initial_q = if rebuild {
             let sim = Simulator::new(self.model.clone(), settings.sim.clone(), settings.build_terrain())?;
@@ -1272,7 +1034,7 @@ impl World {
             }
         }
         Ok(TerrainGrid {
-            kind: terrain_kind_name(self.settings.terrain),
+            kind: self.settings.terrain.name(),
             mu_base: terrain.friction,
             x0,
             y0,
@@ -1319,7 +1081,7 @@ impl World {
             time: t,
             state: names.get(self.brain.state()).copied().unwrap_or("?"),
             state_time: self.brain.state_time(t),
-            behavior: self.behavior.name(),
+            behavior: self.behavior,
             fell,
             controller: self.has_controller(),
             message,
@@ -1336,7 +1098,7 @@ impl World {
             sole_contacts_active,
             levels: self.brain.levels(),
             control_hz: self.settings.control_hz,
-            formulation: formulation_name(self.settings.formulation),
+            formulation: self.settings.controller.formulation,
             last_solve_ms: self.last_report.solve_ms,
             control_steps: self.control_steps,
             sim_steps: self.sim_steps,
@@ -1355,7 +1117,7 @@ impl World {
 fn initial_configuration(model: &Model, settings: &WorldSettings, sim: &Simulator) -> Result<Vec<f64>, Error> {
     let mut q = match settings.initial_stance {
         InitialStance::Neutral => return Ok(model.neutral()),
-        InitialStance::Nominal => crate::behavior::nominal_pose(model, &behavior_settings(settings))?,
+        InitialStance::Nominal => crate::behavior::nominal_pose(model, &settings.behavior)?,
     };
     let k = settings.sim.contact.normal_stiffness;
     if !model.has_floating_base() || k <= 0.0 {
@@ -1395,7 +1157,7 @@ fn initial_configuration(model: &Model, settings: &WorldSettings, sim: &Simulato
 }
 
 fn make_brain(model: &Model, settings: &WorldSettings, q: &[f64], t: f64) -> Result<Brain, Error> {
-    if !settings.controller {
+    if !settings.run_controller {
         return Ok(Brain::Passive);
     }
     let mut b = PtscBrain::new(model, settings)?;
@@ -1497,6 +1259,7 @@ fn polygon_margin(poly: &[[f64; 2]], p: [f64; 2]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::TerrainKind;
 
     #[test]
     fn hull_of_two_feet_is_their_outline() {
@@ -1541,7 +1304,11 @@ mod tests {
     fn bad_settings_are_errors_with_the_option_name() {
         let bad = [
             WorldSettings { slippery_friction: -1.0, ..WorldSettings::default() },
-            WorldSettings { controller_friction: 0.0, ..WorldSettings::default() },
+            {
+                let mut s = WorldSettings::default();
+                s.controller.friction_coefficient = 0.0;
+                s
+            },
             WorldSettings { telemetry_capacity: 0, ..WorldSettings::default() },
         ];
         for (s, word) in bad.iter().zip(["muSlippery", "muController", "telemetryCapacity"]) {
@@ -1552,7 +1319,7 @@ mod tests {
 
     #[test]
     fn passive_robot_falls_and_reports_it() {
-        let mut w = World::humanoid(WorldSettings { controller: false, ..WorldSettings::default() }).unwrap();
+        let mut w = World::humanoid(WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
         w.step(20).unwrap();
         let s = w.status();
         assert_eq!(s.sole_contacts_active, 8, "standing on both soles at the start");
@@ -1574,7 +1341,7 @@ mod tests {
 
     #[test]
     fn behaviors_that_do_not_exist_yet_are_errors_not_panics() {
-        let mut passive = World::humanoid(WorldSettings { controller: false, ..WorldSettings::default() }).unwrap();
+        let mut passive = World::humanoid(WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
         let mut w = World::humanoid(WorldSettings::default()).unwrap();
         for name in ["balance", "kick", "jump"] {
             let err = passive.trigger_name(name).unwrap_err().to_string();
@@ -1597,7 +1364,9 @@ mod tests {
     #[test]
     fn the_controller_keeps_the_robot_standing() {
         for formulation in [Formulation::Conic, Formulation::Qp] {
-            let mut w = World::humanoid(WorldSettings { formulation, ..WorldSettings::default() }).unwrap();
+            let mut settings = WorldSettings::default();
+            settings.controller.formulation = formulation;
+            let mut w = World::humanoid(settings).unwrap();
             assert!(w.has_controller());
             w.advance(2.0).unwrap();
             let s = w.status();
