@@ -12,7 +12,7 @@
 //! `behavior` (the behavior to start); [`set`] refuses them and the wasm
 //! layer handles them.
 
-use super::WorldSettings;
+use super::{InitialStance, WorldSettings};
 use crate::behavior::Behavior;
 use crate::control::{ConicObjective, Formulation, SolverBackend};
 use crate::error::{clip, InputError};
@@ -142,6 +142,9 @@ options! {
     compare: "boolean", type bool, get |s| s.compare, set |s, v| s.compare = v;
     /// Pin the arms to their nominal pose. Default false.
     armsLocked: "boolean", type bool, get |s| s.behavior.arms_locked, set |s, v| s.behavior.arms_locked = v;
+    /// Start (and reset to) standing still in the behaviors' nominal pose, knees bent and soles on the ground, instead of the model's neutral pose, from which the controller first crouches. Default false.
+    startStanding: "boolean", type bool, get |s| s.initial_stance == InitialStance::Nominal,
+        set |s, v| s.initial_stance = if v { InitialStance::Nominal } else { InitialStance::Neutral };
     /// Behavior to start (constructor) or switch to (setOption). Default "balance".
     behavior: "\"balance\" | \"kick\" | \"jump\"", special: "it starts a behavior";
     /// Telemetry rows kept between two `telemetry()` calls. Default 8192.
@@ -201,6 +204,21 @@ mod tests {
         let err = set(&mut s, "noSuchOption", Value::from(1)).unwrap_err().to_string();
         assert!(err.contains("unknown option 'noSuchOption'") && err.contains("controlHz"), "{err}");
         assert!(set(&mut s, "terrain", Value::from("lava")).unwrap_err().to_string().contains("flat, uneven, slippery"));
+    }
+
+    #[test]
+    fn start_standing_starts_in_the_nominal_pose() {
+        let mut s = WorldSettings::default();
+        set(&mut s, "startStanding", Value::from(true)).unwrap();
+        assert_eq!(s.initial_stance, InitialStance::Nominal);
+        let standing = super::super::World::humanoid(s).unwrap();
+        let neutral = super::super::World::humanoid(WorldSettings::default()).unwrap();
+        let knee = |w: &super::super::World| {
+            let m = w.model();
+            w.simulator().q()[m.bodies[m.joint_body("left_knee").unwrap()].joint.idx_q]
+        };
+        assert!(knee(&standing) > 0.1 && knee(&neutral).abs() < 1e-12, "knees {} and {}", knee(&standing), knee(&neutral));
+        assert_eq!(get(standing.settings(), "startStanding"), Some(Value::from(true)));
     }
 
     /// The TypeScript unions list exactly the names the library parses.
