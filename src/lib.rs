@@ -19,6 +19,7 @@ pub mod behavior;
 pub mod control;
 pub mod dynamics;
 pub mod error;
+pub mod geometry;
 pub mod mjcf;
 pub mod model;
 pub mod names;

@@ -23,7 +23,6 @@
 //! (the paper's formula in our sign convention for θ).
 
 mod machine;
-pub mod measure;
 pub mod settings;
 pub mod spline;
 

@@ -31,6 +31,7 @@ use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation,
 use serde::Serialize;
 use crate::dynamics::{center_of_mass, forward_kinematics, forward_kinematics_pose};
 use crate::error::Error;
+use crate::geometry;
 use crate::model::{Data, Model};
 use crate::sim::{ContactKind, Simulator};
 use crate::spatial::{Transform, Vector3};
@@ -38,43 +39,12 @@ use std::sync::Arc;
 
 pub mod options;
 mod settings;
+mod telemetry;
 use settings::invalid;
 pub use settings::{InitialStance, WorldSettings};
+pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 
-/// Names of the telemetry columns, in order; one row per control step.
-///
-/// Angles follow Fig. 6: in the sagittal (x-z) plane, in degrees. The torso
-/// angle is the pitch of the pelvis/torso body relative to the world
-/// (positive: leaning forward); a shoulder angle is the upper arm's direction
-/// relative to the torso (0: hanging, positive: swung forward). Solve times are
-/// in ms (NaN when that formulation did not run). Forces are the vertical
-/// contact forces in N, summed per foot; `other_fz` sums every non-sole point.
-pub const TELEMETRY_FIELDS: [&str; 21] = [
-    "time",
-    "state",
-    "solve_ms",
-    "conic_ms",
-    "qp_ms",
-    "iterations",
-    "torso_pitch_deg",
-    "left_shoulder_deg",
-    "right_shoulder_deg",
-    "left_foot_fz",
-    "right_foot_fz",
-    "other_fz",
-    "com_x",
-    "com_y",
-    "com_z",
-    "com_vx",
-    "com_vy",
-    "com_vz",
-    "pelvis_z",
-    "cop_x",
-    "cop_y",
-];
-/// Values per telemetry row.
-pub const TELEMETRY_STRIDE: usize = TELEMETRY_FIELDS.len();
 
 /// Names of the per-contact-point values of [`World::contact_view`], in order.
 pub const CONTACT_FIELDS: [&str; 12] = ["x", "y", "z", "fx", "fy", "fz", "nx", "ny", "nz", "mu", "active", "slip"];
@@ -623,6 +593,14 @@ impl World {
         }
     }
 
+    /// The state machine's current state (None without a controller).
+    pub fn state(&self) -> Option<crate::behavior::State> {
+        match &self.brain {
+            Brain::Passive => None,
+            Brain::Ptsc(b) => Some(b.layer.state()),
+        }
+    }
+
     /// Name of the state machine's current state.
     pub fn state_name(&self) -> &'static str {
         self.brain.state_names().get(self.brain.state()).copied().unwrap_or("?")
@@ -739,7 +717,7 @@ impl World {
         let model = &*self.model;
         forward_kinematics(model, &mut self.data, self.sim.q(), self.sim.v());
         center_of_mass(model, &mut self.data);
-        let (torso_pitch, shoulders) = sagittal_angles(&self.data, &self.landmarks);
+        let (torso_pitch, shoulders) = geometry::sagittal_angles(&self.data, self.landmarks.torso, self.landmarks.upper_arm);
         let (mut fz_left, mut fz_right, mut fz_other) = (0.0, 0.0, 0.0);
         let out = self.sim.output();
         for (p, c) in self.sim.contact_points().iter().zip(&out.contacts) {
@@ -760,31 +738,31 @@ impl World {
         let com = self.data.com;
         let comv = self.data.com_velocity;
         let r = &self.last_report;
-        let row = [
-            self.sim.time(),
-            self.brain.state() as f64,
-            r.solve_ms,
-            r.conic_ms,
-            r.qp_ms,
-            r.iterations,
-            torso_pitch.to_degrees(),
-            shoulders[0].to_degrees(),
-            shoulders[1].to_degrees(),
-            fz_left,
-            fz_right,
-            fz_other,
-            com.x,
-            com.y,
-            com.z,
-            comv.x,
-            comv.y,
-            comv.z,
-            self.data.world_from_body[self.landmarks.torso].translation.z,
-            cop.map_or(f64::NAN, |p| p.x),
-            cop.map_or(f64::NAN, |p| p.y),
-        ];
+        let row = TelemetryRow {
+            time: self.sim.time(),
+            state: self.brain.state() as f64,
+            solve_ms: r.solve_ms,
+            conic_ms: r.conic_ms,
+            qp_ms: r.qp_ms,
+            iterations: r.iterations,
+            torso_pitch_deg: torso_pitch.to_degrees(),
+            left_shoulder_deg: shoulders[0].to_degrees(),
+            right_shoulder_deg: shoulders[1].to_degrees(),
+            left_foot_fz: fz_left,
+            right_foot_fz: fz_right,
+            other_fz: fz_other,
+            com_x: com.x,
+            com_y: com.y,
+            com_z: com.z,
+            com_vx: comv.x,
+            com_vy: comv.y,
+            com_vz: comv.z,
+            pelvis_z: self.data.world_from_body[self.landmarks.torso].translation.z,
+            cop_x: cop.map_or(f64::NAN, |p| p.x),
+            cop_y: cop.map_or(f64::NAN, |p| p.y),
+        };
         let o = self.telemetry_rows * TELEMETRY_STRIDE;
-        self.telemetry[o..o + TELEMETRY_STRIDE].copy_from_slice(&row);
+        row.write(&mut self.telemetry[o..o + TELEMETRY_STRIDE]);
         self.telemetry_rows += 1;
     }
 
@@ -1005,7 +983,8 @@ impl World {
                 self.hull_scratch.push([c.position.x, c.position.y]);
             }
         }
-        convex_hull_in_place(&mut self.hull_scratch);
+        let n = geometry::convex_hull_in_place(&mut self.hull_scratch);
+        self.hull_scratch.truncate(n);
         self.support.clear();
         for p in &self.hull_scratch {
             self.support.extend_from_slice(p);
@@ -1070,7 +1049,7 @@ impl World {
         let support_height = if zn > 0 { zsum / zn as f64 } else { ground };
         let foot_contact = self.foot_switches();
         self.support_polygon();
-        let (com_in_support, support_margin) = match polygon_margin(&self.hull_scratch, [com.x, com.y]) {
+        let (com_in_support, support_margin) = match geometry::polygon_margin(&self.hull_scratch, [com.x, com.y]) {
             Some(m) => (Some(m > 0.0), Some(m)),
             None => (None, None),
         };
@@ -1171,120 +1150,10 @@ fn write_pose(x: &Transform, out: &mut [f64]) {
     out[9..12].copy_from_slice(x.translation.as_slice());
 }
 
-/// Torso pitch relative to the world and each shoulder's angle relative to the
-/// torso, in the sagittal plane (rad), as in Fig. 6. Needs body poses in `data`.
-fn sagittal_angles(data: &Data, lm: &Landmarks) -> (f64, [f64; 2]) {
-    let torso = &data.world_from_body[lm.torso].rotation;
-    // The torso's up axis in world coordinates: pitch is its lean in x-z (forward positive).
-    let up = torso.column(2);
-    let pitch = up[0].atan2(up[2]);
-    let mut shoulders = [0.0; 2];
-    for (k, &arm) in lm.upper_arm.iter().enumerate() {
-        // The upper arm hangs along its body's −z axis; seen from the torso.
-        let down_world = -data.world_from_body[arm].rotation.column(2);
-        let d = torso.tr_mul(&down_world);
-        shoulders[k] = d[0].atan2(-d[2]);
-    }
-    (pitch, shoulders)
-}
-
-/// Replaces `pts` by its convex hull, counter-clockwise (Andrew's monotone
-/// chain). Allocation-free when `pts` has capacity for one more point than it
-/// holds (the chain briefly repeats its first point). At most 256 points are used.
-fn convex_hull_in_place(pts: &mut Vec<[f64; 2]>) {
-    let n = pts.len();
-    if n < 3 {
-        if n == 2 && (pts[0][0] - pts[1][0]).abs() + (pts[0][1] - pts[1][1]).abs() < 1e-12 {
-            pts.truncate(1);
-        }
-        return;
-    }
-    pts.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    // The chains are built into `pts` from a copy of the sorted points on the stack.
-    const MAX: usize = 256;
-    if n > MAX {
-        pts.truncate(MAX);
-        return convex_hull_in_place(pts);
-    }
-    let mut sorted = [[0.0f64; 2]; MAX];
-    sorted[..n].copy_from_slice(pts);
-    pts.clear();
-    for &p in &sorted[..n] {
-        while pts.len() >= 2 && cross(pts[pts.len() - 2], pts[pts.len() - 1], p) <= 1e-12 {
-            pts.pop();
-        }
-        pts.push(p);
-    }
-    let lower = pts.len() + 1;
-    for &p in sorted[..n - 1].iter().rev() {
-        while pts.len() >= lower && cross(pts[pts.len() - 2], pts[pts.len() - 1], p) <= 1e-12 {
-            pts.pop();
-        }
-        pts.push(p);
-    }
-    pts.pop(); // the first point again
-}
-
-/// Signed distance (m) from `p` to the boundary of the convex polygon `poly`
-/// (counter-clockwise), positive inside; for one or two points, minus the
-/// distance to them. None for an empty polygon.
-fn polygon_margin(poly: &[[f64; 2]], p: [f64; 2]) -> Option<f64> {
-    let seg = |a: [f64; 2], b: [f64; 2]| {
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let l2 = dx * dx + dy * dy;
-        let t = if l2 > 0.0 { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0) } else { 0.0 };
-        ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
-    };
-    match poly.len() {
-        0 => None,
-        1 => Some(-seg(poly[0], poly[0])),
-        2 => Some(-seg(poly[0], poly[1])),
-        n => {
-            let mut inside = true;
-            let mut dist = f64::INFINITY;
-            for i in 0..n {
-                let (a, b) = (poly[i], poly[(i + 1) % n]);
-                let c = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
-                if c < 0.0 {
-                    inside = false;
-                }
-                dist = dist.min(seg(a, b));
-            }
-            Some(if inside { dist } else { -dist })
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sim::TerrainKind;
-
-    #[test]
-    fn hull_of_two_feet_is_their_outline() {
-        // Two rectangles' corners plus interior points.
-        let mut pts = vec![
-            [0.0, 0.1], [0.2, 0.1], [0.0, 0.2], [0.2, 0.2],
-            [0.0, -0.1], [0.2, -0.1], [0.0, -0.2], [0.2, -0.2],
-            [0.1, 0.0], [0.1, 0.15],
-        ];
-        pts.reserve(1);
-        convex_hull_in_place(&mut pts);
-        assert_eq!(pts.len(), 4, "{pts:?}");
-        let m = polygon_margin(&pts, [0.1, 0.0]).unwrap();
-        assert!((m - 0.1).abs() < 1e-12, "margin {m}");
-        let out = polygon_margin(&pts, [0.5, 0.0]).unwrap();
-        assert!((out + 0.3).abs() < 1e-12, "margin {out}");
-        // Counter-clockwise: positive signed area.
-        let area: f64 = (0..pts.len())
-            .map(|i| {
-                let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
-                a[0] * b[1] - a[1] * b[0]
-            })
-            .sum();
-        assert!(area > 0.0);
-    }
 
     #[test]
     fn control_rate_must_divide_the_simulation_rate() {

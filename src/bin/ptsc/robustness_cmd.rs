@@ -88,15 +88,7 @@ pub fn base_settings(sets: &[String]) -> Result<BehaviorSettings, Box<dyn std::e
 }
 
 fn write_csv(path: &std::path::Path, rows: &[f64]) -> Result<(), Box<dyn std::error::Error>> {
-    use std::io::Write;
-    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-    writeln!(f, "{},state_name", ptsc::world::TELEMETRY_FIELDS.join(","))?;
-    for r in rows.chunks_exact(ptsc::world::TELEMETRY_STRIDE) {
-        let vals: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
-        let name = ptsc::behavior::STATE_NAMES.get(r[1] as usize).copied().unwrap_or("?");
-        writeln!(f, "{},{name}", vals.join(","))?;
-    }
-    Ok(())
+    Ok(ptsc::world::write_csv(&mut std::io::BufWriter::new(std::fs::File::create(path)?), rows)?)
 }
 
 /// Every gain of the behaviors, each scaled by its own factor in [1 − f, 1 + f].

@@ -10,10 +10,9 @@ use clap::Args;
 use ptsc::control::{Formulation, SolverBackend};
 use ptsc::names::Named;
 use ptsc::sim::TerrainKind;
-use ptsc::behavior::{Behavior, STATE_NAMES};
+use ptsc::behavior::Behavior;
 use ptsc::scenario::{push_sweep as sweep_direction, run as run_scenario, PushSweepSettings, ScenarioSettings};
-use ptsc::world::{InitialStance, WorldSettings, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
-use std::io::Write;
+use ptsc::world::{InitialStance, WorldSettings};
 use std::path::PathBuf;
 
 /// What `ptsc run` runs: the passive drop test, or one of the behaviors.
@@ -132,12 +131,7 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         std::fs::write(path, serde_json::to_string_pretty(&summary)?)?;
     }
     if let Some(path) = &args.out {
-        let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-        writeln!(f, "{},state_name", TELEMETRY_FIELDS.join(","))?;
-        for r in rows.chunks_exact(TELEMETRY_STRIDE) {
-            let vals: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
-            writeln!(f, "{},{}", vals.join(","), STATE_NAMES.get(r[1] as usize).copied().unwrap_or("?"))?;
-        }
+        ptsc::world::write_csv(&mut std::io::BufWriter::new(std::fs::File::create(path)?), &rows)?;
     }
     if summary.success {
         Ok(())

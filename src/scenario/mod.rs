@@ -4,7 +4,7 @@
 //! and summarize what the paper's figures show.
 //!
 //! Success is judged from the simulator's state only
-//! ([`crate::behavior::measure::check_balance_with_fall`]): no extra contact
+//! ([`measure::check_balance_with_fall`]): no extra contact
 //! point on a body other than the feet (hands, arms, knees, shanks, pelvis,
 //! head; [`World::fell`]) ever touched the ground — a foot box's edge or
 //! upper corner brushing a bump or a step edge is the foot, not a fall, as
@@ -12,12 +12,14 @@
 //! robot stood balanced (CoM ground projection inside the polygon of the sole
 //! points in contact, CoM and joint speeds near zero) for `hold` seconds.
 
-use crate::behavior::measure::{check_balance_with_fall, BalanceCriteria};
+pub mod measure;
+
+use measure::{check_balance_with_fall, BalanceCriteria};
 use crate::behavior::{Behavior, State};
 use crate::dynamics::{ccrba, center_of_mass, forward_kinematics};
 use crate::error::Error;
 use crate::model::Data;
-use crate::world::{World, WorldSettings, TELEMETRY_STRIDE};
+use crate::world::{TelemetryRow, World, WorldSettings, TELEMETRY_STRIDE};
 
 /// What to run.
 #[derive(Clone, Debug, PartialEq)]
@@ -219,8 +221,8 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let mut landed_corners: Option<Vec<[f64; 2]>> = None;
     world.trigger(settings.behavior)?;
     let key_state = match settings.behavior {
-        Behavior::Jump => Some(State::Thrust as usize as f64),
-        Behavior::Kick => Some(State::Kick as usize as f64),
+        Behavior::Jump => Some(State::Thrust),
+        Behavior::Kick => Some(State::Kick),
         Behavior::Balance => None,
     };
     let (mut solve, mut peak_z) = (Vec::new(), f64::NEG_INFINITY);
@@ -230,7 +232,6 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let mut touchdown_pitch = f64::NAN;
     let mut touchdown_time = f64::NAN;
     let mut flight_k = [f64::NAN; 3];
-    let (flight_state, land_state) = (State::Flight as usize as f64, State::Land as usize as f64);
     let chunk = 0.01;
     let mut prev_shoulder: [Option<f64>; 2] = [None, None];
     let mut balanced_since: Option<f64> = None;
@@ -243,11 +244,12 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         }
         world.advance(chunk)?;
         for r in world.take_telemetry().chunks_exact(TELEMETRY_STRIDE) {
-            if r[2].is_finite() {
-                solve.push(r[2]);
+            let row = TelemetryRow::read(r);
+            if row.solve_ms.is_finite() {
+                solve.push(row.solve_ms);
             }
-            peak_z = peak_z.max(r[14]);
-            max_drift = max_drift.max(((r[12] - com_xy0[0]).powi(2) + (r[13] - com_xy0[1]).powi(2)).sqrt());
+            peak_z = peak_z.max(row.com_z);
+            max_drift = max_drift.max(((row.com_x - com_xy0[0]).powi(2) + (row.com_y - com_xy0[1]).powi(2)).sqrt());
             // Shoulder angles are atan2 values in (−180°, 180°]: unwrap them so an
             // arm that swings over the top counts its whole excursion.
             let unwrap = |prev: &mut Option<f64>, a: f64| {
@@ -258,16 +260,18 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
                 *prev = Some(u);
                 u
             };
-            let (pitch, l, rr) = (r[6], unwrap(&mut prev_shoulder[0], r[7]), unwrap(&mut prev_shoulder[1], r[8]));
+            let pitch = row.torso_pitch_deg;
+            let (l, rr) = (unwrap(&mut prev_shoulder[0], row.left_shoulder_deg), unwrap(&mut prev_shoulder[1], row.right_shoulder_deg));
             total = [total[0].min(l), total[1].max(l), total[2].min(rr), total[3].max(rr)];
-            if r[1] == flight_state {
+            let state = row.state();
+            if state == Some(State::Flight) {
                 flight = [flight[0].min(pitch), flight[1].max(pitch)];
             }
-            if r[1] == land_state && touchdown_pitch.is_nan() {
+            if state == Some(State::Land) && touchdown_pitch.is_nan() {
                 touchdown_pitch = pitch;
-                touchdown_time = r[0] - t0;
+                touchdown_time = row.time - t0;
             }
-            if key_state.map_or(true, |k| r[1] == k) {
+            if key_state.map_or(true, |k| state == Some(k)) {
                 key = [key[0].min(pitch), key[1].max(pitch), key[2].min(l), key[3].max(l), key[4].min(rr), key[5].max(rr)];
             }
             if settings.record {
@@ -275,15 +279,15 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
             }
         }
         let t = world.time();
-        if flight_k[0].is_nan() && world.state_name() == State::Flight.name() && world.foot_switches() == [false, false] {
+        if flight_k[0].is_nan() && world.state() == Some(State::Flight) && world.foot_switches() == [false, false] {
             ccrba(&model, &mut data, world.simulator().q(), world.simulator().v());
             let k = data.centroidal_momentum.angular;
             flight_k = [k.x, k.y, k.z];
         }
-        if touchdown_slip0.is_none() && world.state_name() == State::Land.name() {
+        if touchdown_slip0.is_none() && world.state() == Some(State::Land) {
             touchdown_slip0 = Some(world.sole_slip_steps());
         }
-        if landed_corners.is_none() && world.state_name() == State::Land.name() && world.foot_switches() == [true, true] {
+        if landed_corners.is_none() && world.state() == Some(State::Land) && world.foot_switches() == [true, true] {
             landed_corners = Some(sole_corners_xy(&mut world));
         }
         forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
