@@ -98,3 +98,63 @@ pub fn check_vector(what: &str, values: &[f64], expected: usize) -> Result<(), I
     }
     Ok(())
 }
+
+/// The longest piece of input quoted verbatim in an error message.
+const CLIP_CHARS: usize = 64;
+
+/// Input text as quoted in an error message: whole if short, else its first
+/// 64 characters followed by `… (N bytes)`, so that a huge attribute value
+/// cannot flood a terminal or a log.
+pub(crate) fn clip(text: &str) -> Clipped<'_> {
+    Clipped(text)
+}
+
+/// See [`clip`].
+#[derive(Clone, Copy)]
+pub(crate) struct Clipped<'a>(&'a str);
+
+impl std::fmt::Display for Clipped<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0.char_indices().nth(CLIP_CHARS) {
+            None => f.write_str(self.0),
+            Some((end, _)) => write!(f, "{}… ({} bytes)", &self.0[..end], self.0.len()),
+        }
+    }
+}
+
+/// `message` with every run of more than 64 characters without whitespace or
+/// quotes clipped as [`clip`] does: for messages of other crates that quote
+/// input (the XML parser's).
+pub(crate) fn clip_long_runs(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(1024));
+    let mut rest = message;
+    while !rest.is_empty() {
+        let split = |c: char| c.is_whitespace() || c == '\'' || c == '"';
+        let run_end = rest.find(split).unwrap_or(rest.len());
+        if run_end == 0 {
+            let c = rest.chars().next().unwrap_or(' ');
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        } else {
+            out.push_str(&clip(&rest[..run_end]).to_string());
+            rest = &rest[run_end..];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clip_keeps_short_text_and_cuts_long_text_on_a_char_boundary() {
+        assert_eq!(clip("abc").to_string(), "abc");
+        let exact = "x".repeat(64);
+        assert_eq!(clip(&exact).to_string(), exact);
+        let long = "é".repeat(100);
+        assert_eq!(clip(&long).to_string(), format!("{}… (200 bytes)", "é".repeat(64)));
+        let message = format!("unknown entity '{}' at 1:2", "y".repeat(1000));
+        assert_eq!(clip_long_runs(&message), format!("unknown entity '{}… (1000 bytes)' at 1:2", "y".repeat(64)));
+    }
+}

@@ -1,8 +1,10 @@
 //! Attribute values with MuJoCo's default-class inheritance, and their parsing
 //! into numbers, keywords and flags, each failure naming attribute and line.
 
+use super::limits::Bound;
 use super::source::Source;
-use crate::error::ModelError;
+use super::stats;
+use crate::error::{clip, ModelError};
 use roxmltree::Node;
 
 /// One attribute as written in the file, on the element itself or on a `<default>` child.
@@ -34,19 +36,95 @@ pub(super) enum Limited {
 pub(super) const LIMITED_KEYWORDS: [(&str, Limited); 3] =
     [("false", Limited::False), ("true", Limited::True), ("auto", Limited::Auto)];
 
+/// A multi-value attribute (`size`, `gear`) as a default class chain leaves
+/// it: each class writes its values over the leading entries of its parent's,
+/// so the entries set form a prefix. The first bad value in the chain is kept
+/// and reported when an element uses the class.
+#[derive(Clone, Debug)]
+pub(super) struct Overlay<'a> {
+    pub name: &'static str,
+    pub values: [f64; MAX_OVERLAY],
+    /// How many leading entries of `values` some class set.
+    pub len: usize,
+    pub error: Option<(Attr<'a>, String)>,
+}
+
+/// The most entries an overlaid attribute has (`gear`).
+pub(super) const MAX_OVERLAY: usize = 6;
+
+impl<'a> Overlay<'a> {
+    pub fn new(name: &'static str) -> Self {
+        Overlay { name, values: [0.0; MAX_OVERLAY], len: 0, error: None }
+    }
+
+    /// Writes `attr` (1 to `n` numbers, each within `bound`) over the entries so far.
+    pub fn apply(&mut self, attr: &Attr<'a>, n: usize, bound: &Bound) {
+        if self.error.is_some() {
+            return;
+        }
+        match overlay_values(attr.value, n, bound) {
+            Ok(values) => {
+                self.values.iter_mut().zip(&values).for_each(|(b, v)| *b = *v);
+                self.len = self.len.max(values.len());
+            }
+            Err(message) => self.error = Some((*attr, message)),
+        }
+    }
+}
+
+/// The numbers of one overlay attribute: 1 to `n` of them, each within `bound`.
+fn overlay_values(text: &str, n: usize, bound: &Bound) -> Result<Vec<f64>, String> {
+    let values = parse_numbers(text)?;
+    if values.is_empty() || values.len() > n {
+        return Err(format!("expected 1 to {n} numbers, got {}", values.len()));
+    }
+    check_bound(text, &values, bound)?;
+    Ok(values)
+}
+
+/// The first of `values` (parsed from `text`) outside `bound`, as an error message.
+fn check_bound(text: &str, values: &[f64], bound: &Bound) -> Result<(), String> {
+    match values.iter().position(|v| !bound.contains(*v)) {
+        None => Ok(()),
+        Some(i) => Err(bound.violation(format_args!("'{}'", clip(text.split_whitespace().nth(i).unwrap_or(""))))),
+    }
+}
+
+/// What an element inherits from its default class: the effective value of
+/// each attribute the class chain sets (one per name, in the order they were
+/// written) and the chain's overlay attribute, if the element kind has one.
+#[derive(Clone, Copy)]
+pub(super) struct Inherited<'d, 'a> {
+    pub arena: &'d [Attr<'a>],
+    /// Indices into `arena`, ascending.
+    pub indices: &'d [u32],
+    pub overlay: Option<&'d Overlay<'a>>,
+}
+
 /// An element with the attributes it sees: those inherited from its default
-/// class (oldest first), then its own, so the last one of a name wins.
+/// class (in the order written), then its own, so the last one of a name wins.
 pub(super) struct Elem<'a> {
     pub tag: &'a str,
     pub pos: usize,
     attrs: Vec<Attr<'a>>,
+    overlay: Option<Overlay<'a>>,
 }
 
 impl<'a> Elem<'a> {
-    pub fn new<'input: 'a>(node: Node<'a, 'input>, inherited: &[Attr<'a>]) -> Self {
-        let mut attrs = inherited.to_vec();
+    /// An element that takes no defaults.
+    pub fn plain<'input: 'a>(node: Node<'a, 'input>) -> Self {
+        let attrs: Vec<Attr<'a>> = Attr::of_node(node, None).collect();
+        stats::attr_copies(attrs.len());
+        Elem { tag: node.tag_name().name(), pos: node.range().start, attrs, overlay: None }
+    }
+
+    /// An element with the values of its default class.
+    pub fn new<'input: 'a>(node: Node<'a, 'input>, inherited: Inherited<'_, 'a>) -> Self {
+        let mut attrs: Vec<Attr<'a>> = Vec::with_capacity(inherited.indices.len() + node.attributes().len());
+        attrs.extend(inherited.indices.iter().filter_map(|&i| inherited.arena.get(i as usize).copied()));
         attrs.extend(Attr::of_node(node, None));
-        Elem { tag: node.tag_name().name(), pos: node.range().start, attrs }
+        stats::attr_copies(attrs.len());
+        Elem { tag: node.tag_name().name(), pos: node.range().start, attrs, overlay: inherited.overlay.cloned() }
     }
 
     /// The effective attribute `name`: the element's own, else its class's.
@@ -74,10 +152,10 @@ impl<'a> Elem<'a> {
 
     pub fn attr_error(&self, src: &Source<'_, '_>, attr: &Attr<'_>, message: impl std::fmt::Display) -> ModelError {
         let from = match attr.class {
-            Some(class) => format!(" (from default class '{class}')"),
+            Some(class) => format!(" (from default class '{}')", clip(class)),
             None => String::new(),
         };
-        src.error(attr.pos, self.tag, format!("attribute '{}'{from}: {message}", attr.name))
+        src.error(attr.pos, self.tag, format!("attribute '{}'{from}: {message}", clip(attr.name)))
     }
 
     /// A single number.
@@ -95,19 +173,43 @@ impl<'a> Elem<'a> {
         Ok(Some(out))
     }
 
-    /// Between 1 and `N` numbers written over the leading entries of `base`,
-    /// at every level of the class chain: MuJoCo's reading of `size` and `gear`.
+    /// Exactly `N` numbers, each within `bound`.
+    pub fn bounded<const N: usize>(
+        &self,
+        src: &Source<'_, '_>,
+        name: &str,
+        bound: &Bound,
+    ) -> Result<Option<[f64; N]>, ModelError> {
+        let values = self.numbers::<N>(src, name)?;
+        if let (Some(v), Some(attr)) = (&values, self.get(name)) {
+            check_bound(attr.value, v, bound).map_err(|m| self.attr_error(src, attr, m))?;
+        }
+        Ok(values)
+    }
+
+    /// A single number within `bound`.
+    pub fn bounded_number(&self, src: &Source<'_, '_>, name: &str, bound: &Bound) -> Result<Option<f64>, ModelError> {
+        Ok(self.bounded::<1>(src, name, bound)?.map(|[x]| x))
+    }
+
+    /// Between 1 and `N` numbers, each within `bound`, written over the leading
+    /// entries of `base` at every level of the class chain, then by the element
+    /// itself: MuJoCo's reading of `size` and `gear`.
     pub fn overlay<const N: usize>(
         &self,
         src: &Source<'_, '_>,
         name: &str,
         mut base: [f64; N],
+        bound: &Bound,
     ) -> Result<[f64; N], ModelError> {
-        for attr in self.attrs.iter().filter(|a| a.name == name) {
-            let values = parse_numbers(attr.value).map_err(|m| self.attr_error(src, attr, m))?;
-            if values.is_empty() || values.len() > N {
-                return Err(self.attr_error(src, attr, format!("expected 1 to {N} numbers, got {}", values.len())));
+        if let Some(inherited) = self.overlay.as_ref().filter(|o| o.name == name) {
+            if let Some((attr, message)) = &inherited.error {
+                return Err(self.attr_error(src, attr, message));
             }
+            base.iter_mut().zip(&inherited.values[..inherited.len.min(N)]).for_each(|(b, v)| *b = *v);
+        }
+        if let Some(attr) = self.own(name) {
+            let values = overlay_values(attr.value, N, bound).map_err(|m| self.attr_error(src, attr, m))?;
             base.iter_mut().zip(values).for_each(|(b, v)| *b = v);
         }
         Ok(base)
@@ -119,7 +221,7 @@ impl<'a> Elem<'a> {
         let mut values = Vec::with_capacity(N);
         for word in attr.value.split_whitespace() {
             let v =
-                word.parse::<i64>().map_err(|_| self.attr_error(src, attr, format!("'{word}' is not an integer")))?;
+                word.parse::<i64>().map_err(|_| self.attr_error(src, attr, format!("'{}' is not an integer", clip(word))))?;
             values.push(v);
         }
         let out: [i64; N] = values.as_slice().try_into().map_err(|_| {
@@ -141,7 +243,7 @@ impl<'a> Elem<'a> {
             Some((_, v)) => Ok(Some(*v)),
             None => {
                 let choices: Vec<String> = table.iter().map(|(k, _)| format!("'{k}'")).collect();
-                Err(self.attr_error(src, attr, format!("'{word}' is not one of {}", choices.join(", "))))
+                Err(self.attr_error(src, attr, format!("'{}' is not one of {}", clip(word), choices.join(", "))))
             }
         }
     }
@@ -154,12 +256,18 @@ impl<'a> Elem<'a> {
         Ok(self.keyword(src, name, &LIMITED_KEYWORDS)?.unwrap_or(Limited::Auto))
     }
 
-    /// A number that must be finite and non-negative (masses, densities, damping).
-    pub fn non_negative(&self, src: &Source<'_, '_>, name: &str, default: f64) -> Result<f64, ModelError> {
+    /// A non-negative number within `bound` (masses, densities, damping), `default` if absent.
+    pub fn non_negative(
+        &self,
+        src: &Source<'_, '_>,
+        name: &str,
+        default: f64,
+        bound: &Bound,
+    ) -> Result<f64, ModelError> {
         match self.number(src, name)? {
             None => Ok(default),
-            Some(v) if v >= 0.0 => Ok(v),
-            Some(v) => Err(self.attr_error_named(src, name, format!("must not be negative, got {v}"))),
+            Some(v) if v < 0.0 => Err(self.attr_error_named(src, name, format!("must not be negative, got {v}"))),
+            Some(_) => Ok(self.bounded_number(src, name, bound)?.unwrap_or(default)),
         }
     }
 
@@ -194,9 +302,9 @@ fn plural(n: usize) -> &'static str {
 pub(super) fn parse_numbers(text: &str) -> Result<Vec<f64>, String> {
     let mut out = Vec::new();
     for word in text.split_whitespace() {
-        let v: f64 = word.parse().map_err(|_| format!("'{word}' is not a number (in \"{text}\")"))?;
+        let v: f64 = word.parse().map_err(|_| format!("'{}' is not a number (in \"{}\")", clip(word), clip(text)))?;
         if !v.is_finite() {
-            return Err(format!("'{word}' is not a finite number"));
+            return Err(format!("'{}' is not a finite number", clip(word)));
         }
         out.push(v);
     }

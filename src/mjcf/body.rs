@@ -11,8 +11,9 @@ use super::joint::{read_freejoint, read_joint};
 use super::orientation;
 use super::schema::{self, check_attributes, element_name};
 use super::source::Source;
-use crate::error::ModelError;
-use crate::model::{BodySpec, JointKind, JointSpec, ModelBuilder};
+use super::stats;
+use crate::error::{clip, ModelError};
+use crate::model::{BodySpec, JointKind, JointSpec, ModelBuilder, RESERVED_IN_BODY_NAMES, RESERVED_IN_JOINT_NAMES};
 use crate::spatial::{Inertia, Transform};
 use roxmltree::Node;
 use std::collections::HashMap;
@@ -23,21 +24,26 @@ const MIN_MASS: f64 = 1e-15;
 /// Builder handle of the world body.
 const WORLD: usize = 0;
 
-/// Names seen so far, per MuJoCo namespace, with the line of their first use.
+/// Where a reserved name "was first used".
+const RESERVED: usize = usize::MAX;
+
+/// Names seen so far, per MuJoCo namespace, with the byte offset of their first use.
 #[derive(Default)]
 pub(super) struct Names<'a> {
-    bodies: HashMap<&'a str, u32>,
-    joints: HashMap<&'a str, u32>,
-    geoms: HashMap<&'a str, u32>,
-    sites: HashMap<&'a str, u32>,
+    bodies: HashMap<&'a str, usize>,
+    joints: HashMap<&'a str, usize>,
+    geoms: HashMap<&'a str, usize>,
+    sites: HashMap<&'a str, usize>,
     /// Joint kinds by name, for the actuators.
     pub joint_kinds: HashMap<&'a str, JointKind>,
 }
 
 /// Registers `name` (if not empty) in `map`, or reports where it was first used.
+/// Names of the namespaces the model builder generates names in must avoid
+/// the characters of [`reserved_chars`].
 fn register<'a>(
     src: &Source<'_, '_>,
-    map: &mut HashMap<&'a str, u32>,
+    map: &mut HashMap<&'a str, usize>,
     what: &str,
     name: &'a str,
     node: Node<'_, '_>,
@@ -46,15 +52,37 @@ fn register<'a>(
         return Ok(());
     }
     let pos = node.attribute_node("name").map_or(node.range().start, |a| a.range().start);
-    let line = src.line(pos);
-    match map.insert(name, line) {
+    let tag = node.tag_name().name();
+    if let Some(c) = reserved_chars(what).iter().find(|c| name.contains(**c)) {
+        return Err(src.error(
+            pos,
+            tag,
+            format!(
+                "attribute 'name': {what} name '{}' contains '{c}', which is reserved for the names the loader \
+                 generates (see docs/mjcf-subset.md, \"Names\")",
+                clip(name)
+            ),
+        ));
+    }
+    stats::name_probes(1);
+    match map.insert(name, pos) {
         None => Ok(()),
-        Some(0) => Err(src.error(pos, node.tag_name().name(), format!("attribute 'name': '{name}' is reserved"))),
+        Some(RESERVED) => Err(src.error(pos, tag, format!("attribute 'name': '{}' is reserved", clip(name)))),
         Some(first) => Err(src.error(
             pos,
-            node.tag_name().name(),
-            format!("attribute 'name': duplicate {what} name '{name}' (first on line {first})"),
+            tag,
+            format!("attribute 'name': duplicate {what} name '{}' (first on line {})", clip(name), src.line(first)),
         )),
+    }
+}
+
+/// The characters a user name of kind `what` may not contain: those of the
+/// names [`ModelBuilder`] generates in that namespace.
+fn reserved_chars(what: &str) -> &'static [char] {
+    match what {
+        "body" => RESERVED_IN_BODY_NAMES,
+        "joint" => RESERVED_IN_JOINT_NAMES,
+        _ => &[],
     }
 }
 
@@ -64,8 +92,6 @@ struct Walk<'s, 'a, 'input> {
     defaults: &'s Defaults<'a>,
     compiler: &'s Compiler,
     names: Names<'a>,
-    /// MuJoCo body ids so far (the world is 0), for naming unnamed bodies.
-    nbodies: usize,
 }
 
 /// Reads every `<worldbody>` into `builder`; returns the names seen (for the actuators).
@@ -76,9 +102,8 @@ pub(super) fn read_world<'a, 'input: 'a>(
     compiler: &Compiler,
     builder: &mut ModelBuilder,
 ) -> Result<Names<'a>, ModelError> {
-    let mut walk = Walk { src, defaults, compiler, names: Names::default(), nbodies: 1 };
-    // Line 0 marks a reserved name.
-    walk.names.bodies.insert("world", 0);
+    let mut walk = Walk { src, defaults, compiler, names: Names::default() };
+    walk.names.bodies.insert("world", RESERVED);
     // The world's own geoms and sites first, as MuJoCo numbers them, then the bodies.
     let mut top = Vec::new();
     for &section in sections {
@@ -164,7 +189,7 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
     ) -> Result<(usize, usize, Vec<Node<'a, 'input>>), ModelError> {
         let src = self.src;
         check_attributes(src, node, &schema::BODY, false)?;
-        let e = Elem::new(node, &[]);
+        let e = Elem::plain(node);
         if e.boolean(src, "mocap")? == Some(true) {
             return Err(e.attr_error_named(src, "mocap", "mocap bodies are not supported"));
         }
@@ -174,18 +199,12 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
             Some(attr) => self
                 .defaults
                 .find(attr.value)
-                .ok_or_else(|| e.attr_error(src, attr, format!("unknown default class '{}'", attr.value)))?,
+                .ok_or_else(|| e.attr_error(src, attr, format!("unknown default class '{}'", clip(attr.value))))?,
         };
-        let id = self.nbodies;
-        self.nbodies += 1;
-        let name = match e.text("name") {
-            Some(n) if !n.is_empty() => n.to_string(),
-            // The builder needs unique body names; MuJoCo's body id makes one.
-            _ => format!("body#{id}"),
-        };
-        if let Some(n) = e.text("name") {
-            register(src, &mut self.names.bodies, "body", n, node)?;
-        }
+        // An empty name makes the builder name the body after its MuJoCo body id.
+        let name = e.text("name").unwrap_or("");
+        register(src, &mut self.names.bodies, "body", name, node)?;
+        let name = name.to_string();
         let parent_from_body = orientation::pose(&e, src, self.compiler)?;
 
         let mut joints: Vec<JointSpec> = Vec::new();
@@ -242,6 +261,7 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         let name: &'a str = node.attribute("name").unwrap_or("");
         register(src, &mut self.names.joints, "joint", name, node)?;
         if !name.is_empty() {
+            stats::name_probes(1);
             self.names.joint_kinds.insert(name, spec.kind);
         }
         let free = spec.kind == JointKind::Free;

@@ -2,9 +2,10 @@
 //! element is read (angle units, Euler sequence, limits, inertia from geoms).
 
 use super::attrs::Elem;
+use super::limits::{self, Bound};
 use super::schema::{self, check_attributes, element_name};
 use super::source::Source;
-use crate::error::ModelError;
+use crate::error::{clip, ModelError};
 use crate::spatial::Vector3;
 use roxmltree::Node;
 
@@ -55,10 +56,19 @@ impl Compiler {
         }
     }
 
+    /// The range of angles as written in the file, in its unit.
+    pub fn angle_bound(&self) -> &'static Bound {
+        if self.degree {
+            &limits::ANGLE_DEG
+        } else {
+            &limits::ANGLE_RAD
+        }
+    }
+
     /// Applies one `<compiler>` element (MuJoCo merges all of them, in order).
     pub fn read(&mut self, src: &Source<'_, '_>, node: Node<'_, '_>) -> Result<(), ModelError> {
         check_attributes(src, node, &schema::COMPILER, false)?;
-        let e = Elem::new(node, &[]);
+        let e = Elem::plain(node);
         if let Some(degree) = e.keyword(src, "angle", &[("degree", true), ("radian", false)])? {
             self.degree = degree;
         }
@@ -132,14 +142,24 @@ impl Options {
     /// Applies one `<option>` element.
     pub fn read(&mut self, src: &Source<'_, '_>, node: Node<'_, '_>) -> Result<(), ModelError> {
         check_attributes(src, node, &schema::OPTION, false)?;
-        let e = Elem::new(node, &[]);
-        if let Some(g) = e.numbers::<3>(src, "gravity")? {
-            self.gravity = Vector3::from(g);
+        let e = Elem::plain(node);
+        if let Some(g) = e.bounded::<3>(src, "gravity", &limits::GRAVITY)? {
+            let g = Vector3::from(g);
+            // The components are bounded, so the norm cannot overflow.
+            if g.norm() > limits::GRAVITY.hi {
+                return Err(e.attr_error_named(
+                    src,
+                    "gravity",
+                    format!("its norm {} m/s² is above {} m/s² (see docs/limits.md)", g.norm(), limits::GRAVITY.hi),
+                ));
+            }
+            self.gravity = g;
         }
         if let Some(dt) = e.number(src, "timestep")? {
             if dt <= 0.0 {
                 return Err(e.attr_error_named(src, "timestep", format!("must be positive, got {dt}")));
             }
+            e.bounded_number(src, "timestep", &limits::TIMESTEP)?;
             self.timestep = dt;
         }
         e.require_zero(src, "wind", "wind")?;
@@ -156,12 +176,12 @@ impl Options {
 }
 
 fn read_flag(src: &Source<'_, '_>, node: Node<'_, '_>) -> Result<(), ModelError> {
-    let e = Elem::new(node, &[]);
+    let e = Elem::plain(node);
     for attr in node.attributes() {
         let name = attr.name();
         let must_enable = schema::FLAG_MUST_ENABLE.contains(&name);
         if !must_enable && !schema::FLAG_IGNORED.contains(&name) {
-            return Err(src.error(attr.range().start, "flag", format!("attribute '{name}' is not supported")));
+            return Err(src.error(attr.range().start, "flag", format!("attribute '{}' is not supported", clip(name))));
         }
         let enabled = e.keyword(src, name, &[("enable", true), ("disable", false)])?;
         if must_enable && enabled == Some(false) {

@@ -6,12 +6,21 @@
 //! nearest enclosing body that has one, else `main`; its own attributes win.
 //! Values are kept as written, with their position, so that an error in an
 //! inherited value points at the `<default>` that set it.
+//!
+//! Cost is linear in the file: each attribute written in a `<default>` is
+//! stored once, and a class refers, per element kind, to a resolved table
+//! (the effective value of each attribute name, at most one per name the
+//! schema knows) shared with its parent unless it sets values of that kind
+//! itself. An element copies one table, whatever the depth of its class.
 
-use super::attrs::Attr;
+use super::attrs::{Attr, Inherited, Overlay};
+use super::limits::{self, Bound};
 use super::schema::{self, check_attributes, element_name, Rules};
 use super::source::Source;
-use crate::error::ModelError;
+use super::stats;
+use crate::error::{clip, ModelError};
 use roxmltree::Node;
+use std::collections::HashMap;
 
 /// The element kinds that take defaults.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +54,24 @@ impl Kind {
     fn index(self) -> usize {
         self as usize
     }
+
+    /// The attribute whose values overlay entry by entry along the class
+    /// chain, with its number of entries and range.
+    fn overlay(self) -> Option<(&'static str, usize, &'static Bound)> {
+        match self {
+            Kind::Joint => None,
+            Kind::Geom | Kind::Site => Some(("size", 3, &limits::LENGTH)),
+            Kind::Motor => Some(("gear", 6, &limits::GEAR)),
+        }
+    }
+}
+
+/// The values one class gives to one element kind.
+#[derive(Clone, Default)]
+struct Table<'a> {
+    /// Indices into [`Defaults::arena`], ascending, at most one per attribute name.
+    indices: Vec<u32>,
+    overlay: Option<Overlay<'a>>,
 }
 
 const DEFAULT: Rules = Rules { supported: &["class"], ignored: &[], not_in_default: &[] };
@@ -55,21 +82,39 @@ pub(super) const MAIN: usize = 0;
 /// All default classes; index 0 is `main`.
 pub(super) struct Defaults<'a> {
     names: Vec<&'a str>,
-    /// Per class, per [`Kind`], the inherited-then-own attribute values.
-    attrs: Vec<[Vec<Attr<'a>>; 4]>,
+    by_name: HashMap<&'a str, usize>,
+    /// Every attribute written in a `<default>`, in reading order.
+    arena: Vec<Attr<'a>>,
+    /// Resolved tables; 0 is the empty one.
+    tables: Vec<Table<'a>>,
+    /// Per class, per [`Kind`], its table.
+    class_tables: Vec<[usize; 4]>,
 }
 
 impl<'a> Defaults<'a> {
     pub fn new() -> Self {
-        Defaults { names: vec!["main"], attrs: vec![Default::default()] }
+        Defaults {
+            names: vec!["main"],
+            by_name: HashMap::from([("main", MAIN)]),
+            arena: Vec::new(),
+            tables: vec![Table::default()],
+            class_tables: vec![[0; 4]],
+        }
     }
 
-    pub fn attrs(&self, class: usize, kind: Kind) -> &[Attr<'a>] {
-        self.attrs.get(class).map(|a| a[kind.index()].as_slice()).unwrap_or(&[])
+    /// What an element of `kind` in `class` inherits.
+    pub fn inherited(&self, class: usize, kind: Kind) -> Inherited<'_, 'a> {
+        let table = self.class_tables.get(class).and_then(|t| self.tables.get(t[kind.index()]));
+        Inherited {
+            arena: &self.arena,
+            indices: table.map_or(&[], |t| t.indices.as_slice()),
+            overlay: table.and_then(|t| t.overlay.as_ref()),
+        }
     }
 
     pub fn find(&self, name: &str) -> Option<usize> {
-        self.names.iter().position(|n| *n == name)
+        stats::name_probes(1);
+        self.by_name.get(name).copied()
     }
 
     /// The class an element uses: its own `class`, else `inherited` (the body's childclass or main).
@@ -78,7 +123,11 @@ impl<'a> Defaults<'a> {
             None => Ok(inherited),
             Some(name) => self.find(name).ok_or_else(|| {
                 let pos = node.attribute_node("class").map_or(node.range().start, |a| a.range().start);
-                src.error(pos, node.tag_name().name(), format!("attribute 'class': unknown default class '{name}'"))
+                src.error(
+                    pos,
+                    node.tag_name().name(),
+                    format!("attribute 'class': unknown default class '{}'", clip(name)),
+                )
             }),
         }
     }
@@ -90,7 +139,6 @@ impl<'a> Defaults<'a> {
         while let Some((node, parent)) = stack.pop() {
             check_attributes(src, node, &DEFAULT, false)?;
             let class = self.open_class(src, node, parent)?;
-            let class_name = self.names.get(class).copied().unwrap_or("main");
             let mut seen = [false; 4];
             let mut nested = Vec::new();
             for child in node.children().filter(|n| n.is_element()) {
@@ -102,9 +150,7 @@ impl<'a> Defaults<'a> {
                         return Err(src.node_error(child, "a default class may hold only one element of each kind"));
                     }
                     check_attributes(src, child, kind.rules(), true)?;
-                    if let Some(list) = self.attrs.get_mut(class) {
-                        list[kind.index()].extend(Attr::of_node(child, Some(class_name)));
-                    }
+                    self.set(class, kind, child);
                 } else if !schema::IGNORED_DEFAULT_CHILDREN.contains(&tag) {
                     return Err(src.node_error(
                         child,
@@ -115,6 +161,30 @@ impl<'a> Defaults<'a> {
             stack.extend(nested.into_iter().rev().map(|n| (n, Some(class))));
         }
         Ok(())
+    }
+
+    /// Adds the attributes of `node` (a `<default>` child of `kind`) to `class`:
+    /// a new table, so that classes that copied the old one keep it.
+    fn set<'input: 'a>(&mut self, class: usize, kind: Kind, node: Node<'a, 'input>) {
+        let (Some(&class_name), Some(tables)) = (self.names.get(class), self.class_tables.get(class)) else { return };
+        let mut table = self.tables.get(tables[kind.index()]).cloned().unwrap_or_default();
+        stats::attr_copies(table.indices.len());
+        for attr in Attr::of_node(node, Some(class_name)) {
+            let arena = &self.arena;
+            table.indices.retain(|&i| !matches!(arena.get(i as usize), Some(a) if a.name == attr.name));
+            stats::name_probes(table.indices.len());
+            if let Some((name, n, bound)) = kind.overlay().filter(|(name, _, _)| *name == attr.name) {
+                table.overlay.get_or_insert_with(|| Overlay::new(name)).apply(&attr, n, bound);
+            }
+            table.indices.push(self.arena.len() as u32);
+            self.arena.push(attr);
+            stats::attr_copies(1);
+        }
+        self.tables.push(table);
+        let index = self.tables.len() - 1;
+        if let Some(t) = self.class_tables.get_mut(class) {
+            t[kind.index()] = index;
+        }
     }
 
     /// The class a `<default>` element defines: `main` at top level, else a new copy of its parent.
@@ -134,12 +204,15 @@ impl<'a> Defaults<'a> {
         if name.is_empty() {
             return Err(src.node_error(node, "a nested <default> needs a non-empty 'class'"));
         }
-        if self.find(name).is_some() {
-            return Err(src.node_error(node, format!("default class '{name}' is defined twice")));
+        stats::name_probes(1);
+        if self.by_name.contains_key(name) {
+            return Err(src.node_error(node, format!("default class '{}' is defined twice", clip(name))));
         }
-        let inherited = self.attrs.get(parent).cloned().unwrap_or_default();
+        let tables = self.class_tables.get(parent).copied().unwrap_or([0; 4]);
         self.names.push(name);
-        self.attrs.push(inherited);
-        Ok(self.names.len() - 1)
+        self.class_tables.push(tables);
+        let class = self.names.len() - 1;
+        self.by_name.insert(name, class);
+        Ok(class)
     }
 }

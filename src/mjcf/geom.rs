@@ -4,11 +4,12 @@
 use super::attrs::Elem;
 use super::compiler::Compiler;
 use super::defaults::{Defaults, Kind};
+use super::limits;
 use super::inertia::{geom_principal_inertia, geom_volume, is_finite};
 use super::orientation::{self, from_to};
 use super::schema::{self, check_attributes, ORIENTATION};
 use super::source::Source;
-use crate::error::ModelError;
+use crate::error::{clip, ModelError};
 use crate::model::GeomShape;
 use crate::spatial::{Inertia, Matrix3, Transform, Vector3};
 use roxmltree::Node;
@@ -67,7 +68,7 @@ fn geom_kind(e: &Elem<'_>, src: &Source<'_, '_>, what: &str) -> Result<GeomKind,
             "type",
             format!(
                 "{what} type '{}' is not supported (plane, sphere, capsule, cylinder, box)",
-                e.text("type").unwrap_or("")
+                clip(e.text("type").unwrap_or(""))
             ),
         )),
     }
@@ -83,7 +84,7 @@ fn pose_and_size(
     kind: Option<GeomKind>,
     mut size: [f64; 3],
 ) -> Result<(Transform, [f64; 3]), ModelError> {
-    let Some(fromto) = e.numbers::<6>(src, "fromto")? else {
+    let Some(fromto) = e.bounded::<6>(src, "fromto", &limits::LENGTH)? else {
         return Ok((orientation::pose(e, src, compiler)?, size));
     };
     if !matches!(kind, Some(GeomKind::Capsule | GeomKind::Cylinder | GeomKind::Box) | None) {
@@ -129,9 +130,9 @@ pub(super) fn read_geom<'a, 'input: 'a>(
 ) -> Result<ParsedGeom<'a>, ModelError> {
     check_attributes(src, node, &schema::GEOM, false)?;
     let class = defaults.class_of(src, node, class)?;
-    let e = Elem::new(node, defaults.attrs(class, Kind::Geom));
+    let e = Elem::new(node, defaults.inherited(class, Kind::Geom));
     let kind = geom_kind(&e, src, "geom")?;
-    let size = e.overlay::<3>(src, "size", [0.0; 3])?;
+    let size = e.overlay::<3>(src, "size", [0.0; 3], &limits::LENGTH)?;
     let (body_from_geom, size) = pose_and_size(&e, src, compiler, Some(kind), size)?;
     check_size(&e, src, kind, size)?;
     if e.boolean(src, "shellinertia")? == Some(true) {
@@ -149,11 +150,10 @@ pub(super) fn read_geom<'a, 'input: 'a>(
         GeomKind::Cylinder => GeomShape::Cylinder { radius: size[0], half_length: size[1] },
         GeomKind::Box => GeomShape::Box { half_extents: Vector3::from(size) },
     };
-    let density = e.non_negative(src, "density", 1000.0)?;
+    let density = e.non_negative(src, "density", 1000.0, &limits::DENSITY)?;
     let mass = match e.number(src, "mass")? {
         None => density * geom_volume(kind, size),
-        Some(m) if m >= 0.0 => m,
-        Some(m) => return Err(e.attr_error_named(src, "mass", format!("must not be negative, got {m}"))),
+        Some(_) => e.non_negative(src, "mass", 0.0, &limits::MASS)?,
     };
     let group = e.integers::<1>(src, "group")?.map_or(0, |[g]| g);
     let (lo, hi) = compiler.inertia_group_range;
@@ -178,14 +178,14 @@ pub(super) fn read_site<'a, 'input: 'a>(
 ) -> Result<(&'a str, Transform), ModelError> {
     check_attributes(src, node, &schema::SITE, false)?;
     let class = defaults.class_of(src, node, class)?;
-    let e = Elem::new(node, defaults.attrs(class, Kind::Site));
+    let e = Elem::new(node, defaults.inherited(class, Kind::Site));
     // Sites may be any primitive but a plane; an ellipsoid is fine since no shape is kept.
     let kind = match e.text("type").map(str::trim) {
         Some("ellipsoid") => None,
         Some("plane") => return Err(e.attr_error_named(src, "type", "a site cannot be a plane")),
         _ => Some(geom_kind(&e, src, "site")?),
     };
-    let size = e.overlay::<3>(src, "size", [0.005; 3])?;
+    let size = e.overlay::<3>(src, "size", [0.005; 3], &limits::LENGTH)?;
     let (pose, size) = pose_and_size(&e, src, compiler, kind, size)?;
     check_size(&e, src, kind.unwrap_or(GeomKind::Box), size)?;
     Ok((e.text("name").unwrap_or(""), pose))

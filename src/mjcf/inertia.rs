@@ -4,6 +4,7 @@
 use super::attrs::Elem;
 use super::compiler::Compiler;
 use super::geom::GeomKind;
+use super::limits;
 use super::orientation;
 use super::schema::{self, check_attributes, check_exclusive, ORIENTATION};
 use super::source::Source;
@@ -99,13 +100,13 @@ pub(super) fn read_inertial(
     let mut group = ORIENTATION.to_vec();
     group.push("fullinertia");
     check_exclusive(src, node, &group)?;
-    let e = Elem::new(node, &[]);
+    let e = Elem::plain(node);
     // Both are required by MuJoCo.
-    let pos = e.numbers::<3>(src, "pos")?.ok_or_else(|| e.error(src, "attribute 'pos' is required"))?;
-    let mass = e.number(src, "mass")?.ok_or_else(|| e.error(src, "attribute 'mass' is required"))?;
-    if mass < 0.0 {
-        return Err(e.attr_error_named(src, "mass", format!("must not be negative, got {mass}")));
+    let pos = e.bounded::<3>(src, "pos", &limits::LENGTH)?.ok_or_else(|| e.error(src, "attribute 'pos' is required"))?;
+    if e.get("mass").is_none() {
+        return Err(e.error(src, "attribute 'mass' is required"));
     }
+    let mass = e.non_negative(src, "mass", 0.0, &limits::MASS)?;
     let diag = e.numbers::<3>(src, "diaginertia")?;
     let full = e.numbers::<6>(src, "fullinertia")?;
     let inertia_com = match (diag, full) {
@@ -121,11 +122,13 @@ pub(super) fn read_inertial(
                     format!("must not be negative, got {:?}", d.as_slice()),
                 ));
             }
+            e.bounded::<3>(src, "diaginertia", &limits::INERTIA)?;
             check_principal(mass, &d).map_err(|m| e.attr_error_named(src, "diaginertia", m))?;
             let r = orientation::rotation(&e, src, compiler)?;
             r * Matrix3::from_diagonal(&d) * r.transpose()
         }
         (None, Some([ixx, iyy, izz, ixy, ixz, iyz])) => {
+            e.bounded::<6>(src, "fullinertia", &limits::INERTIA)?;
             let m = Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz);
             let eig = principal_moments(&m)
                 .ok_or_else(|| e.attr_error_named(src, "fullinertia", "the eigenvalues could not be computed"))?;

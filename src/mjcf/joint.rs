@@ -3,6 +3,7 @@
 use super::attrs::{Elem, Limited};
 use super::compiler::Compiler;
 use super::defaults::{Defaults, Kind};
+use super::limits;
 use super::schema::{self, check_attributes};
 use super::source::Source;
 use crate::error::ModelError;
@@ -66,7 +67,9 @@ fn hinge_axis(e: &Elem<'_>, src: &Source<'_, '_>) -> Result<Vector3<f64>, ModelE
         return Err(e.attr_error_named(src, "axis", "the axis is zero"));
     }
     if (norm - 1.0).abs() > AXIS_TOLERANCE {
-        let u = axis / norm;
+        // Scaled by the largest component first, so that a huge axis still gives its direction.
+        let scaled = axis / axis.amax();
+        let u = scaled / scaled.norm();
         return Err(e.attr_error_named(
             src,
             "axis",
@@ -100,7 +103,7 @@ pub(super) fn read_joint<'a, 'input: 'a>(
 ) -> Result<JointSpec, ModelError> {
     check_attributes(src, node, &schema::JOINT, false)?;
     let class = defaults.class_of(src, node, class)?;
-    let e = Elem::new(node, defaults.attrs(class, Kind::Joint));
+    let e = Elem::new(node, defaults.inherited(class, Kind::Joint));
     let ty = e.keyword(src, "type", &TYPES)?.unwrap_or(Type::Hinge);
     let kind = match ty {
         Type::Slide => return Err(e.attr_error_named(src, "type", "slide joints are not supported")),
@@ -111,9 +114,9 @@ pub(super) fn read_joint<'a, 'input: 'a>(
     e.require_zero(src, "stiffness", "joint stiffness")?;
     e.require_zero(src, "frictionloss", "joint friction loss")?;
     let mut spec = JointSpec::new(e.text("name").unwrap_or(""), kind);
-    spec.damping = e.non_negative(src, "damping", 0.0)?;
-    spec.armature = e.non_negative(src, "armature", 0.0)?;
-    let range = e.numbers::<2>(src, "range")?;
+    spec.damping = e.non_negative(src, "damping", 0.0, &limits::DAMPING)?;
+    spec.armature = e.non_negative(src, "armature", 0.0, &limits::ARMATURE)?;
+    let range = e.bounded::<2>(src, "range", compiler.angle_bound())?;
     match ty {
         Type::Free => {
             // MuJoCo puts a free joint at the body origin and never limits it.
@@ -122,7 +125,7 @@ pub(super) fn read_joint<'a, 'input: 'a>(
             }
         }
         Type::Ball => {
-            spec.anchor = Vector3::from(e.numbers::<3>(src, "pos")?.unwrap_or([0.0; 3]));
+            spec.anchor = Vector3::from(e.bounded::<3>(src, "pos", &limits::LENGTH)?.unwrap_or([0.0; 3]));
             // A ball limit bounds the rotation angle (range = "0 max"); it is checked as MuJoCo
             // does, but not kept: JointSpec limits are hinge limits.
             let limits = resolve_limited(&e, src, compiler, "limited", "range", range)?;
@@ -131,10 +134,10 @@ pub(super) fn read_joint<'a, 'input: 'a>(
             }
         }
         Type::Hinge => {
-            spec.anchor = Vector3::from(e.numbers::<3>(src, "pos")?.unwrap_or([0.0; 3]));
+            spec.anchor = Vector3::from(e.bounded::<3>(src, "pos", &limits::LENGTH)?.unwrap_or([0.0; 3]));
             let limits = resolve_limited(&e, src, compiler, "limited", "range", range)?;
             spec.range = limits.map(|(lo, hi)| (compiler.angle(lo), compiler.angle(hi)));
-            spec.reference = compiler.angle(e.number(src, "ref")?.unwrap_or(0.0));
+            spec.reference = compiler.angle(e.bounded_number(src, "ref", compiler.angle_bound())?.unwrap_or(0.0));
         }
         Type::Slide => {}
     }
@@ -144,7 +147,7 @@ pub(super) fn read_joint<'a, 'input: 'a>(
 /// A `<freejoint>`: MuJoCo applies no defaults to it.
 pub(super) fn read_freejoint(src: &Source<'_, '_>, node: Node<'_, '_>) -> Result<JointSpec, ModelError> {
     check_attributes(src, node, &schema::FREEJOINT, false)?;
-    let e = Elem::new(node, &[]);
+    let e = Elem::plain(node);
     if e.keyword(src, "align", &[("false", false), ("auto", false), ("true", true)])? == Some(true) {
         return Err(e.attr_error_named(
             src,

@@ -28,15 +28,18 @@ mod geom;
 mod inertia;
 mod joint;
 mod orientation;
+mod limits;
 mod schema;
 mod source;
+pub(crate) mod stats;
 
-use crate::error::ModelError;
+use crate::error::{clip_long_runs, ModelError};
 use crate::model::{Model, ModelBuilder};
 use compiler::{Compiler, Options};
 use defaults::Defaults;
 use schema::{check_attributes, element_name};
 use source::Source;
+pub use stats::LoadStats;
 
 /// MuJoCo's name for a model without a `model` attribute.
 const DEFAULT_MODEL_NAME: &str = "MuJoCo Model";
@@ -47,7 +50,7 @@ const SECTIONS: [&str; 5] = ["compiler", "option", "default", "worldbody", "actu
 /// Loads a model from MJCF text; `file_name` is used in error messages only.
 pub fn load_str(xml: &str, file_name: &str) -> Result<Model, ModelError> {
     let doc = roxmltree::Document::parse(xml)
-        .map_err(|e| ModelError::Xml { file: file_name.to_string(), message: e.to_string() })?;
+        .map_err(|e| ModelError::Xml { file: file_name.to_string(), message: clip_long_runs(&e.to_string()) })?;
     let src = Source { file: file_name, doc: &doc };
     let root = doc.root_element();
     if element_name(&src, root)? != "mujoco" {
@@ -100,6 +103,14 @@ pub fn load_str(xml: &str, file_name: &str) -> Result<Model, ModelError> {
         ModelError::Invalid(message) => ModelError::Invalid(format!("{file_name}: {message}")),
         other => other,
     })
+}
+
+/// [`load_str`], with the work it did: for tests that check that the
+/// loader's cost grows linearly with the input.
+pub fn load_str_with_stats(xml: &str, file_name: &str) -> (Result<Model, ModelError>, LoadStats) {
+    stats::take();
+    let result = load_str(xml, file_name);
+    (result, stats::take())
 }
 
 /// Loads a model from an MJCF file (read errors are reported as [`ModelError::Xml`]).

@@ -5,9 +5,10 @@
 
 use super::attrs::Elem;
 use super::compiler::Compiler;
+use super::limits;
 use super::schema::ORIENTATION;
 use super::source::Source;
-use crate::error::ModelError;
+use crate::error::{clip, ModelError};
 use crate::spatial::{Transform, Vector3};
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
 
@@ -17,7 +18,22 @@ const EPS: f64 = 1e-14;
 /// `v / |v|`, or `None` if `v` is (nearly) zero.
 fn normalized(v: Vector3<f64>) -> Option<Vector3<f64>> {
     let n2 = v.norm_squared();
-    (n2 >= EPS).then(|| v / n2.sqrt())
+    if n2.is_finite() {
+        return (n2 >= EPS).then(|| v / n2.sqrt());
+    }
+    // |v|² overflows: divide by the largest component first (only a direction is wanted).
+    let scaled = v / v.amax();
+    Some(scaled / scaled.norm())
+}
+
+/// The unit quaternion along `q`, or `None` if `q` is (nearly) zero.
+fn unit_quaternion(q: Quaternion<f64>) -> Option<UnitQuaternion<f64>> {
+    let n2 = q.norm_squared();
+    if n2.is_finite() {
+        return (n2 >= EPS).then(|| UnitQuaternion::from_quaternion(q));
+    }
+    // |q|² overflows: divide by the largest component first (only a rotation is wanted).
+    Some(UnitQuaternion::from_quaternion(q / q.coords.amax()))
 }
 
 /// The rotation given by the element's orientation attribute (identity if none).
@@ -27,14 +43,15 @@ pub(super) fn rotation(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) 
     let quat = match attr.name {
         "quat" => {
             let [w, x, y, z] = e.numbers::<4>(src, "quat")?.unwrap_or([1.0, 0.0, 0.0, 0.0]);
-            let q = Quaternion::new(w, x, y, z);
-            if q.norm_squared() < EPS {
-                return Err(fail("the quaternion is zero"));
-            }
-            UnitQuaternion::from_quaternion(q)
+            unit_quaternion(Quaternion::new(w, x, y, z)).ok_or_else(|| fail("the quaternion is zero"))?
         }
         "axisangle" => {
             let [x, y, z, a] = e.numbers::<4>(src, "axisangle")?.unwrap_or([0.0, 0.0, 1.0, 0.0]);
+            let bound = compiler.angle_bound();
+            if !bound.contains(a) {
+                let written = attr.value.split_whitespace().nth(3).unwrap_or("");
+                return Err(fail(&format!("the angle {}", bound.violation(format_args!("'{}'", clip(written))))));
+            }
             let axis = normalized(Vector3::new(x, y, z)).ok_or_else(|| fail("the axis is zero"))?;
             let half = compiler.angle(a) / 2.0;
             UnitQuaternion::from_quaternion(Quaternion::from_parts(half.cos(), axis * half.sin()))
@@ -42,8 +59,12 @@ pub(super) fn rotation(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) 
         "xyaxes" => {
             let v = e.numbers::<6>(src, "xyaxes")?.unwrap_or([1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
             let x = normalized(Vector3::new(v[0], v[1], v[2])).ok_or_else(|| fail("the x axis is zero"))?;
-            // Gram-Schmidt: y is made orthogonal to x, as MuJoCo does.
-            let y_raw = Vector3::new(v[3], v[4], v[5]);
+            // Gram-Schmidt: y is made orthogonal to x, as MuJoCo does. A y so large that
+            // the projection could overflow is scaled first (only its direction counts).
+            let mut y_raw = Vector3::new(v[3], v[4], v[5]);
+            if !y_raw.norm_squared().is_finite() {
+                y_raw /= y_raw.amax();
+            }
             let y = normalized(y_raw - x * x.dot(&y_raw))
                 .ok_or_else(|| fail("the y axis is zero or parallel to the x axis"))?;
             let z = x.cross(&y);
@@ -56,7 +77,7 @@ pub(super) fn rotation(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) 
             z_to_quat(v)
         }
         _ => {
-            let angles = e.numbers::<3>(src, "euler")?.unwrap_or([0.0; 3]);
+            let angles = e.bounded::<3>(src, "euler", compiler.angle_bound())?.unwrap_or([0.0; 3]);
             euler_quat(angles.map(|a| compiler.angle(a)), compiler.eulerseq)
         }
     };
@@ -65,7 +86,7 @@ pub(super) fn rotation(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) 
 
 /// `pos` and orientation of the element's frame in its parent.
 pub(super) fn pose(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) -> Result<Transform, ModelError> {
-    let pos = e.numbers::<3>(src, "pos")?.unwrap_or([0.0; 3]);
+    let pos = e.bounded::<3>(src, "pos", &limits::LENGTH)?.unwrap_or([0.0; 3]);
     Ok(Transform::new(rotation(e, src, compiler)?, Vector3::from(pos)))
 }
 

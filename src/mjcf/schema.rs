@@ -4,7 +4,7 @@
 //! these tables.
 
 use super::source::Source;
-use crate::error::ModelError;
+use crate::error::{clip, ModelError};
 use roxmltree::Node;
 
 /// The attributes of one element kind.
@@ -235,13 +235,13 @@ pub(super) fn check_attributes(
     for attr in node.attributes() {
         let name = attr.name();
         if attr.namespace().is_some() {
-            return Err(src.error(attr.range().start, tag, format!("namespaced attribute '{name}' is not supported")));
+            return Err(src.error(attr.range().start, tag, format!("namespaced attribute '{}' is not supported", clip(name))));
         }
         if !rules.allows(name, in_default) {
             let message = if in_default && rules.allows(name, false) {
-                format!("attribute '{name}' cannot be set in a <default> class")
+                format!("attribute '{}' cannot be set in a <default> class", clip(name))
             } else {
-                format!("attribute '{name}' is not supported (see docs/mjcf-subset.md)")
+                format!("attribute '{}' is not supported (see docs/mjcf-subset.md)", clip(name))
             };
             return Err(src.error(attr.range().start, tag, message));
         }

@@ -1,8 +1,21 @@
 //! Building a [`Model`] from MJCF-like bodies (MuJoCo semantics).
+//!
+//! Names the builder generates cannot collide with names it is given: an
+//! unnamed body is `body#N` (N its MuJoCo body id), the massless links of a
+//! body `B` with several joints are `B:J` (J the joint's name, or `#K` for
+//! its K-th joint if unnamed), and given body names may not contain `:` or
+//! `#`, nor joint names `#`.
 
 use super::{Actuator, Body, Frame, Geom, GeomShape, Joint, JointKind, Model};
-use crate::error::ModelError;
+use crate::error::{clip, ModelError};
+use crate::mjcf::stats;
 use crate::spatial::{Inertia, Transform, Vector3};
+use std::collections::{HashMap, HashSet};
+
+/// Characters a given body name may not contain: they mark generated names.
+pub const RESERVED_IN_BODY_NAMES: &[char] = &[':', '#'];
+/// Characters a given joint name may not contain (`#K` names an unnamed joint's link).
+pub const RESERVED_IN_JOINT_NAMES: &[char] = &['#'];
 
 /// A joint as MJCF declares it, inside its body.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,6 +76,12 @@ pub struct ModelBuilder {
     nv: usize,
     gravity: Vector3<f64>,
     timestep: f64,
+    /// Every MJCF body name (given or generated), for duplicate checks; chain
+    /// links need none, their names contain a character given names may not.
+    body_names: HashSet<String>,
+    /// Joint name to the model body that carries it.
+    joint_bodies: HashMap<String, usize>,
+    site_names: HashSet<String>,
 }
 
 const WORLD: usize = 0;
@@ -104,6 +123,9 @@ impl ModelBuilder {
             nv: 0,
             gravity: Vector3::new(0.0, 0.0, -9.81),
             timestep: 0.002,
+            body_names: HashSet::from(["world".to_string()]),
+            joint_bodies: HashMap::new(),
+            site_names: HashSet::new(),
         }
     }
 
@@ -123,17 +145,60 @@ impl ModelBuilder {
     }
 
     /// Adds an MJCF body under the MJCF body `parent` (a handle, 0 = world) and returns its handle.
-    pub fn add_body(&mut self, parent: usize, spec: BodySpec) -> Result<usize, ModelError> {
+    /// An empty name is replaced by `body#N`, N being the MuJoCo body id (the handle).
+    pub fn add_body(&mut self, parent: usize, mut spec: BodySpec) -> Result<usize, ModelError> {
         let parent_placed = self.handle(parent)?;
-        if self.frames.iter().any(|f| f.name == spec.name) {
-            return Err(ModelError::Invalid(format!("duplicate body name '{}'", spec.name)));
+        if spec.name.is_empty() {
+            spec.name = format!("body#{}", self.placed.len());
+        } else if let Some(c) = RESERVED_IN_BODY_NAMES.iter().find(|c| spec.name.contains(**c)) {
+            return Err(ModelError::Invalid(format!(
+                "body name '{}' contains '{c}', which is reserved for generated names",
+                clip(&spec.name)
+            )));
+        }
+        if let Some(js) = spec.joints.iter().find(|js| js.name.contains(RESERVED_IN_JOINT_NAMES)) {
+            return Err(ModelError::Invalid(format!(
+                "body '{}': joint name '{}' contains '#', which is reserved for generated names",
+                clip(&spec.name),
+                clip(&js.name)
+            )));
+        }
+        // Every name this body adds (its chain links' and its own) must be new.
+        let njoints = spec.joints.len();
+        let link_names: Vec<String> = spec
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(j, js)| {
+                if j + 1 == njoints {
+                    spec.name.clone()
+                } else if js.name.is_empty() {
+                    format!("{}:#{j}", spec.name)
+                } else {
+                    format!("{}:{}", spec.name, js.name)
+                }
+            })
+            .collect();
+        stats::name_probes(1);
+        if self.body_names.contains(&spec.name) {
+            return Err(ModelError::Invalid(format!("duplicate body name '{}'", clip(&spec.name))));
+        }
+        for (j, js) in spec.joints.iter().enumerate() {
+            self.check_joint(parent, &spec, js)?;
+            let later = spec.joints[j + 1..].iter().any(|other| !js.name.is_empty() && other.name == js.name);
+            if later {
+                return Err(ModelError::Invalid(format!(
+                    "body '{}', joint '{}': duplicate joint name",
+                    clip(&spec.name),
+                    clip(&js.name)
+                )));
+            }
         }
         // The MJCF body's frame expressed in the parent's model body.
         let mut link = parent_placed.link;
         let mut link_from_body = parent_placed.link_from_body * spec.parent_from_body;
-        let njoints = spec.joints.len();
-        for (j, js) in spec.joints.iter().enumerate() {
-            self.check_joint(parent, &spec, js)?;
+        self.body_names.insert(spec.name.clone());
+        for (js, name) in spec.joints.iter().zip(link_names) {
             let (parent_from_joint, anchor) = match js.kind {
                 JointKind::Free => {
                     // MuJoCo: the free joint's qpos is the body's pose in the world.
@@ -151,13 +216,6 @@ impl ModelBuilder {
                     self.qpos0.push(js.reference);
                     (link_from_body * Transform::from_translation(js.anchor), js.anchor)
                 }
-            };
-            let name = if j + 1 == njoints {
-                spec.name.clone()
-            } else if js.name.is_empty() {
-                format!("{}:joint{j}", spec.name)
-            } else {
-                format!("{}:{}", spec.name, js.name)
             };
             let idx_q = self.qpos0.len() - js.kind.nq();
             self.bodies.push(Body {
@@ -178,6 +236,9 @@ impl ModelBuilder {
             });
             self.nv += js.kind.nv();
             link = self.bodies.len() - 1;
+            if !js.name.is_empty() {
+                self.joint_bodies.insert(js.name.clone(), link);
+            }
             // The body frame seen from the new joint frame: the joint sits at `anchor`.
             link_from_body = Transform::from_translation(-anchor);
         }
@@ -188,8 +249,11 @@ impl ModelBuilder {
     }
 
     fn check_joint(&self, parent: usize, spec: &BodySpec, js: &JointSpec) -> Result<(), ModelError> {
-        let at = |m: String| ModelError::Invalid(format!("body '{}', joint '{}': {m}", spec.name, js.name));
-        if self.bodies.iter().any(|b| !js.name.is_empty() && b.joint.name == js.name) {
+        let at = |m: String| {
+            ModelError::Invalid(format!("body '{}', joint '{}': {m}", clip(&spec.name), clip(&js.name)))
+        };
+        stats::name_probes(1);
+        if !js.name.is_empty() && self.joint_bodies.contains_key(&js.name) {
             return Err(at("duplicate joint name".into()));
         }
         match js.kind {
@@ -223,8 +287,9 @@ impl ModelBuilder {
     pub fn add_site(&mut self, body: usize, name: impl Into<String>, body_from_site: Transform) -> Result<(), ModelError> {
         let p = self.handle(body)?;
         let name = name.into();
-        if !name.is_empty() && self.sites.iter().any(|s| s.name == name) {
-            return Err(ModelError::Invalid(format!("duplicate site name '{name}'")));
+        stats::name_probes(1);
+        if !name.is_empty() && !self.site_names.insert(name.clone()) {
+            return Err(ModelError::Invalid(format!("duplicate site name '{}'", clip(&name))));
         }
         self.sites.push(Frame { name, body: p.link, body_from_frame: p.link_from_body * body_from_site });
         Ok(())
@@ -263,25 +328,25 @@ impl ModelBuilder {
         force_range: Option<(f64, f64)>,
     ) -> Result<(), ModelError> {
         let name = name.into();
-        let body = self
-            .bodies
-            .iter()
-            .skip(1)
-            .position(|b| b.joint.name == joint)
-            .map(|i| i + 1)
-            .ok_or_else(|| ModelError::Invalid(format!("motor '{name}': unknown joint '{joint}'")))?;
+        stats::name_probes(1);
+        let body = self.joint_bodies.get(joint).copied().ok_or_else(|| {
+            ModelError::Invalid(format!("motor '{}': unknown joint '{}'", clip(&name), clip(joint)))
+        })?;
         if self.bodies[body].joint.kind == JointKind::Free {
-            return Err(ModelError::Invalid(format!("motor '{name}': free joints cannot be actuated")));
+            return Err(ModelError::Invalid(format!("motor '{}': free joints cannot be actuated", clip(&name))));
         }
         for (what, r) in [("ctrlrange", ctrl_range), ("forcerange", force_range)] {
             if let Some((lo, hi)) = r {
                 if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
-                    return Err(ModelError::Invalid(format!("motor '{name}': {what} must be finite with lower <= upper")));
+                    return Err(ModelError::Invalid(format!(
+                        "motor '{}': {what} must be finite with lower <= upper",
+                        clip(&name)
+                    )));
                 }
             }
         }
         if !gear.iter().all(|g| g.is_finite()) {
-            return Err(ModelError::Invalid(format!("motor '{name}': gear must be finite")));
+            return Err(ModelError::Invalid(format!("motor '{}': gear must be finite", clip(&name))));
         }
         self.actuators.push(Actuator { name, body, gear, ctrl_range, force_range });
         Ok(())
@@ -334,7 +399,8 @@ impl ModelBuilder {
                 if s.dot(&composite[i].mul_motion(&s)) <= 1e-12 {
                     return Err(ModelError::Invalid(format!(
                         "joint '{}' of body '{}' moves no mass or inertia (add mass to the body or its children)",
-                        b.joint.name, b.name
+                        clip(&b.joint.name),
+                        clip(&b.name)
                     )));
                 }
             }
@@ -345,8 +411,29 @@ impl ModelBuilder {
         let total_mass = self.bodies.iter().map(|b| b.inertia.mass).sum::<f64>() - self.bodies[0].inertia.mass;
         for (i, b) in self.bodies.iter().enumerate() {
             if !(b.inertia.mass >= 0.0 && b.inertia.mass.is_finite()) {
-                return Err(ModelError::Invalid(format!("body '{}' (index {i}) has invalid mass {}", b.name, b.inertia.mass)));
+                return Err(ModelError::Invalid(format!(
+                    "body '{}' (index {i}) has invalid mass {}",
+                    clip(&b.name),
+                    b.inertia.mass
+                )));
             }
+        }
+        // The dynamics at the neutral pose must be finite: every composite
+        // inertia (the diagonal blocks of H) and the total mass (gravity's force).
+        if let Some(i) = composite.iter().position(|c| !inertia_is_finite(c)) {
+            return Err(ModelError::Invalid(format!(
+                "the mass properties of the subtree of body '{}' overflow at the neutral pose",
+                clip(&self.bodies[i].name)
+            )));
+        }
+        if !total_mass.is_finite() {
+            return Err(ModelError::Invalid(format!("the total mass {total_mass} is not finite")));
+        }
+        if !self.gravity.iter().all(|g| g.is_finite()) {
+            return Err(ModelError::Invalid(format!("gravity must be finite, got {:?}", self.gravity.as_slice())));
+        }
+        if !(self.timestep > 0.0 && self.timestep.is_finite()) {
+            return Err(ModelError::Invalid(format!("the time step must be positive and finite, got {}", self.timestep)));
         }
         Ok(Model {
             name: self.name,
@@ -368,4 +455,8 @@ impl ModelBuilder {
             total_mass,
         })
     }
+}
+
+fn inertia_is_finite(i: &Inertia) -> bool {
+    i.mass.is_finite() && i.first_moment.iter().all(|x| x.is_finite()) && i.inertia_origin.iter().all(|x| x.is_finite())
 }

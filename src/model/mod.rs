@@ -4,15 +4,17 @@
 //! is the world. Every body other than the world has exactly one joint, and
 //! its frame sits at that joint's anchor. An MJCF body with several joints
 //! becomes a chain of bodies (all but the last massless, named
-//! `body:joint`); an MJCF body without joints is welded into its parent, and
-//! its name stays available as a [`Frame`].
+//! `body:joint`, or `body:#K` for its K-th joint if unnamed); an MJCF body
+//! without joints is welded into its parent, and its name stays available as
+//! a [`Frame`]. Generated names cannot collide with given ones: see
+//! [`ModelBuilder`].
 
 mod builder;
 mod config;
 mod data;
 mod joint;
 
-pub use builder::{BodySpec, JointSpec, ModelBuilder};
+pub use builder::{BodySpec, JointSpec, ModelBuilder, RESERVED_IN_BODY_NAMES, RESERVED_IN_JOINT_NAMES};
 pub use config::MujocoConversion;
 pub use data::Data;
 pub(crate) use data::{BallSolve, FreeSolve, HingeSolve};
