@@ -132,7 +132,8 @@ fn nested_defaults(n: usize) -> String {
 #[test]
 fn cost_is_linear_in_sites_bodies_names_and_nested_defaults() {
     let _guard = serial();
-    let cases: [(&str, fn(usize) -> String); 4] = [
+    type Generator = fn(usize) -> String;
+    let cases: [(&str, Generator); 4] = [
         ("named sites", named_sites),
         ("nested jointless bodies", nested_jointless_bodies),
         ("named bodies and motors", named_bodies_and_motors),
@@ -236,6 +237,14 @@ fn body_with(inner: &str) -> String {
     format!("<mujoco><worldbody><body name=\"b\">\n{inner}</body></worldbody></mujoco>")
 }
 
+fn motor(attributes: &str) -> String {
+    format!(
+        r#"<mujoco><worldbody><body name="b"><joint name="j"/><geom size="1"/></body></worldbody>
+<actuator>
+<motor joint="j" {attributes}/></actuator></mujoco>"#
+    )
+}
+
 fn assert_range_error(xml: &str, element: &str, attribute: &str, value: &str) {
     let e = load_str(xml, "r.xml").expect_err(xml).to_string();
     for needle in [
@@ -256,7 +265,7 @@ fn values_outside_the_physical_ranges_are_rejected() {
     let _guard = serial();
     let g = r#"<joint/><geom size="0.1"/>"#;
     for (xml, element, attribute, value) in [
-        (body_with(&format!(r#"<joint/><inertial pos="0 0 0" mass="1e308"/>"#)), "inertial", "mass", "1e308"),
+        (body_with(r#"<joint/><inertial pos="0 0 0" mass="1e308"/>"#), "inertial", "mass", "1e308"),
         (body_with(r#"<joint/><geom size="0.1" mass="2e5"/>"#), "geom", "mass", "2e5"),
         (body_with(r#"<joint/><geom size="0.1" density="1e9"/>"#), "geom", "density", "1e9"),
         (body_with(r#"<joint/><geom size="1e5"/>"#), "geom", "size", "1e5"),
@@ -268,18 +277,25 @@ fn values_outside_the_physical_ranges_are_rejected() {
         (body_with(r#"<joint range="-1e300 0"/><geom size="0.1"/>"#), "joint", "range", "-1e300"),
         (body_with(r#"<joint ref="1e6"/><geom size="0.1"/>"#), "joint", "ref", "1e6"),
         (body_with(r#"<joint/><geom size="0.1" euler="0 1e200 0"/>"#), "geom", "euler", "1e200"),
-        (body_with(r#"<joint/><inertial pos="0 0 0" mass="1" diaginertia="1e300 1e300 1e300"/>"#), "inertial", "diaginertia", "1e300"),
-        (body_with(r#"<joint/><inertial pos="0 0 0" mass="1" fullinertia="1e8 1e8 1e8 0 0 0"/>"#), "inertial", "fullinertia", "1e8"),
+        (
+            body_with(r#"<joint/><inertial pos="0 0 0" mass="1" diaginertia="1e300 1e300 1e300"/>"#),
+            "inertial",
+            "diaginertia",
+            "1e300",
+        ),
+        (
+            body_with(r#"<joint/><inertial pos="0 0 0" mass="1" fullinertia="1e8 1e8 1e8 0 0 0"/>"#),
+            "inertial",
+            "fullinertia",
+            "1e8",
+        ),
         (body_with(r#"<joint/><site size="0.1 1e9"/><geom size="1"/>"#), "site", "size", "1e9"),
         ("<mujoco><option gravity=\"0 0 -1e308\"/></mujoco>".into(), "option", "gravity", "-1e308"),
         ("<mujoco><option timestep=\"1e-300\"/></mujoco>".into(), "option", "timestep", "1e-300"),
         ("<mujoco><option timestep=\"10\"/></mujoco>".into(), "option", "timestep", "10"),
-        (format!(r#"<mujoco><worldbody><body name="b"><joint name="j"/><geom size="1"/></body></worldbody>
-            <actuator><motor joint="j" gear="1e300"/></actuator></mujoco>"#), "motor", "gear", "1e300"),
-        (format!(r#"<mujoco><worldbody><body name="b"><joint name="j"/><geom size="1"/></body></worldbody>
-            <actuator><motor joint="j" ctrlrange="-1e300 1"/></actuator></mujoco>"#), "motor", "ctrlrange", "-1e300"),
-        (format!(r#"<mujoco><worldbody><body name="b"><joint name="j"/><geom size="1"/></body></worldbody>
-            <actuator><motor joint="j" forcerange="0 1e10"/></actuator></mujoco>"#), "motor", "forcerange", "1e10"),
+        (motor(r#"gear="1e300""#), "motor", "gear", "1e300"),
+        (motor(r#"ctrlrange="-1e300 1""#), "motor", "ctrlrange", "-1e300"),
+        (motor(r#"forcerange="0 1e10""#), "motor", "forcerange", "1e10"),
     ] {
         assert_range_error(&xml, element, attribute, value);
     }
@@ -370,7 +386,8 @@ fn user_names_cannot_collide_with_generated_names() {
     let xml = "<mujoco><worldbody><body><joint/><geom size=\"1\"/></body>\n<body name=\"body#1\"><joint/><geom size=\"1\"/></body></worldbody></mujoco>";
     let e = load_str(xml, "n.xml").unwrap_err().to_string();
     assert!(e.starts_with("n.xml:2: <body> attribute 'name'") && e.contains("'#'"), "{e}");
-    let xml = "<mujoco><worldbody><body name=\"b\">\n<joint name=\"j#0\"/><geom size=\"1\"/></body></worldbody></mujoco>";
+    let xml =
+        "<mujoco><worldbody><body name=\"b\">\n<joint name=\"j#0\"/><geom size=\"1\"/></body></worldbody></mujoco>";
     let e = load_str(xml, "n.xml").unwrap_err().to_string();
     assert!(e.starts_with("n.xml:2: <joint> attribute 'name'") && e.contains("'#'"), "{e}");
     // Joint names may contain ':'; an unnamed joint's link does not collide with a joint named like it.

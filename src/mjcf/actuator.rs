@@ -81,7 +81,11 @@ fn read_motor<'a, 'input: 'a>(
         JointKind::Hinge { .. } => 1,
         JointKind::Ball => 3,
         JointKind::Free => {
-            return Err(e.attr_error_named(src, "joint", format!("motors on free joint '{}' are not supported", clip(joint))));
+            return Err(e.attr_error_named(
+                src,
+                "joint",
+                format!("motors on free joint '{}' are not supported", clip(joint)),
+            ));
         }
     };
     if gear.iter().skip(used).any(|g| *g != 0.0) {
@@ -91,9 +95,22 @@ fn read_motor<'a, 'input: 'a>(
             format!("a motor on a {} joint uses only the first {used} gear value(s), got {gear:?}", kind_name(kind)),
         ));
     }
-    let ctrl_range = resolve_limited(&e, src, compiler, "ctrllimited", "ctrlrange", e.bounded::<2>(src, "ctrlrange", &limits::CTRL)?)?;
-    let force_range =
-        resolve_limited(&e, src, compiler, "forcelimited", "forcerange", e.bounded::<2>(src, "forcerange", &limits::FORCE)?)?;
+    let ctrl_range = resolve_limited(
+        &e,
+        src,
+        compiler,
+        "ctrllimited",
+        "ctrlrange",
+        e.bounded::<2>(src, "ctrlrange", &limits::CTRL)?,
+    )?;
+    let force_range = resolve_limited(
+        &e,
+        src,
+        compiler,
+        "forcelimited",
+        "forcerange",
+        e.bounded::<2>(src, "forcerange", &limits::FORCE)?,
+    )?;
     builder
         .add_motor(name, joint, [gear[0], gear[1], gear[2]], ctrl_range, force_range)
         .map_err(|err| src.locate(node, err))

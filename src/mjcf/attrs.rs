@@ -220,8 +220,9 @@ impl<'a> Elem<'a> {
         let Some(attr) = self.get(name) else { return Ok(None) };
         let mut values = Vec::with_capacity(N);
         for word in attr.value.split_whitespace() {
-            let v =
-                word.parse::<i64>().map_err(|_| self.attr_error(src, attr, format!("'{}' is not an integer", clip(word))))?;
+            let v = word
+                .parse::<i64>()
+                .map_err(|_| self.attr_error(src, attr, format!("'{}' is not an integer", clip(word))))?;
             values.push(v);
         }
         let out: [i64; N] = values.as_slice().try_into().map_err(|_| {

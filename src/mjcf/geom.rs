@@ -4,8 +4,8 @@
 use super::attrs::Elem;
 use super::compiler::Compiler;
 use super::defaults::{Defaults, Kind};
-use super::limits;
 use super::inertia::{geom_principal_inertia, geom_volume, is_finite};
+use super::limits;
 use super::orientation::{self, from_to};
 use super::schema::{self, check_attributes, ORIENTATION};
 use super::source::Source;

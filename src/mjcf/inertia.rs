@@ -102,7 +102,8 @@ pub(super) fn read_inertial(
     check_exclusive(src, node, &group)?;
     let e = Elem::plain(node);
     // Both are required by MuJoCo.
-    let pos = e.bounded::<3>(src, "pos", &limits::LENGTH)?.ok_or_else(|| e.error(src, "attribute 'pos' is required"))?;
+    let pos =
+        e.bounded::<3>(src, "pos", &limits::LENGTH)?.ok_or_else(|| e.error(src, "attribute 'pos' is required"))?;
     if e.get("mass").is_none() {
         return Err(e.error(src, "attribute 'mass' is required"));
     }

@@ -235,7 +235,11 @@ pub(super) fn check_attributes(
     for attr in node.attributes() {
         let name = attr.name();
         if attr.namespace().is_some() {
-            return Err(src.error(attr.range().start, tag, format!("namespaced attribute '{}' is not supported", clip(name))));
+            return Err(src.error(
+                attr.range().start,
+                tag,
+                format!("namespaced attribute '{}' is not supported", clip(name)),
+            ));
         }
         if !rules.allows(name, in_default) {
             let message = if in_default && rules.allows(name, false) {
