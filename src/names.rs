@@ -25,7 +25,7 @@ pub trait Named: Copy + Sized + 'static {
             .iter()
             .position(|n| *n == name)
             .map(|i| Self::ALL[i])
-            .ok_or_else(|| InputError::UnknownChoice { kind: Self::KIND, name: crate::error::clip(name), expected: Self::NAMES })
+            .ok_or_else(|| InputError::UnknownChoice { kind: Self::KIND, name: crate::error::clip(name).to_string(), expected: Self::NAMES })
     }
 }
 

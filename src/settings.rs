@@ -90,7 +90,7 @@ pub fn number_names<T: Serialize>(s: &T) -> Vec<String> {
 /// Sets the number at the dotted path `name` to `x` and checks the result
 /// (every range, as [`validate`]); on error `s` is unchanged.
 pub fn set<T: Serialize + DeserializeOwned>(what: &'static str, s: &mut T, name: &str, x: f64) -> Result<(), SettingsError> {
-    let unknown = || SettingsError::Unknown { what, setting: crate::error::clip(name), known: number_names(&*s).join(", ") };
+    let unknown = || SettingsError::Unknown { what, setting: crate::error::clip(name).to_string(), known: number_names(&*s).join(", ") };
     let mut value = serde_json::to_value(&*s).map_err(|e| SettingsError::Invalid { what, setting: name.into(), message: e.to_string() })?;
     let mut slot = &mut value;
     for key in name.split('.') {

@@ -48,7 +48,7 @@ fn option_entries(value: &JsValue, context: &str) -> Result<Vec<(String, serde_j
         let pair: js_sys::Array = pair.unchecked_into();
         let key = pair.get(0).as_string().unwrap_or_default();
         if !OPTION_NAMES.contains(&key.as_str()) {
-            return Err(js_err(format!("{context}: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&key) })));
+            return Err(js_err(format!("{context}: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&key).to_string() })));
         }
         let v = pair.get(1);
         if v.is_undefined() || v.is_null() {
@@ -521,7 +521,7 @@ impl Demo {
             return Err(JsError::new("setOption: 'mjcf' can only be given to the constructor (make a new Demo)"));
         }
         if !OPTION_NAMES.contains(&name.as_str()) {
-            return Err(js_err(format!("setOption: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&name) })));
+            return Err(js_err(format!("setOption: {}", crate::world::OptionError::Unknown { name: crate::error::clip(&name).to_string() })));
         }
         if value.is_undefined() || value.is_null() {
             return Err(JsError::new(&format!("setOption('{name}'): a value is needed, got {}", describe(&value))));

@@ -99,7 +99,7 @@ macro_rules! options {
                     $( options!(@set $js, s, value, $ty, $ss, $v, $set) )?
                     $( { let _ = value; options!(@special $js, $why) } )?
                 })+
-                _ => Err(OptionError::Unknown { name: clip(name) }),
+                _ => Err(OptionError::Unknown { name: clip(name).to_string() }),
             }
         }
     };

@@ -7,4 +7,5 @@ mod support;
 
 mod dynamics_identities;
 mod dynamics_no_alloc;
+mod mjcf_hostile;
 mod mjcf_loader;
