@@ -22,7 +22,7 @@ use crate::model::Data;
 use crate::world::{TelemetryRow, World, WorldSettings, TELEMETRY_STRIDE};
 
 /// What to run.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct ScenarioSettings {
     pub world: WorldSettings,
     pub behavior: Behavior,
@@ -42,6 +42,8 @@ pub struct ScenarioSettings {
     /// Start from this configuration (qpos, at rest) instead of the world's
     /// initial stance. Default none.
     pub initial_q: Option<Vec<f64>>,
+    /// The robot. Default none: the embedded models/humanoid26.xml.
+    pub model: Option<std::sync::Arc<crate::model::Model>>,
 }
 
 /// A push on a body during a scenario: `force` (N, world axes) at the body's
@@ -68,6 +70,7 @@ impl Default for ScenarioSettings {
             record: false,
             pushes: Vec::new(),
             initial_q: None,
+            model: None,
         }
     }
 }
@@ -199,7 +202,10 @@ fn sole_corners_xy(world: &mut World) -> Vec<[f64; 2]> {
 /// Runs the scenario; returns the summary, the recorded telemetry rows
 /// (`TELEMETRY_STRIDE` values each, empty unless `record`) and the world.
 pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World), Error> {
-    let mut world = World::humanoid(settings.world.clone())?;
+    let mut world = match &settings.model {
+        Some(model) => World::new(model.clone(), settings.world.clone())?,
+        None => World::humanoid(settings.world.clone())?,
+    };
     let model = world.model().clone();
     let mut data = Data::new(&model);
     let mut rows: Vec<f64> = Vec::new();
@@ -385,7 +391,7 @@ pub struct PushSweep {
 }
 
 /// How a push sweep is run.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct PushSweepSettings {
     /// The base scenario (its behavior is forced to balance, its pushes replaced).
     /// Default: warm-up 1.5 s, so the initial settling is over before the push.

@@ -41,7 +41,7 @@ pub mod options;
 mod settings;
 mod telemetry;
 use settings::invalid;
-pub use settings::{InitialStance, WorldSettings};
+pub use settings::{InitialStance, WorldSettings, MIN_CONTROL_HZ};
 pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 

@@ -76,6 +76,9 @@ impl Default for WorldSettings {
     }
 }
 
+/// The lowest control rate a world accepts (Hz): a quarter of the paper's 200 Hz.
+pub const MIN_CONTROL_HZ: f64 = 50.0;
+
 pub(super) fn invalid(msg: String) -> Error {
     Error::Input(InputError::Invalid(msg))
 }
@@ -89,8 +92,10 @@ impl WorldSettings {
         }
         let hz = self.control_hz;
         let sim_hz = 1.0 / dt;
-        if !(hz.is_finite() && hz > 0.0) {
-            return Err(invalid(format!("controlHz must be a positive number, got {hz}")));
+        if !(hz.is_finite() && hz >= MIN_CONTROL_HZ) {
+            return Err(invalid(format!(
+                "controlHz must be at least {MIN_CONTROL_HZ} Hz (below it the controller cannot hold the robot up), got {hz:?}"
+            )));
         }
         if hz > sim_hz * (1.0 + 1e-9) {
             return Err(invalid(format!(

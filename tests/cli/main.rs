@@ -2,3 +2,4 @@
 
 mod behavior;
 mod control;
+mod hostile;

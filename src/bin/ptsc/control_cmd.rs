@@ -238,8 +238,11 @@ impl std::fmt::Display for Profile {
     }
 }
 
-/// Median and 95th percentile.
+/// Median and 95th percentile (NaN of no samples).
 pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
+    if samples.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
     samples.sort_by(|a, b| a.total_cmp(b));
     let n = samples.len().max(1);
     (samples[n / 2], samples[((n * 95) / 100).min(n - 1)])

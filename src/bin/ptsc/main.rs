@@ -10,7 +10,7 @@ mod robustness_cmd;
 mod run_cmd;
 mod sim_cmd;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -52,11 +52,16 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let matches = Cli::command().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    // Which options were given on the command line (not defaults), per subcommand.
+    let given = |name: &str| {
+        matches.subcommand().is_some_and(|(_, m)| m.value_source(name) == Some(clap::parser::ValueSource::CommandLine))
+    };
     let result = match cli.command {
         Command::Info { model } => info::run(&model),
         Command::Dynamics { model, state } => dynamics_dump::run(&model, &state),
-        Command::Run(args) => run_cmd::run(&args),
+        Command::Run(args) => run_cmd::run(&args, &given),
         Command::Control(args) => control_cmd::run(&args),
         Command::Robustness(args) => robustness_cmd::run(&args),
         Command::Bench { what } => bench::run(what),

@@ -150,6 +150,21 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
     if args.runs == 0 || args.runs > 100_000 {
         return Err("--runs must be 1..100000".into());
     }
+    // The perturbation ranges: sampled uniformly, so each must be a finite, non-empty range.
+    if !(args.joint_deg.is_finite() && (0.0..=45.0).contains(&args.joint_deg)) {
+        return Err(format!("--joint-deg must be in [0, 45] degrees, got {:?}", args.joint_deg).into());
+    }
+    if !(args.gain_fraction.is_finite() && (0.0..1.0).contains(&args.gain_fraction)) {
+        return Err(format!("--gain-fraction must be in [0, 1) (a relative change), got {:?}", args.gain_fraction).into());
+    }
+    if !(args.friction_delta.is_finite() && args.friction_delta >= 0.0 && args.friction_delta < ptsc::sim::NOMINAL_FRICTION) {
+        return Err(format!(
+            "--friction-delta must be in [0, {}) (μ_sim stays positive), got {:?}",
+            ptsc::sim::NOMINAL_FRICTION,
+            args.friction_delta
+        )
+        .into());
+    }
     let behaviors: &[Behavior] = match args.behavior {
         Which::Kick => &[Behavior::Kick],
         Which::Jump => &[Behavior::Jump],

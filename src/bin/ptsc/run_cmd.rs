@@ -84,11 +84,34 @@ pub struct RunArgs {
     /// Passive only: sole height above z = 0 when dropped (m).
     #[arg(long, default_value_t = 0.2)]
     pub drop_height: f64,
-    #[arg(long, default_value = "models/humanoid26.xml")]
-    pub model: PathBuf,
+    /// The robot (MJCF). Default: the embedded models/humanoid26.xml.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
 }
 
-pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
+/// Options that only the passive drop test takes, and options only the behaviors take.
+const PASSIVE_ONLY: [&str; 3] = ["duration", "x", "drop_height"];
+const BEHAVIORS_ONLY: [&str; 11] =
+    ["arms_locked", "formulation", "solver", "control_hz", "warmup", "ground_friction", "start_nominal", "push_sweep", "set", "summary_json", "out"];
+
+/// `given(name)`: whether the option (its field name) was on the command line.
+pub fn run(args: &RunArgs, given: &dyn Fn(&str) -> bool) -> Result<(), Box<dyn std::error::Error>> {
+    let (not_here, what) = match args.behavior {
+        RunBehavior::Passive => (&BEHAVIORS_ONLY[..], "--behavior passive"),
+        RunBehavior::Behavior(b) => (&PASSIVE_ONLY[..], if b == Behavior::Balance { "--behavior balance" } else { "a behavior" }),
+    };
+    if let Some(name) = not_here.iter().find(|n| given(n)) {
+        let flag = format!("--{}", name.replace('_', "-"));
+        return Err(match args.behavior {
+            RunBehavior::Passive => format!("{flag} does not apply to --behavior passive (the unpowered drop test); it is for balance, kick and jump"),
+            RunBehavior::Behavior(_) => format!("{flag} does not apply to {what}; it is for --behavior passive (the drop test)"),
+        }
+        .into());
+    }
+    let model = match &args.model {
+        Some(path) => ptsc::mjcf::load_file(path)?,
+        None => ptsc::mjcf::load_str(ptsc::HUMANOID26_MJCF, "models/humanoid26.xml")?,
+    };
     let behavior = match args.behavior {
         RunBehavior::Passive => {
             return sim_cmd::run(&sim_cmd::RunArgs {
@@ -97,7 +120,7 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
                 duration: args.duration,
                 x: args.x,
                 drop_height: args.drop_height,
-                model: args.model.clone(),
+                model,
             })
         }
         RunBehavior::Behavior(b) => b,
@@ -118,13 +141,13 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
         if behavior != Behavior::Balance {
             return Err("--push-sweep needs --behavior balance".into());
         }
-        return push_sweep(world, args);
+        return push_sweep(world, model, args);
     }
     if !(args.warmup.is_finite() && (0.0..=60.0).contains(&args.warmup)) {
         return Err(format!("--warmup must be in [0, 60] s, got {}", args.warmup).into());
     }
     let settings =
-        ScenarioSettings { world, behavior, warmup: args.warmup, record: args.out.is_some(), ..ScenarioSettings::default() };
+        ScenarioSettings { world, behavior, warmup: args.warmup, record: args.out.is_some(), model: Some(model.into()), ..ScenarioSettings::default() };
     let (summary, rows, _) = run_scenario(&settings)?;
     println!("{}", serde_json::to_string_pretty(&summary)?);
     if let Some(path) = &args.summary_json {
@@ -141,9 +164,9 @@ pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// `--push-sweep`: three bisections (forward +x, backward −x, sideways +y).
-fn push_sweep(world: WorldSettings, args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
+fn push_sweep(world: WorldSettings, model: ptsc::model::Model, args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
     let sweep = PushSweepSettings {
-        scenario: ScenarioSettings { world, ..PushSweepSettings::default().scenario },
+        scenario: ScenarioSettings { world, model: Some(model.into()), ..PushSweepSettings::default().scenario },
         ..PushSweepSettings::default()
     };
     let mut results = Vec::new();

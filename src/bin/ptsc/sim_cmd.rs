@@ -1,43 +1,38 @@
 //! `ptsc run ...` (headless simulations with a summary) and `ptsc bench sim`.
 
-use clap::Args;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use ptsc::dynamics::{center_of_mass, forward_kinematics_pose, update_sites};
 use ptsc::model::{Data, JointKind, Model};
 use ptsc::sim::{ContactKind, SimSettings, Simulator, Terrain, TerrainKind};
-use std::path::PathBuf;
 use std::time::Instant;
 
-#[derive(Args, Debug)]
+/// The drop test's inputs (`ptsc run --behavior passive`).
 pub struct RunArgs {
-    #[arg(long, value_parser = crate::args::named::<TerrainKind>(), default_value = "flat")]
     pub terrain: TerrainKind,
     /// Seed of the uneven course's random parts.
-    #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Simulated time (s).
-    #[arg(long, default_value_t = 3.0)]
     pub duration: f64,
     /// Forward position (m) of the robot when dropped; the default is the middle of
     /// the landing zone, where the uneven and slippery presets put their features.
-    #[arg(long, default_value_t = 0.55)]
     pub x: f64,
     /// Height of the soles above z = 0 when dropped (m).
-    #[arg(long, default_value_t = 0.2)]
     pub drop_height: f64,
-    #[arg(long, default_value = "models/humanoid26.xml")]
-    pub model: PathBuf,
+    pub model: Model,
 }
 
 /// Runs a headless simulation and prints its summary; an error if it blew up.
 pub fn run(args: &RunArgs) -> Result<(), Box<dyn std::error::Error>> {
     if !(args.duration.is_finite() && args.duration > 0.0 && args.duration <= 3600.0) {
-        return Err(format!("--duration must be in (0, 3600] s, got {}", args.duration).into());
+        return Err(format!("--duration must be in (0, 3600] s, got {:?}", args.duration).into());
     }
-    if !(args.x.is_finite() && args.drop_height.is_finite() && args.drop_height >= 0.0) {
-        return Err("--x must be finite and --drop-height finite and ≥ 0".into());
+    if !(args.x.is_finite() && args.x.abs() <= 1000.0) {
+        return Err(format!("--x must be in [-1000, 1000] m, got {:?}", args.x).into());
     }
-    let model = ptsc::mjcf::load_file(&args.model)?;
+    if !(args.drop_height.is_finite() && (0.0..=100.0).contains(&args.drop_height)) {
+        return Err(format!("--drop-height must be in [0, 100] m, got {:?}", args.drop_height).into());
+    }
+    let model = args.model.clone();
     let terrain = Terrain::preset(args.terrain, args.seed);
     let mut sim = Simulator::new(model.clone(), SimSettings::default(), terrain.clone())?;
     let mut q = model.neutral();
