@@ -40,8 +40,13 @@ use std::sync::Arc;
 pub mod options;
 mod settings;
 mod telemetry;
+
+/// The most simulation steps one call of [`World::step`] or [`World::advance`]
+/// runs (10 s at the default 0.5 ms step): a caller, a web page above all,
+/// cannot freeze itself by asking for hours of simulated time at once.
+pub const MAX_STEPS_PER_CALL: usize = 20_000;
 use settings::invalid;
-pub use settings::{InitialStance, WorldSettings, MIN_CONTROL_HZ};
+pub use settings::{InitialStance, WorldSettings, MAX_TELEMETRY_CAPACITY, MIN_CONTROL_HZ};
 pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 
@@ -354,8 +359,7 @@ impl Brain {
     fn message(&self) -> Option<String> {
         match self {
             Brain::Passive => Some(
-                "The controller is not part of this build, so the robot is passive (zero joint torques) and falls: \
-                 this shows the simulator alone."
+                "The controller is off, so the robot is passive (zero joint torques) and falls: this shows the simulator alone."
                     .to_string(),
             ),
             Brain::Ptsc(b) => match b.status {
@@ -438,6 +442,8 @@ pub struct World {
     body_touched: bool,
     /// The first such touch: see [`World::first_fall`].
     first_fall: Option<FallRecord>,
+    /// Why the simulation stopped (a blow-up or a failed control step); set, `step` refuses until a reset.
+    stopped: Option<String>,
     /// The state at t = 0 (see [`InitialStance`]).
     initial_q: Vec<f64>,
     zero_v: Vec<f64>,
@@ -484,6 +490,7 @@ impl World {
             sole_slip_steps: 0,
             body_touched: false,
             first_fall: None,
+            stopped: None,
             initial_q,
             zero_v,
             last_report: BrainReport::NONE,
@@ -630,6 +637,22 @@ impl World {
     /// Advances `n` simulation steps. On a simulator error (a blow-up) the state
     /// stays at the last good step and the error says when and why.
     pub fn step(&mut self, n: usize) -> Result<(), Error> {
+        if n > MAX_STEPS_PER_CALL {
+            return Err(invalid(format!(
+                "step: at most {MAX_STEPS_PER_CALL} simulation steps per call (a page must not freeze), got {n}; call again for more"
+            )));
+        }
+        if let Some(why) = &self.stopped {
+            return Err(invalid(format!("the simulation has stopped ({why}); reset it or change a setting that resets it")));
+        }
+        let result = self.run_steps(n);
+        if let Err(e) = &result {
+            self.stopped = Some(e.to_string());
+        }
+        result
+    }
+
+    fn run_steps(&mut self, n: usize) -> Result<(), Error> {
         for _ in 0..n {
             if self.phase == 0 {
                 self.control_update()?;
@@ -665,7 +688,14 @@ impl World {
         if !(seconds.is_finite() && seconds >= 0.0) {
             return Err(invalid(format!("advance: seconds must be finite and ≥ 0, got {seconds}")));
         }
-        let n = (seconds / self.sim.timestep()).round() as usize;
+        let n = (seconds / self.sim.timestep()).round();
+        if n > MAX_STEPS_PER_CALL as f64 {
+            return Err(invalid(format!(
+                "advance: at most {MAX_STEPS_PER_CALL} simulation steps per call ({:.3} s at this timestep), got {seconds:?} s; call again for more",
+                MAX_STEPS_PER_CALL as f64 * self.sim.timestep()
+            )));
+        }
+        let n = n as usize;
         self.step(n)?;
         Ok(n)
     }
@@ -842,6 +872,7 @@ impl World {
         self.sole_slip_steps = 0;
         self.body_touched = false;
         self.first_fall = None;
+        self.stopped = None;
         self.last_report = BrainReport::NONE;
         self.telemetry_rows = 0;
         self.telemetry_dropped = 0;
@@ -1055,7 +1086,10 @@ impl World {
         };
         let names = self.brain.state_names();
         let fell = self.body_touched;
-        let message = self.brain.message();
+        let message = match &self.stopped {
+            Some(why) => Some(format!("The simulation stopped: {why}. Reset to go on.")),
+            None => self.brain.message(),
+        };
         WorldStatus {
             time: t,
             state: names.get(self.brain.state()).copied().unwrap_or("?"),
@@ -1138,6 +1172,15 @@ fn initial_configuration(model: &Model, settings: &WorldSettings, sim: &Simulato
 fn make_brain(model: &Model, settings: &WorldSettings, q: &[f64], t: f64) -> Result<Brain, Error> {
     if !settings.run_controller {
         return Ok(Brain::Passive);
+    }
+    if !model.has_floating_base() || model.nu() == 0 {
+        return Err(invalid(format!(
+            "the controller drives a floating-base robot with actuators; model '{}' has {} and {} actuators \
+             (run it with the controller off to simulate it passive)",
+            model.name,
+            if model.has_floating_base() { "a free joint" } else { "no free joint" },
+            model.nu()
+        )));
     }
     let mut b = PtscBrain::new(model, settings)?;
     let v = vec![0.0; model.nv];

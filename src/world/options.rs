@@ -123,10 +123,10 @@ options! {
     muController: "number", type f64, get |s| s.controller.friction_coefficient, set |s, v| s.controller.friction_coefficient = v;
     /// Control rate (Hz); must divide the simulation rate. Default 1000.
     controlHz: "number", type f64, get |s| s.control_hz, set |s, v| s.control_hz = v;
-    /// Simulation step (s), 1e-5..0.005. Default 0.0005.
+    /// Simulation step (s), 1e-5..0.001 (at 0.002 s the contact springs of the standing robot already blow up). Default 0.0005.
     simTimestep: "number", type f64, get |s| s.sim.timestep, set |s, v| {
-        if !(v.is_finite() && (1e-5..=0.005).contains(&v)) {
-            return Err(OptionError::Invalid { name: "simTimestep", message: format!("must be in 1e-5..0.005 s, got {v}") });
+        if !(v.is_finite() && (1e-5..=0.001).contains(&v)) {
+            return Err(OptionError::Invalid { name: "simTimestep", message: format!("must be in 1e-5..0.001 s, got {v:?}") });
         }
         s.sim.timestep = v
     };
@@ -147,8 +147,8 @@ options! {
         set |s, v| s.initial_stance = if v { InitialStance::Nominal } else { InitialStance::Neutral };
     /// Behavior to start (constructor) or switch to (setOption). Default "balance".
     behavior: "\"balance\" | \"kick\" | \"jump\"", special: "it starts a behavior";
-    /// Telemetry rows kept between two `telemetry()` calls. Default 8192.
-    telemetryCapacity: "number", type f64, get |s| s.telemetry_capacity as f64, set |s, v| s.telemetry_capacity = whole_number("telemetryCapacity", v, 1e6)? as usize;
+    /// Telemetry rows kept between two `telemetry()` calls, 1..100000. Default 8192.
+    telemetryCapacity: "number", type f64, get |s| s.telemetry_capacity as f64, set |s, v| s.telemetry_capacity = whole_number("telemetryCapacity", v, super::settings::MAX_TELEMETRY_CAPACITY as f64)? as usize;
 }
 
 /// The behavior named by a `behavior` option value.
@@ -194,7 +194,7 @@ mod tests {
             ("terrainSeed", Value::from(-1)),
             ("simTimestep", Value::from(1.0)),
             ("formulation", Value::from("mpc")),
-            ("telemetryCapacity", Value::from(2e6)),
+            ("telemetryCapacity", Value::from(2e5)),
             ("armsLocked", Value::from("yes")),
         ] {
             let err = set(&mut s, name, bad.clone()).unwrap_err().to_string();

@@ -76,6 +76,10 @@ impl Default for WorldSettings {
     }
 }
 
+/// The most telemetry rows a world keeps between two takes: 100 s at 1 kHz,
+/// 17 MB, so that many worlds fit in wasm's 4 GiB.
+pub const MAX_TELEMETRY_CAPACITY: usize = 100_000;
+
 /// The lowest control rate a world accepts (Hz): a quarter of the paper's 200 Hz.
 pub const MIN_CONTROL_HZ: f64 = 50.0;
 
@@ -135,9 +139,9 @@ impl WorldSettings {
             return Err(invalid(format!("muController must be in (0, 5], got {mu}")));
         }
         self.behavior.validate()?;
-        if self.telemetry_capacity == 0 || self.telemetry_capacity > 1_000_000 {
+        if self.telemetry_capacity == 0 || self.telemetry_capacity > MAX_TELEMETRY_CAPACITY {
             return Err(invalid(format!(
-                "telemetryCapacity must be 1..1000000 rows, got {}",
+                "telemetryCapacity must be 1..{MAX_TELEMETRY_CAPACITY} rows, got {}",
                 self.telemetry_capacity
             )));
         }

@@ -11,4 +11,5 @@ mod balance;
 mod jump;
 mod kick;
 mod names;
+mod world_limits;
 mod world_no_alloc;
