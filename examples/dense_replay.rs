@@ -11,7 +11,7 @@
 mod dumped;
 
 use dumped::read_dump;
-use ptsc::control::dense_ipm::DenseIpmSettings;
+use ptsc::control::solver::DenseIpmSettings;
 use ptsc::control::SolveStatus;
 
 fn main() {
@@ -40,11 +40,11 @@ fn replay_problem(path: &std::path::Path) {
     let d = read_dump(path);
     let mut ipm = d.dense();
     let mut settings = dense_settings_from_env();
-    let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+    let st = ipm.solve(&d.problem, &settings);
     settings.trace = false;
     let t0 = std::time::Instant::now();
     for _ in 0..1000 {
-        ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+        ipm.solve(&d.problem, &settings);
     }
     println!("{} factorizations", ipm.factorizations());
     println!("{:.1} µs per solve, {:.2} µs per iteration", t0.elapsed().as_secs_f64() * 1e3, t0.elapsed().as_secs_f64() * 1e3 / ipm.iterations() as f64);
@@ -62,7 +62,7 @@ fn replay_directory(dir: &std::path::Path) {
         let path = e.unwrap().path();
         let d = read_dump(&path);
         let mut ipm = d.dense();
-        let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+        let st = ipm.solve(&d.problem, &settings);
         let (cst, cit, _) = d.clarabel();
         its_d += ipm.iterations() as u64;
         its_c += cit as u64;

@@ -50,6 +50,33 @@ pub enum ControlError {
     /// A bad vector in the state (length, non-finite entry, quaternion norm).
     #[error(transparent)]
     Input(#[from] InputError),
+    /// A level problem the assembly wrote inconsistently (a defect, not an input).
+    #[error("level problem: {0}")]
+    Problem(#[from] ProblemError),
+}
+
+/// A conic problem whose parts do not fit together: the solver layer's one check
+/// of a [`crate::control::solver::Problem`], when it is made.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ProblemError {
+    /// A sparse matrix whose arrays are inconsistent, of the wrong shape, or (P) not upper triangular.
+    #[error("{matrix}: {message}")]
+    Pattern { matrix: &'static str, message: String },
+    /// Values of the wrong length for the pattern.
+    #[error("{what}: expected {expected} values, got {got}")]
+    Length { what: &'static str, expected: usize, got: usize },
+    /// Cones that do not cover exactly the rows of A.
+    #[error("the cones cover {covered} rows, A has {rows}")]
+    Cones { covered: usize, rows: usize },
+}
+
+/// A problem a solver backend does not take (the dense method and equality rows);
+/// the fallback chain leaves such a problem to Clarabel.
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+#[error("{backend}: {reason}")]
+pub struct UnsupportedProblem {
+    pub backend: &'static str,
+    pub reason: String,
 }
 
 /// A problem in the simulator: its settings or terrain, a command or state handed
@@ -84,6 +111,10 @@ pub enum Error {
     Control(#[from] ControlError),
     #[error(transparent)]
     Sim(#[from] SimError),
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    #[error(transparent)]
+    Unsupported(#[from] UnsupportedProblem),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

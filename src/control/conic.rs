@@ -27,8 +27,7 @@
 //! directly (their A rows are W Λ and their b entries W b_t).
 
 use super::settings::{ConicObjective, ErrorVariables, PriorityHold};
-use super::dense_ipm::dot4 as dot;
-use super::solver::{Cone, Sink};
+use super::solver::{dot4, Cone, Sink};
 use nalgebra::{DMatrix, DVector};
 use std::ops::Range;
 
@@ -114,13 +113,13 @@ impl ConicContext<'_> {
                 for j in 0..nx {
                     let cj = col(j);
                     for i in 0..=j {
-                        let mut s = dot(col(i), cj);
+                        let mut s = dot4(col(i), cj);
                         if i == j && is_force(j) {
                             s += rho;
                         }
                         p.entry(i, j, s);
                     }
-                    q[j] = -dot(cj, wb);
+                    q[j] = -dot4(cj, wb);
                 }
             }
         }

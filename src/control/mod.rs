@@ -89,14 +89,13 @@
 mod commands;
 mod conic;
 mod contacts;
-pub mod dense_ipm;
-pub mod null_space;
+pub mod dump;
 mod operational;
 mod output;
 pub mod presets;
 mod qp;
 mod settings;
-mod solver;
+pub mod solver;
 mod stack;
 mod tasks;
 
@@ -106,9 +105,9 @@ pub use commands::{
 };
 pub use contacts::{ContactFoot, Support};
 pub use operational::TreeCholesky;
-pub use output::{ControlOutput, ControlStatus, LevelReport, SolveStatus, Timing};
+pub use output::{ControlOutput, ControlStatus, LevelReport, Timing};
 pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
-pub use solver::{ClarabelFactor, ConeJson, CscJson, StandardForm};
+pub use solver::{ClarabelFactor, SolveStatus};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
 
@@ -119,7 +118,7 @@ use crate::spatial::{skew, Transform, Vector3};
 use conic::ConicContext;
 use nalgebra::{DMatrix, DVector};
 use qp::QpContext;
-use solver::{Cone, FixedCsc, LevelProblem, PatternRecorder};
+use solver::{Cone, Csc, LevelSolver, PatternRecorder, Problem};
 use std::ops::Range;
 use web_time::Instant;
 
@@ -183,7 +182,7 @@ struct Structure {
     generation: u64,
     /// Tick of its last use (least recently used is evicted first).
     last_used: u64,
-    levels: Vec<LevelProblem>,
+    levels: Vec<LevelSolver>,
     /// Per level: its last solve found it exact (z* ≤ ε/10), so the next step may skip it.
     exact: Vec<bool>,
     /// The last level's error norm z* at its last solve (1 before the first):
@@ -750,8 +749,8 @@ impl Controller {
 
     /// The dense solver's counters and timers summed over every level of every cached
     /// structure (times only with [`ControllerSettings::solver_profile`]); `reset` zeroes them.
-    pub fn solver_profile(&mut self, reset: bool) -> dense_ipm::DenseIpmProfile {
-        let mut total = dense_ipm::DenseIpmProfile::default();
+    pub fn solver_profile(&mut self, reset: bool) -> solver::DenseIpmProfile {
+        let mut total = solver::DenseIpmProfile::default();
         for s in &mut self.structures {
             for l in &mut s.levels {
                 if let Some(p) = l.dense_profile(reset) {
@@ -790,7 +789,7 @@ impl Controller {
             }
             self.mark_implied_rows(support);
             let nc = self.ws.active_points.len();
-            let s = self.structure_for(model, support, nc);
+            let s = self.structure_for(model, support, nc)?;
             for level in &mut self.structures[s].levels {
                 level.prepare(&self.settings);
             }
@@ -807,11 +806,12 @@ impl Controller {
         }
     }
 
-    /// Every level's problem of the last step in Clarabel's standard form, with its solution.
-    pub fn standard_forms(&self) -> Vec<StandardForm> {
+    /// Every level's problem and solver of the last step (none before a step);
+    /// [`dump::standard_forms`] writes them as JSON.
+    pub(crate) fn current_levels(&self) -> &[LevelSolver] {
         match self.current {
-            Some(s) => self.structures[s].levels.iter().map(|l| l.standard_form()).collect(),
-            None => Vec::new(),
+            Some(s) => &self.structures[s].levels,
+            None => &[],
         }
     }
 
@@ -931,7 +931,7 @@ impl Controller {
             }
         }
         self.mark_implied_rows(support);
-        let structure = self.structure_for(model, support, nc);
+        let structure = self.structure_for(model, support, nc)?;
         self.current = Some(structure);
         for l in self.output.levels.iter_mut() {
             *l = LevelReport::default();
@@ -1142,11 +1142,11 @@ impl Controller {
     }
 
     /// Finds or makes the solvers for this support set; returns its index.
-    fn structure_for(&mut self, model: &Model, support: Support, nc: usize) -> usize {
+    fn structure_for(&mut self, model: &Model, support: Support, nc: usize) -> Result<usize, ControlError> {
         let (layout, generation, tick) = (self.layout_key.id, self.generation, self.tick);
         if let Some(i) = self.structures.iter().position(|s| s.layout == layout && s.support == support && s.generation == generation) {
             self.structures[i].last_used = tick;
-            return i;
+            return Ok(i);
         }
         if self.structures.len() >= MAX_STRUCTURES {
             let lru = (0..self.structures.len()).min_by_key(|&i| self.structures[i].last_used).unwrap_or(0);
@@ -1165,7 +1165,7 @@ impl Controller {
                     let ctx = self.qp_context(nc);
                     ctx.assemble_conic(k, &mut rec, &mut b, &mut cones);
                     n = ctx.nvars() + 1;
-                    p = FixedCsc::from_recorder(n, n, &PatternRecorder::default());
+                    p = Csc::from_recorder(n, n, &PatternRecorder::default());
                     let mut qv = vec![0.0; n];
                     qv[n - 1] = 1.0;
                     q = qv;
@@ -1177,7 +1177,7 @@ impl Controller {
                     let mut prec = PatternRecorder::default();
                     let mut qv = vec![0.0; n];
                     ctx.objective(k, &mut prec, &mut qv);
-                    p = FixedCsc::from_recorder(n, n, &prec);
+                    p = Csc::from_recorder(n, n, &prec);
                     q = qv;
                 }
                 Formulation::Qp => {
@@ -1188,32 +1188,32 @@ impl Controller {
                     for (i, j) in ctx.p_pattern(k) {
                         solver::Sink::entry(&mut prec, i, j, 0.0);
                     }
-                    p = FixedCsc::from_recorder(n, n, &prec);
+                    p = Csc::from_recorder(n, n, &prec);
                     q = vec![0.0; n];
                 }
             }
-            let a = FixedCsc::from_recorder(b.len(), n, &rec);
-            levels.push(LevelProblem::new(p, q, a, b, cones));
+            let a = Csc::from_recorder(b.len(), n, &rec);
+            levels.push(LevelSolver::new(Problem::new(p, q, a, b, cones)?));
         }
         // The assembly's scratch (b, cones) grows to the largest level once, here.
-        let (rows, ncones) = levels.iter().fold((0, 0), |(r, c), l| (r.max(l.b.len()), c.max(l.cones.len())));
+        let (rows, ncones) = levels.iter().fold((0, 0), |(r, c), l| (r.max(l.problem.m()), c.max(l.problem.cones().len())));
         let ws = &mut self.ws;
         ws.b_scratch.reserve(rows.saturating_sub(ws.b_scratch.len()));
         ws.cones_scratch.reserve(ncones.saturating_sub(ws.cones_scratch.len()));
         self.structures.push(Structure { layout, support, generation, last_used: tick, exact: vec![false; nlevels], last_error: 1.0, levels });
-        self.structures.len() - 1
+        Ok(self.structures.len() - 1)
     }
 
     /// Shared tail of both formulations' level solves: puts the assembled b into
     /// the level, hands the scratch buffers back, solves, and records the
     /// timing and the level's report.
-    fn solve_assembled(&mut self, level: &mut LevelProblem, k: usize, b: Vec<f64>, cones: Vec<Cone>, t0: Instant) -> SolveStatus {
-        level.b.copy_from_slice(&b);
+    fn solve_assembled(&mut self, level: &mut LevelSolver, k: usize, b: Vec<f64>, cones: Vec<Cone>, t0: Instant) -> SolveStatus {
+        level.problem.b_mut().copy_from_slice(&b);
         self.ws.b_scratch = b;
         self.ws.cones_scratch = cones;
         let t1 = Instant::now();
         self.output.timing.assembly += (t1 - t0).as_secs_f64();
-        let status = level.solve(&self.settings, self.tick);
+        let status = level.solve(&self.settings, self.tick, dump::dense_failure);
         let solve_time = t1.elapsed().as_secs_f64();
         self.output.timing.solve += solve_time;
         let report = &mut self.output.levels[k];
@@ -1229,7 +1229,7 @@ impl Controller {
         let t0 = Instant::now();
         let mut b = std::mem::take(&mut self.ws.b_scratch);
         let mut cones = std::mem::take(&mut self.ws.cones_scratch);
-        let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelProblem::empty());
+        let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelSolver::empty());
         // The squared objective's tie-break is ρ z*: its trade-off against the
         // task error is then the epigraph's to first order (∇½‖We‖² = z ∇‖We‖).
         let last = k + 1 == self.level_rows.len();
@@ -1250,11 +1250,12 @@ impl Controller {
         }
         {
             let ctx = self.conic_context(nc, rho_scale);
-            let mut filler = level.a.filler();
+            let mut filler = level.problem.a_mut().filler();
             ctx.assemble(k, &mut filler, &mut b, &mut cones);
             debug_assert!(filler.complete());
-            let mut filler = level.p.filler();
-            ctx.objective(k, &mut filler, &mut level.q);
+            let (p, q) = level.problem.objective_mut();
+            let mut filler = p.filler();
+            ctx.objective(k, &mut filler, q);
             debug_assert!(filler.complete());
         }
         let ok = self.solve_assembled(&mut level, k, b, cones, t0).is_solved();
@@ -1308,13 +1309,13 @@ impl Controller {
         let t0 = Instant::now();
         let mut b = std::mem::take(&mut self.ws.b_scratch);
         let mut cones = std::mem::take(&mut self.ws.cones_scratch);
-        let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelProblem::empty());
+        let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelSolver::empty());
         let (nv, nu) = (self.nv, self.nu);
         let rows = self.level_rows[k].clone();
         let conic = self.settings.formulation == Formulation::Conic;
         if conic {
             let ctx = self.qp_context(nc);
-            let mut filler = level.a.filler();
+            let mut filler = level.problem.a_mut().filler();
             ctx.assemble_conic(k, &mut filler, &mut b, &mut cones);
             debug_assert!(filler.complete());
         } else {
@@ -1327,9 +1328,12 @@ impl Controller {
                 }
             }
             // (W A)ᵀ(W A) over each row's structural dofs (upper triangle).
+            let (p, q) = level.problem.objective_mut();
+            let np = p.n();
+            let (colptr, rowval, nzval) = p.parts_mut();
             for j in 0..nv {
-                for idx in level.p.colptr[j]..level.p.colptr[j + 1] {
-                    ws.p_dense[(level.p.rowval[idx], j)] = 0.0;
+                for idx in colptr[j]..colptr[j + 1] {
+                    ws.p_dense[(rowval[idx], j)] = 0.0;
                 }
             }
             for (i, r) in rows.clone().enumerate() {
@@ -1342,25 +1346,25 @@ impl Controller {
                 }
             }
             for j in 0..nv {
-                for idx in level.p.colptr[j]..level.p.colptr[j + 1] {
-                    level.p.nzval[idx] = ws.p_dense[(level.p.rowval[idx], j)];
+                for idx in colptr[j]..colptr[j + 1] {
+                    nzval[idx] = ws.p_dense[(rowval[idx], j)];
                 }
             }
             let reg = self.settings.qp_regularization;
-            for j in nv..level.p.n {
-                for idx in level.p.colptr[j]..level.p.colptr[j + 1] {
-                    level.p.nzval[idx] = reg;
+            for j in nv..np {
+                for idx in colptr[j]..colptr[j + 1] {
+                    nzval[idx] = reg;
                 }
             }
-            level.q.iter_mut().for_each(|x| *x = 0.0);
+            q.iter_mut().for_each(|x| *x = 0.0);
             for (i, r) in rows.clone().enumerate() {
                 let res = ws.weight[r] * (ws.bias[r] - ws.rate[r]);
                 for c in 0..nv {
-                    level.q[c] += ws.wa[(i, c)] * res;
+                    q[c] += ws.wa[(i, c)] * res;
                 }
             }
             let ctx = self.qp_context(nc);
-            let mut filler = level.a.filler();
+            let mut filler = level.problem.a_mut().filler();
             ctx.assemble(k, &mut filler, &mut b, &mut cones);
             debug_assert!(filler.complete());
         }

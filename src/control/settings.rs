@@ -113,7 +113,7 @@ pub enum Fallback {
 pub enum SolverBackend {
     /// Clarabel 0.11 (sparse KKT, LDLᵀ), one persistent solver per level. The reference.
     Clarabel,
-    /// The crate's dense interior-point method ([`super::dense_ipm`]): normal
+    /// The crate's dense interior-point method ([`super::solver`]): normal
     /// equations N = P + AᵀW⁻²A over the level's n ≈ 45 variables, the structure
     /// of each cone exploited. A level with equality rows (the QP,
     /// [`ErrorVariables::Explicit`], [`ErrorVariables::Accelerations`],
@@ -221,7 +221,7 @@ pub struct ControllerSettings {
     pub dense_warm_start: f64,
     /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
     /// with the dense solver too, after reducing them to the rows' null space
-    /// ([`super::null_space`], one Householder QR per solve); a rank-deficient E falls
+    /// ([`super::solver`], one Householder QR per solve); a rank-deficient E falls
     /// back to Clarabel. For the one-solver comparison of `ptsc bench control` and
     /// `ptsc bench closed-loop --solver dense` (the paper ran both formulations on one
     /// solver). Measured on the QP: faster than Clarabel (`qp_dense` 0.22–0.24 ms vs

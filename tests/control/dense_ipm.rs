@@ -1,4 +1,4 @@
-//! The dense interior-point backend (`ptsc::control::dense_ipm`) against Clarabel
+//! The dense interior-point backend (`ptsc::control::solver::DenseSolver`) against Clarabel
 //! and against problems whose optimum is known in closed form.
 //!
 //! * Every level problem of the recorded kick and balance reference sequences,
@@ -12,16 +12,36 @@
 //!   optimum), with the linear (epigraph) and quadratic (P) objectives.
 //! * Infeasible, unbounded and non-finite problems end in a failure status.
 
-use ptsc::control::dense_ipm::{DenseIpm, DenseIpmSettings};
-use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ConeJson, ControlStatus, ControllerSettings, SolveStatus, SolverBackend, StandardForm};
-use ptsc::model::Data;
 use crate::dumped::read_dump;
+use ptsc::control::dump::{standard_forms, StandardForm};
+use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
+use ptsc::control::solver::{Cone, Csc, DenseIpmSettings, DenseMethod, DenseSolver, Problem};
+use ptsc::control::{ControlStatus, ControllerSettings, SolveStatus, SolverBackend};
+use ptsc::error::ProblemError;
+use ptsc::model::Data;
 
-fn solve_dense(f: &StandardForm) -> (DenseIpm, SolveStatus) {
-    let mut ipm = DenseIpm::new(f.a.n, f.a.m, &f.p.colptr, &f.p.rowval, &f.a.colptr, &f.a.rowval, &f.cones).expect("supported");
+fn solve_dense(f: &StandardForm) -> (DenseSolver, SolveStatus) {
+    let pr = f.problem().expect("a valid problem");
+    let mut ipm = DenseSolver::new(&pr, DenseMethod::Direct).expect("supported");
     let settings = DenseIpmSettings { adaptive_refinement: std::env::var("DENSE_EXACT_REFINEMENT").is_err(), ..DenseIpmSettings::default() };
-    let st = ipm.solve(&f.p.nzval, &f.q, &f.a.nzval, &f.b, &settings);
+    let st = ipm.solve(&pr, &settings);
+    (ipm, st)
+}
+
+/// CSC arrays (column pointers, row indices, values).
+type CscParts<'a> = (&'a [usize], &'a [usize], &'a [f64]);
+
+/// The validated problem with n variables, m rows, P and A from their CSC arrays.
+fn problem(n: usize, m: usize, p: CscParts, q: &[f64], a: CscParts, b: &[f64], cones: &[Cone]) -> Result<Problem, ProblemError> {
+    let csc = |rows: usize, (colptr, rowval, nzval): CscParts| Csc::new(rows, n, colptr.to_vec(), rowval.to_vec(), nzval.to_vec());
+    assert_eq!(b.len(), m, "rows");
+    Problem::new(csc(n, p)?, q.to_vec(), csc(b.len(), a)?, b.to_vec(), cones.to_vec())
+}
+
+/// The dense solver for `pr` (no equality rows) and its first solve.
+fn solve_once(pr: &Problem, settings: &DenseIpmSettings) -> (DenseSolver, SolveStatus) {
+    let mut ipm = DenseSolver::new(pr, DenseMethod::Direct).unwrap();
+    let st = ipm.solve(pr, settings);
     (ipm, st)
 }
 
@@ -44,7 +64,7 @@ fn dense_matches_clarabel_on_recorded_level_problems() {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
             let out = ctrl.step(&model, &s.q, &s.v, s.support).unwrap();
             let levels = out.levels.clone();
-            for (k, f) in ctrl.standard_forms().iter().enumerate() {
+            for (k, f) in standard_forms(&ctrl).iter().enumerate() {
                 if f.status != "Solved" {
                     continue;
                 }
@@ -108,7 +128,7 @@ fn closed_loop_failures_now_solve() {
     for path in &paths {
         let d = read_dump(path);
         let mut ipm = d.dense();
-        let st = ipm.solve(&d.p, &d.q, &d.a, &d.b, &settings);
+        let st = ipm.solve(&d.problem, &settings);
         let (cst, _, cx) = d.clarabel();
         // The dense solver may end AlmostSolved where Clarabel is Solved (it stops when the
         // gap that is left is the residual part its directions no longer reduce), so it is
@@ -278,7 +298,7 @@ fn random_projections_have_known_optima() {
         let soc = trial % 2 == 0;
         let expected: Vec<f64> = if soc { project_soc(&p) } else { p.iter().map(|v| v.max(0.0)).collect() };
         let tstar = p.iter().zip(&expected).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
-        let k_cone = if soc { ConeJson::Soc(d) } else { ConeJson::Nonneg(d) };
+        let k_cone = if soc { Cone::Soc(d) } else { Cone::Nonneg(d) };
         // Epigraph form, variables (x, t): rows (t, x − p) ∈ SOC(1 + d): −t ≤ 0 ..., x ∈ K: −x + s = 0.
         let n = d + 1;
         let mut rows = Vec::new();
@@ -300,11 +320,11 @@ fn random_projections_have_known_optima() {
             b.push(0.0);
         }
         let (colptr, rowval, nz) = csc(&rows, n);
-        let cones = [ConeJson::Soc(1 + d), k_cone];
+        let cones = [Cone::Soc(1 + d), k_cone];
         let mut q = vec![0.0; n];
         q[d] = 1.0;
-        let mut ipm = DenseIpm::new(n, rows.len(), &vec![0; n + 1], &[], &colptr, &rowval, &cones).unwrap();
-        let st = ipm.solve(&[], &q, &nz, &b, &DenseIpmSettings::default());
+        let pr = problem(n, rows.len(), (&vec![0; n + 1], &[], &[]), &q, (&colptr, &rowval, &nz), &b, &cones).unwrap();
+        let (ipm, st) = solve_once(&pr, &DenseIpmSettings::default());
         assert_eq!(st, SolveStatus::Solved, "trial {trial}");
         let tol = 1e-5 * scale.max(1.0);
         assert!((ipm.x()[d] - tstar).abs() < tol, "trial {trial}: t {} vs {tstar}", ipm.x()[d]);
@@ -316,9 +336,9 @@ fn random_projections_have_known_optima() {
         let (colptr, rowval, nz) = csc(&rows_k, d);
         let pcol: Vec<usize> = (0..=d).collect();
         let prow: Vec<usize> = (0..d).collect();
-        let mut ipm = DenseIpm::new(d, d, &pcol, &prow, &colptr, &rowval, &[k_cone]).unwrap();
         let qv: Vec<f64> = p.iter().map(|v| -v).collect();
-        let st = ipm.solve(&vec![1.0; d], &qv, &nz, &vec![0.0; d], &DenseIpmSettings::default());
+        let pr = problem(d, d, (&pcol, &prow, &vec![1.0; d]), &qv, (&colptr, &rowval, &nz), &vec![0.0; d], &[k_cone]).unwrap();
+        let (ipm, st) = solve_once(&pr, &DenseIpmSettings::default());
         assert_eq!(st, SolveStatus::Solved, "QP trial {trial}");
         for i in 0..d {
             // Strong convexity: ½‖x − x*‖² ≤ the gap (≤ 1e-7 max(1, |f*|)), so ‖x − x*‖ ≲ 5e-4 max(1, scale).
@@ -330,38 +350,44 @@ fn random_projections_have_known_optima() {
 }
 
 /// Infeasible and unbounded problems end in a failure status; NaN data in NonFiniteData;
-/// zero cones are reported as unsupported. Nothing panics and no NaN is reported as a solution.
+/// zero cones are reported as unsupported; values of the wrong length and inconsistent
+/// patterns never make a problem. Nothing panics and no NaN is reported as a solution.
 #[test]
 fn infeasible_unbounded_and_bad_data_fail_cleanly() {
     let settings = DenseIpmSettings::default();
     // x ≥ 1 and x ≤ −1: rows −x + s = −1, x + s = −1, s ≥ 0.
-    let mut ipm = DenseIpm::new(1, 2, &[0, 0], &[], &[0, 2], &[0, 1], &[ConeJson::Nonneg(2)]).unwrap();
-    let st = ipm.solve(&[], &[1.0], &[-1.0, 1.0], &[-1.0, -1.0], &settings);
-    assert_eq!(st, SolveStatus::Infeasible);
+    let pr = problem(1, 2, (&[0, 0], &[], &[]), &[1.0], (&[0, 2], &[0, 1], &[-1.0, 1.0]), &[-1.0, -1.0], &[Cone::Nonneg(2)]).unwrap();
+    assert_eq!(solve_once(&pr, &settings).1, SolveStatus::Infeasible);
     // ‖(x, y)‖ ≤ t with t ≤ −1: rows (−t, −x, −y) ∈ SOC(3), t + s = −1.
-    let mut ipm = DenseIpm::new(3, 4, &[0, 0, 0, 0], &[], &[0, 1, 2, 4], &[1, 2, 0, 3], &[ConeJson::Soc(3), ConeJson::Nonneg(1)]).unwrap();
-    let st = ipm.solve(&[], &[0.0, 0.0, 1.0], &[-1.0, -1.0, -1.0, 1.0], &[0.0, 0.0, 0.0, -1.0], &settings);
+    let pr = problem(3, 4, (&[0, 0, 0, 0], &[], &[]), &[0.0, 0.0, 1.0], (&[0, 1, 2, 4], &[1, 2, 0, 3], &[-1.0, -1.0, -1.0, 1.0]), &[0.0, 0.0, 0.0, -1.0], &[Cone::Soc(3), Cone::Nonneg(1)]).unwrap();
+    let st = solve_once(&pr, &settings).1;
     assert!(!st.is_solved(), "{st:?}");
     // min x s.t. x ≤ 1: unbounded below.
-    let mut ipm = DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(1)]).unwrap();
-    let st = ipm.solve(&[], &[1.0], &[1.0], &[1.0], &settings);
-    assert_eq!(st, SolveStatus::Unbounded);
+    let pr = problem(1, 1, (&[0, 0], &[], &[]), &[1.0], (&[0, 1], &[0], &[1.0]), &[1.0], &[Cone::Nonneg(1)]).unwrap();
+    assert_eq!(solve_once(&pr, &settings).1, SolveStatus::Unbounded);
     // min t s.t. ‖x‖ ≤ t, x free, t free (bounded: t* = 0) — and the same with NaN data.
-    let mut ipm = DenseIpm::new(2, 2, &[0, 0, 0], &[], &[0, 1, 2], &[1, 0], &[ConeJson::Soc(2)]).unwrap();
-    assert_eq!(ipm.solve(&[], &[0.0, 1.0], &[-1.0, -1.0], &[0.0, 0.0], &settings), SolveStatus::Solved);
+    let mut pr = problem(2, 2, (&[0, 0, 0], &[], &[]), &[0.0, 1.0], (&[0, 1, 2], &[1, 0], &[-1.0, -1.0]), &[0.0, 0.0], &[Cone::Soc(2)]).unwrap();
+    let (mut ipm, st) = solve_once(&pr, &settings);
+    assert_eq!(st, SolveStatus::Solved);
     assert!(ipm.x()[1].abs() < 1e-6);
-    assert_eq!(ipm.solve(&[], &[0.0, f64::NAN], &[-1.0, -1.0], &[0.0, 0.0], &settings), SolveStatus::NonFiniteData);
-    assert_eq!(ipm.solve(&[], &[0.0, 1.0], &[-1.0, f64::INFINITY], &[0.0, 0.0], &settings), SolveStatus::NonFiniteData);
-    // Wrong lengths: a failure status, not a panic.
-    assert!(!ipm.solve(&[], &[0.0], &[-1.0, -1.0], &[0.0, 0.0], &settings).is_solved());
+    pr.set_values(&[], &[0.0, f64::NAN], &[-1.0, -1.0], &[0.0, 0.0]).unwrap();
+    assert_eq!(ipm.solve(&pr, &settings), SolveStatus::NonFiniteData);
+    pr.set_values(&[], &[0.0, 1.0], &[-1.0, f64::INFINITY], &[0.0, 0.0]).unwrap();
+    assert_eq!(ipm.solve(&pr, &settings), SolveStatus::NonFiniteData);
+    // Wrong lengths: refused (an error, not a panic), so they never reach a solver.
+    assert!(pr.set_values(&[], &[0.0], &[-1.0, -1.0], &[0.0, 0.0]).is_err());
+    assert!(!ipm.solve(&pr, &settings).is_solved());
+    assert!(problem(2, 2, (&[0, 0, 0], &[], &[]), &[0.0], (&[0, 1, 2], &[1, 0], &[-1.0, -1.0]), &[0.0, 0.0], &[Cone::Soc(2)]).is_err());
     // A nonnegative row with no entries (0 + s = 1) beside a real one (min x, x ≥ 2, as −x + s = −2);
     // the last row of A empty, too: min x s.t. −x ≤ −2, 0 ≤ 1.
-    let mut ipm = DenseIpm::new(1, 2, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(2)]).unwrap();
-    assert_eq!(ipm.solve(&[], &[1.0], &[-1.0], &[-2.0, 1.0], &settings), SolveStatus::Solved);
+    let pr = problem(1, 2, (&[0, 0], &[], &[]), &[1.0], (&[0, 1], &[0], &[-1.0]), &[-2.0, 1.0], &[Cone::Nonneg(2)]).unwrap();
+    let (ipm, st) = solve_once(&pr, &settings);
+    assert_eq!(st, SolveStatus::Solved);
     assert!((ipm.x()[0] - 2.0).abs() < 1e-6, "{}", ipm.x()[0]);
     // Zero cones are not supported.
-    assert!(DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Zero(1)]).is_err());
+    let pr = problem(1, 1, (&[0, 0], &[], &[]), &[0.0], (&[0, 1], &[0], &[1.0]), &[0.0], &[Cone::Zero(1)]).unwrap();
+    assert!(DenseSolver::new(&pr, DenseMethod::Direct).is_err());
     // Inconsistent patterns are rejected.
-    assert!(DenseIpm::new(1, 1, &[0, 0], &[], &[0, 1], &[5], &[ConeJson::Nonneg(1)]).is_err());
-    assert!(DenseIpm::new(1, 2, &[0, 0], &[], &[0, 1], &[0], &[ConeJson::Nonneg(1)]).is_err());
+    assert!(problem(1, 1, (&[0, 0], &[], &[]), &[0.0], (&[0, 1], &[5], &[1.0]), &[0.0], &[Cone::Nonneg(1)]).is_err());
+    assert!(problem(1, 2, (&[0, 0], &[], &[]), &[0.0], (&[0, 1], &[0], &[1.0]), &[0.0, 0.0], &[Cone::Nonneg(1)]).is_err());
 }

@@ -1,4 +1,4 @@
-//! The dense solver with equality rows (`ptsc::control::null_space`, the QP's
+//! The dense solver with equality rows (`DenseMethod::NullSpace`, the QP's
 //! levels on `SolverBackend::Dense`) against Clarabel and against closed forms.
 //!
 //! * Every QP level problem of the recorded kick and balance sequences, as the
@@ -10,10 +10,10 @@
 //! * Seeded equality-constrained projections (closed-form optimum); a rank-deficient
 //!   E and non-finite data end in failure statuses, without a panic.
 
-use ptsc::control::dense_ipm::DenseIpmSettings;
-use ptsc::control::null_space::NullSpaceIpm;
+use ptsc::control::dump::{standard_forms, ConeJson, StandardForm};
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ConeJson, ControlStatus, ControllerSettings, Formulation, SolveStatus, SolverBackend, StandardForm};
+use ptsc::control::solver::{Cone, Csc, DenseIpmSettings, DenseMethod, DenseSolver, Problem};
+use ptsc::control::{ControlStatus, ControllerSettings, Formulation, SolveStatus, SolverBackend};
 use ptsc::model::Data;
 
 fn objective(f: &StandardForm, x: &[f64]) -> f64 {
@@ -66,12 +66,13 @@ fn null_space_matches_clarabel_on_recorded_qp_levels() {
         for s in &seq {
             apply_sequence_targets(&model, &mut ctrl, &ids, &gains, s, &mut data).unwrap();
             ctrl.step(&model, &s.q, &s.v, s.support).unwrap();
-            for (k, f) in ctrl.standard_forms().iter().enumerate() {
+            for (k, f) in standard_forms(&ctrl).iter().enumerate() {
                 if f.status != "Solved" {
                     continue;
                 }
-                let mut ipm = NullSpaceIpm::new(f.a.n, f.a.m, &f.p.colptr, &f.p.rowval, &f.a.colptr, &f.a.rowval, &f.cones).expect("supported");
-                let st = ipm.solve(&f.p.nzval, &f.q, &f.a.nzval, &f.b, &DenseIpmSettings::default());
+                let pr = f.problem().expect("a valid problem");
+                let mut ipm = DenseSolver::new(&pr, DenseMethod::NullSpace).expect("supported");
+                let st = ipm.solve(&pr, &DenseIpmSettings::default());
                 if !st.is_solved() {
                     failures += 1;
                     eprintln!("{kind:?} t={} level {}: {st:?} after {} iterations", s.t, k + 1, ipm.iterations());
@@ -168,7 +169,7 @@ struct Projection {
     a_rowval: Vec<usize>,
     a: Vec<f64>,
     b: Vec<f64>,
-    cones: Vec<ConeJson>,
+    cones: Vec<Cone>,
     expected: Vec<f64>,
 }
 
@@ -218,14 +219,23 @@ fn projection(rng: &mut Rng, n: usize, me: usize) -> Projection {
         a_rowval,
         a,
         b,
-        cones: vec![ConeJson::Zero(me), ConeJson::Nonneg(n)],
+        cones: vec![Cone::Zero(me), Cone::Nonneg(n)],
         expected,
     }
 }
 
 impl Projection {
-    fn solver(&self) -> NullSpaceIpm {
-        NullSpaceIpm::new(self.n, self.me + self.n, &self.p_colptr, &self.p_rowval, &self.a_colptr, &self.a_rowval, &self.cones).unwrap()
+    /// The problem with this projection's values (None if they do not fit its pattern).
+    fn problem_with(&self, p: &[f64], a: &[f64], b: &[f64]) -> Option<Problem> {
+        let pm = Csc::new(self.n, self.n, self.p_colptr.clone(), self.p_rowval.clone(), p.to_vec()).ok()?;
+        let am = Csc::new(self.me + self.n, self.n, self.a_colptr.clone(), self.a_rowval.clone(), a.to_vec()).ok()?;
+        Problem::new(pm, self.q.clone(), am, b.to_vec(), self.cones.clone()).ok()
+    }
+    fn problem(&self) -> Problem {
+        self.problem_with(&self.p, &self.a, &self.b).unwrap()
+    }
+    fn solver(&self, pr: &Problem) -> DenseSolver {
+        DenseSolver::new(pr, DenseMethod::NullSpace).unwrap()
     }
 }
 
@@ -236,8 +246,9 @@ fn random_equality_projections_have_known_optima() {
         let n = 3 + trial % 9;
         let me = 1 + trial % (n - 1);
         let pr = projection(&mut rng, n, me);
-        let mut ipm = pr.solver();
-        let st = ipm.solve(&pr.p, &pr.q, &pr.a, &pr.b, &DenseIpmSettings::default());
+        let problem = pr.problem();
+        let mut ipm = pr.solver(&problem);
+        let st = ipm.solve(&problem, &DenseIpmSettings::default());
         assert_eq!(st, SolveStatus::Solved, "trial {trial} (n {n}, me {me})");
         for c in 0..n {
             assert!((ipm.x()[c] - pr.expected[c]).abs() < 1e-5, "trial {trial} x[{c}] {} vs {}", ipm.x()[c], pr.expected[c]);
@@ -259,19 +270,24 @@ fn rank_deficient_and_non_finite_data_fail_cleanly() {
         pr.a[base + 2] = pr.a[base] + pr.a[base + 1];
     }
     pr.b[2] = pr.b[0] + pr.b[1];
-    let mut ipm = pr.solver();
-    assert_eq!(ipm.solve(&pr.p, &pr.q, &pr.a, &pr.b, &DenseIpmSettings::default()), SolveStatus::NumericalError);
+    let mut problem = pr.problem();
+    let mut ipm = pr.solver(&problem);
+    assert_eq!(ipm.solve(&problem, &DenseIpmSettings::default()), SolveStatus::NumericalError);
     let mut bad = pr.b.clone();
     bad[0] = f64::NAN;
-    assert_eq!(ipm.solve(&pr.p, &pr.q, &pr.a, &bad, &DenseIpmSettings::default()), SolveStatus::NonFiniteData);
-    // Wrong lengths are an error status too.
-    assert_eq!(ipm.solve(&pr.p, &pr.q, &pr.a[1..], &pr.b, &DenseIpmSettings::default()), SolveStatus::NumericalError);
+    problem.set_values(&pr.p, &pr.q, &pr.a, &bad).unwrap();
+    assert_eq!(ipm.solve(&problem, &DenseIpmSettings::default()), SolveStatus::NonFiniteData);
+    // Wrong lengths are refused: such values never reach a solver.
+    assert!(problem.set_values(&pr.p, &pr.q, &pr.a[1..], &pr.b).is_err());
+    assert!(pr.problem_with(&pr.p, &pr.a[1..], &pr.b).is_none());
     // Equality rows only (no cone left for the reduced problem): min ½‖x‖² s.t. x₀ + x₁ = 1.
-    let mut eq_only = NullSpaceIpm::new(2, 1, &[0, 1, 2], &[0, 1], &[0, 1, 2], &[0, 0], &[ConeJson::Zero(1)]).unwrap();
-    let st = eq_only.solve(&[1.0, 1.0], &[0.0, 0.0], &[1.0, 1.0], &[1.0], &DenseIpmSettings::default());
+    let csc = |m, colptr: &[usize], rowval: &[usize], nzval: &[f64]| Csc::new(m, 2, colptr.to_vec(), rowval.to_vec(), nzval.to_vec()).unwrap();
+    let eq = Problem::new(csc(2, &[0, 1, 2], &[0, 1], &[1.0, 1.0]), vec![0.0, 0.0], csc(1, &[0, 1, 2], &[0, 0], &[1.0, 1.0]), vec![1.0], vec![Cone::Zero(1)]).unwrap();
+    let mut eq_only = DenseSolver::new(&eq, DenseMethod::NullSpace).unwrap();
+    let st = eq_only.solve(&eq, &DenseIpmSettings::default());
     assert!(st.is_solved(), "{st:?}");
     assert!((eq_only.x()[0] - 0.5).abs() < 1e-6 && (eq_only.x()[1] - 0.5).abs() < 1e-6, "{:?}", eq_only.x());
     // More equality rows than variables is refused at construction.
-    let cones = [ConeJson::Zero(3)];
-    assert!(NullSpaceIpm::new(2, 3, &[0, 0, 0], &[], &[0, 3, 6], &[0, 1, 2, 0, 1, 2], &cones).is_err());
+    let over = Problem::new(csc(2, &[0, 0, 0], &[], &[]), vec![0.0, 0.0], csc(3, &[0, 3, 6], &[0, 1, 2, 0, 1, 2], &[0.0; 6]), vec![0.0; 3], vec![Cone::Zero(3)]).unwrap();
+    assert!(DenseSolver::new(&over, DenseMethod::NullSpace).is_err());
 }

@@ -11,6 +11,7 @@
 use nalgebra::{DMatrix, DVector, Vector3};
 use ptsc::control::presets::{hold_current_pose, humanoid_controller, humanoid_stack, HumanoidGains, HumanoidStack, HumanoidTasks};
 use ptsc::control::*;
+use ptsc::control::dump::ConeJson;
 use ptsc::dynamics::{crba, forward_kinematics, frame_jacobian, gravity_forces, nonlinear_effects};
 use ptsc::error::ControlError;
 use ptsc::model::{Data, Model};
@@ -357,7 +358,7 @@ fn flight_has_no_force_variables() {
             let out = ctrl.step(&model, &q, &v, Support::NONE).unwrap().clone();
             assert_eq!(out.status, ControlStatus::Ok, "{form:?} {errors:?}: {:?}", out.levels);
             assert!(out.forces.iter().all(|f| *f == Vector3::zeros()));
-            for (k, sf) in ctrl.standard_forms().iter().enumerate() {
+            for (k, sf) in ptsc::control::dump::standard_forms(&ctrl).iter().enumerate() {
                 let expected = match (form, errors) {
                     (Formulation::Conic, ErrorVariables::Eliminated) => model.nu() + 1,
                     (Formulation::Conic, ErrorVariables::Explicit) => model.nu() + 1 + ctrl.level_rows()[k].end,

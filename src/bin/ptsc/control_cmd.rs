@@ -124,7 +124,7 @@ fn write_dump(
 ) -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut levels = Vec::new();
-    for (k, form) in ctrl.standard_forms().iter().enumerate() {
+    for (k, form) in ptsc::control::dump::standard_forms(ctrl).iter().enumerate() {
         let name = format!("level_{}.json", k + 1);
         let path = dir.join(&name);
         std::fs::write(&path, serde_json::to_string(form)?).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -27,9 +27,11 @@
 //! ends in [`SolveStatus::NumericalError`] and the caller falls back to
 //! Clarabel. Sized at construction; [`NullSpaceIpm::solve`] allocates nothing.
 
-use super::dense_ipm::{dot4 as dot, DenseIpm, DenseIpmProfile, DenseIpmSettings, Unsupported};
-use super::output::SolveStatus;
-use super::solver::ConeJson;
+use super::ipm::DenseIpm;
+use super::linalg::{apply_q, dot4, householder_qr};
+use super::settings::{DenseIpmProfile, DenseIpmSettings};
+use crate::control::solver::{Cone, SolveStatus};
+use crate::error::UnsupportedProblem;
 use web_time::Instant;
 
 /// Relative size of R's smallest diagonal entry below which E counts as rank deficient.
@@ -52,7 +54,7 @@ struct Singleton {
 
 /// [`DenseIpm`] for problems with equality rows, by null-space reduction.
 #[derive(Clone, Debug)]
-pub struct NullSpaceIpm {
+pub(in crate::control::solver) struct NullSpaceIpm {
     n: usize,
     /// Free directions ny = n − (equality rows).
     ny: usize,
@@ -108,49 +110,39 @@ pub struct NullSpaceIpm {
 
 impl NullSpaceIpm {
     /// A solver for the pattern of A (m × n, CSC), of P (upper triangle, CSC) and the
-    /// cones in row order, at least one of them a zero cone. Fails on dimensions that do
-    /// not add up and on as many equality rows as variables or more.
-    pub fn new(
+    /// cones in row order (a validated [`crate::control::solver::Problem`]'s), at least
+    /// one of them a zero cone. Fails without equality rows and on as many equality
+    /// rows as variables or more.
+    pub(super) fn new(
         n: usize,
         m: usize,
         p_colptr: &[usize],
         p_rowval: &[usize],
         a_colptr: &[usize],
         a_rowval: &[usize],
-        cones: &[ConeJson],
-    ) -> Result<NullSpaceIpm, Unsupported> {
-        let bad = |msg: String| Err(Unsupported(msg));
-        if a_colptr.len() != n + 1 || p_colptr.len() != n + 1 || a_colptr[n] != a_rowval.len() || p_colptr[n] != p_rowval.len() {
-            return bad("inconsistent CSC pattern".into());
-        }
-        if a_rowval.iter().any(|&r| r >= m) || p_rowval.iter().any(|&r| r >= n) {
-            return bad("row index out of range".into());
-        }
+        cones: &[Cone],
+    ) -> Result<NullSpaceIpm, UnsupportedProblem> {
+        let bad = |reason: String| Err(UnsupportedProblem { backend: "null-space reduction", reason });
         // Which rows are equalities, and the remaining cones.
         let mut is_eq = vec![false; m];
         let mut in_cones = Vec::with_capacity(cones.len());
         let mut row = 0;
         for c in cones {
             let (k, eq) = match *c {
-                ConeJson::Zero(k) => (k, true),
-                ConeJson::Nonneg(k) | ConeJson::Soc(k) => (k, false),
+                Cone::Zero(k) => (k, true),
+                Cone::Nonneg(k) | Cone::Soc(k) => (k, false),
             };
-            if row + k > m {
-                return bad(format!("cones cover more than A's {m} rows"));
-            }
             is_eq[row..row + k].iter_mut().for_each(|e| *e = eq);
             if !eq && k > 0 {
                 in_cones.push(*c);
             }
             row += k;
         }
-        if row != m {
-            return bad(format!("cones cover {row} rows, A has {m}"));
-        }
+        debug_assert_eq!(row, m, "the cones cover A's rows");
         let eq_rows: Vec<usize> = (0..m).filter(|&r| is_eq[r]).collect();
         let me = eq_rows.len();
         if me == 0 {
-            return bad("no equality rows (use DenseIpm)".into());
+            return bad("no equality rows (use the dense IPM itself)".into());
         }
         if me >= n {
             return bad(format!("{me} equality rows leave nothing to optimize over {n} variables"));
@@ -231,9 +223,6 @@ impl NullSpaceIpm {
         let mut touched = vec![false; n];
         for c in 0..n {
             for &r in &p_rowval[p_colptr[c]..p_colptr[c + 1]] {
-                if r > c {
-                    return bad("P: entries below the diagonal".into());
-                }
                 touched[r] = true;
                 touched[c] = true;
             }
@@ -297,32 +286,35 @@ impl NullSpaceIpm {
     }
 
     /// Primal solution x of the last solve (n); meaningful when the status is solved.
-    pub fn x(&self) -> &[f64] {
+    pub(super) fn x(&self) -> &[f64] {
         &self.x
     }
     /// Newton steps of the last solve.
-    pub fn iterations(&self) -> u32 {
+    pub(super) fn iterations(&self) -> u32 {
         self.inner.iterations()
     }
-    /// Status of the last solve.
-    pub fn status(&self) -> SolveStatus {
-        self.status
-    }
-    /// Equality rows eliminated through a column singleton, and rows left to the QR.
-    pub fn reduction_shape(&self) -> (usize, usize) {
-        (self.singles.len(), self.qr_rows.len())
-    }
     /// The reduced problem's solver profile (the reduction itself counts as `load`).
-    pub fn profile(&self) -> &DenseIpmProfile {
+    pub(super) fn profile(&self) -> &DenseIpmProfile {
         self.inner.profile()
     }
-    pub fn reset_profile(&mut self) {
+    pub(super) fn reset_profile(&mut self) {
         self.inner.reset_profile();
+    }
+    /// Cholesky factorizations of the reduced problem's last solve.
+    pub(super) fn factorizations(&self) -> u32 {
+        self.inner.factorizations()
+    }
+
+    /// A solve of non-finite data: it ends at the data check, before the reduction.
+    pub(super) fn reject_non_finite(&mut self) -> SolveStatus {
+        self.status = SolveStatus::NonFiniteData;
+        self.solved = false;
+        self.status
     }
 
     /// Solves with the given values of P (upper triangle, slot order), q, A (slot
     /// order) and b; as [`DenseIpm::solve`], never panics on the values.
-    pub fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
+    pub(super) fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
         self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
         self.solved = self.status.is_solved();
         self.status
@@ -331,12 +323,7 @@ impl NullSpaceIpm {
     fn solve_inner(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
         let (n, ny) = (self.n, self.ny);
         let (nr, me_r) = (self.rest.len(), self.qr_rows.len());
-        if p.len() != self.p_entries.len() || q.len() != n || a.len() != self.a_nnz || b.len() != self.in_rows.len() + self.eq_rows.len() {
-            return SolveStatus::NumericalError;
-        }
-        if !p.iter().chain(q).chain(a).chain(b).all(|v| v.is_finite()) {
-            return SolveStatus::NonFiniteData;
-        }
+        debug_assert!(p.len() == self.p_entries.len() && q.len() == n && a.len() == self.a_nnz && b.len() == self.in_rows.len() + self.eq_rows.len());
         let t0 = Instant::now();
         for (dj, &r) in self.d.iter_mut().zip(&self.eq_rows) {
             *dj = b[r];
@@ -355,7 +342,7 @@ impl NullSpaceIpm {
         for &(k, jr, pos) in &self.qr_entries {
             self.qr[jr * nr + pos] = a[k];
         }
-        if !householder_qr(&mut self.qr, &mut self.beta, &mut self.r_diag, nr, me_r) {
+        if !householder_qr(&mut self.qr, &mut self.beta, &mut self.r_diag, nr, me_r, RANK_TOLERANCE) {
             return SolveStatus::NumericalError;
         }
         // x_p on `rest`: Q₁R⁻ᵀd (forward substitution with Rᵀ, then Q [w; 0]).
@@ -475,62 +462,28 @@ impl NullSpaceIpm {
             }
             let y = self.inner.warm_x_mut();
             for (k, yk) in y.iter_mut().enumerate() {
-                *yk = dot(&self.zr_cols[k * nr..(k + 1) * nr], &self.tr);
+                *yk = dot4(&self.zr_cols[k * nr..(k + 1) * nr], &self.tr);
             }
         }
         if st.profile {
             self.inner.add_load_time(t0.elapsed().as_secs_f64());
         }
-        let status = self.inner.solve(&self.p_red, &self.q_red, &self.a_red, &self.b_red, st);
+        let reduced_finite = self.p_red.iter().chain(&self.q_red).chain(&self.a_red).chain(&self.b_red).all(|v| v.is_finite());
+        let status = if reduced_finite {
+            self.inner.solve(&self.p_red, &self.q_red, &self.a_red, &self.b_red, st)
+        } else {
+            self.inner.reject_non_finite()
+        };
         if status.is_solved() {
             // x = x_p + Z y.
             let y = self.inner.x();
             for c in 0..n {
-                self.x[c] = self.xp[c] + dot(&self.z_rows[c * ny..(c + 1) * ny], y);
+                self.x[c] = self.xp[c] + dot4(&self.z_rows[c * ny..(c + 1) * ny], y);
             }
             if !self.x.iter().all(|v| v.is_finite()) {
                 return SolveStatus::NonFiniteSolution;
             }
         }
         status
-    }
-}
-
-/// Householder QR of `qr` (n × me, column-major) in place: the vectors below (and on)
-/// the diagonal, R above it and its diagonal in `r_diag`; false if rank deficient.
-fn householder_qr(qr: &mut [f64], beta: &mut [f64], r_diag: &mut [f64], n: usize, me: usize) -> bool {
-    for j in 0..me {
-        let (done, rest) = qr.split_at_mut((j + 1) * n);
-        let col = &mut done[j * n..];
-        let norm = dot(&col[j..], &col[j..]).sqrt();
-        if !(norm > 0.0 && norm.is_finite()) {
-            return false;
-        }
-        let alpha = if col[j] > 0.0 { -norm } else { norm };
-        // v = x − αe₁ (stored in place), β = 2/(vᵀv) = 1/(‖x‖ (‖x‖ + |x₀|)).
-        col[j] -= alpha;
-        let b = 1.0 / (norm * (norm + (col[j] + alpha).abs()));
-        beta[j] = b;
-        r_diag[j] = alpha;
-        for k in 0..me - j - 1 {
-            let other = &mut rest[k * n..(k + 1) * n];
-            let w = b * dot(&col[j..], &other[j..]);
-            for (o, &h) in other[j..].iter_mut().zip(&col[j..]) {
-                *o -= w * h;
-            }
-        }
-    }
-    let largest = r_diag.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    r_diag.iter().all(|v| v.abs() > RANK_TOLERANCE * largest)
-}
-
-/// v ← Q v = H₀ H₁ … H_{me−1} v (each H_j = I − β_j h_j h_jᵀ acts on entries j..n).
-fn apply_q(qr: &[f64], beta: &[f64], n: usize, me: usize, v: &mut [f64]) {
-    for j in (0..me).rev() {
-        let h = &qr[j * n + j..(j + 1) * n];
-        let w = beta[j] * dot(h, &v[j..]);
-        for (o, &hi) in v[j..].iter_mut().zip(h) {
-            *o -= w * hi;
-        }
     }
 }

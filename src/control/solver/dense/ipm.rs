@@ -8,8 +8,11 @@
 //! with K_i nonnegative orthants and second-order cones (in an SOC the first
 //! entry bounds the norm of the rest), as one priority level of the conic
 //! formulation is (n ≈ 45 variables, m ≈ 60-110 rows). Zero cones are not
-//! supported here: [`DenseIpm::new`] returns [`Unsupported`], and
+//! supported here: [`DenseIpm::new`] returns [`UnsupportedProblem`], and
 //! [`super::null_space::NullSpaceIpm`] removes equality rows before calling it.
+//! The pieces are in the sibling files: A by cone blocks (`pattern`), the cone
+//! algebra (`cones`), the dense linear algebra (`linalg`), settings and profile
+//! (`settings`); this file is the method itself.
 //!
 //! # Method
 //!
@@ -49,298 +52,16 @@
 //! gap_abs = |pcost − dcost|, gap_rel = gap_abs / max(1, min(|pcost|, |dcost|)),
 //! pcost = ½xᵀPx + qᵀx and dcost = −½xᵀPx − bᵀz.
 
-use super::output::SolveStatus;
-use super::solver::ConeJson;
-use web_time::Instant;
-
-/// Settings of [`DenseIpm`]; the defaults are Clarabel's (with the controller's tolerances).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DenseIpmSettings {
-    /// Absolute duality-gap tolerance (objective units). Default 1e-7.
-    pub tol_gap_abs: f64,
-    /// Relative duality-gap tolerance (dimensionless). Default 1e-7.
-    pub tol_gap_rel: f64,
-    /// Relative primal and dual residual tolerance (dimensionless). Default 1e-7.
-    pub tol_feas: f64,
-    /// Infeasibility certificate tolerances (absolute, relative), as Clarabel's. Default 1e-8, 1e-8.
-    pub tol_infeas_abs: f64,
-    pub tol_infeas_rel: f64,
-    /// Reduced tolerances for [`SolveStatus::AlmostSolved`] at the iteration limit or a stall
-    /// (gap absolute and relative, feasibility). Default 5e-5, 5e-5, 1e-4 (Clarabel's).
-    pub reduced_tol_gap: f64,
-    pub reduced_tol_feas: f64,
-    /// Newton steps per solve. Default 100.
-    pub max_iter: u32,
-    /// Diagonal regularization of N relative to its largest diagonal entry (dimensionless);
-    /// the refinement removes its effect. Default 1e-13.
-    pub regularization: f64,
-    /// Iterative-refinement steps per normal-equation solve (at most). Default 3.
-    pub refinement_steps: u32,
-    /// Fraction of the distance to the cone boundary a step may go. Default 0.99.
-    pub step_fraction: f64,
-    /// Refine a Newton direction only until its reduced-KKT residual is below
-    /// `1e-3 · (‖r‖∞ + μ)` (an inexact Newton step: a small fraction of what the step
-    /// is to remove, r the current primal and dual residuals, μ the complementarity),
-    /// with the fixed floor of `refinement_steps`' tolerance below it. False refines
-    /// every direction to that floor. Default true.
-    pub adaptive_refinement: bool,
-    /// Start from the previous solve's solution (x, z; s = b − Ax), each cone's s and z
-    /// pushed into the interior by `warm_start` × its size (an SOC's at least the mean
-    /// of the SOCs of its dimension, see `push_into_cone`), when the previous solve
-    /// succeeded; 0 starts cold (the least-squares point) every time. Default 0.
-    pub warm_start: f64,
-    /// Accumulate [`DenseIpmProfile`] timers (a clock read per part and iteration). Default false.
-    pub profile: bool,
-    /// Debug aid: print each iteration's residuals, gap, μ and step to stderr. Default false.
-    pub trace: bool,
-}
-
-/// Where a [`DenseIpm`]'s time goes, summed over solves since the last reset (seconds;
-/// only with [`DenseIpmSettings::profile`], counters always).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct DenseIpmProfile {
-    pub solves: u64,
-    pub iterations: u64,
-    /// Normal-equation solves with N's factor (initial point, Newton directions, refinement).
-    pub factor_solves: u64,
-    /// Refinement corrections applied (each one factor solve plus products with A, Aᵀ).
-    pub refinements: u64,
-    /// Copying A into the solver's storage and the J-Grams A_bᵀJA_b.
-    pub load: f64,
-    /// Residuals and convergence tests.
-    pub residuals: f64,
-    /// NT scaling and λ.
-    pub scaling: f64,
-    /// Assembling N = P + AᵀW⁻²A.
-    pub form_n: f64,
-    /// Cholesky factorization of N.
-    pub cholesky: f64,
-    /// Newton directions: the first solve of each (right-hand side, factor solve, Δz).
-    pub solves_time: f64,
-    /// Iterative refinement of the directions.
-    pub refinement: f64,
-    /// Step lengths, the corrector's right-hand side and the update of the iterates.
-    pub step: f64,
-    /// The initial point (one factorization and solve).
-    pub start: f64,
-}
-
-impl DenseIpmProfile {
-    /// Adds another profile's counts and times.
-    pub fn add(&mut self, o: &DenseIpmProfile) {
-        self.solves += o.solves;
-        self.iterations += o.iterations;
-        self.factor_solves += o.factor_solves;
-        self.refinements += o.refinements;
-        self.load += o.load;
-        self.residuals += o.residuals;
-        self.scaling += o.scaling;
-        self.form_n += o.form_n;
-        self.cholesky += o.cholesky;
-        self.solves_time += o.solves_time;
-        self.refinement += o.refinement;
-        self.step += o.step;
-        self.start += o.start;
-    }
-}
-
-/// A clock that is read only when profiling.
-struct Clock {
-    on: bool,
-    last: Option<Instant>,
-}
-
-impl Clock {
-    fn new(on: bool) -> Clock {
-        Clock { on, last: if on { Some(Instant::now()) } else { None } }
-    }
-    /// Seconds since the last lap (0 when off).
-    #[inline]
-    fn lap(&mut self) -> f64 {
-        if !self.on {
-            return 0.0;
-        }
-        let now = Instant::now();
-        let dt = self.last.map_or(0.0, |t| (now - t).as_secs_f64());
-        self.last = Some(now);
-        dt
-    }
-}
-
-impl Default for DenseIpmSettings {
-    fn default() -> Self {
-        DenseIpmSettings {
-            tol_gap_abs: 1e-7,
-            tol_gap_rel: 1e-7,
-            tol_feas: 1e-7,
-            tol_infeas_abs: 1e-8,
-            tol_infeas_rel: 1e-8,
-            reduced_tol_gap: 5e-5,
-            reduced_tol_feas: 1e-4,
-            max_iter: 100,
-            regularization: 1e-13,
-            refinement_steps: 3,
-            step_fraction: 0.99,
-            adaptive_refinement: true,
-            warm_start: 0.0,
-            profile: false,
-            trace: false,
-        }
-    }
-}
-
-/// The problem uses a cone [`DenseIpm`] does not handle (a zero cone), or its data are inconsistent.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Unsupported(pub String);
-
-impl std::fmt::Display for Unsupported {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "dense IPM: {}", self.0)
-    }
-}
-
-impl std::error::Error for Unsupported {}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    Nonneg,
-    Soc,
-}
-
-/// One cone of K: rows `start..start + dim`.
-#[derive(Clone, Debug)]
-struct Block {
-    kind: Kind,
-    start: usize,
-    dim: usize,
-    /// SOC: its columns are `soc_cols[cols]`, its dense rows `soc_a[a_off..a_off + dim·ncols]`
-    /// (row-major), its J-Gram `soc_g[g_off..g_off + ncols²]` (upper triangle used).
-    cols_start: usize,
-    ncols: usize,
-    a_off: usize,
-    g_off: usize,
-    /// NT scaling factor η of this SOC (1 for nonneg blocks).
-    eta: f64,
-}
-
-/// A by cone block: nonnegative rows by rows (CSR), SOC blocks as dense d × c local matrices.
-#[derive(Clone, Debug)]
-struct Pattern {
-    blocks: Vec<Block>,
-    row_ptr: Vec<usize>,
-    row_col: Vec<usize>,
-    /// A's values in row order (refilled per solve; used for nonnegative rows).
-    row_val: Vec<f64>,
-    /// Per row: its columns are one contiguous range (a dense row; slices, not indices).
-    row_contiguous: Vec<bool>,
-    soc_cols: Vec<usize>,
-    soc_a: Vec<f64>,
-}
-
-impl Pattern {
-    /// y = A x, block by block (dense rows for the SOCs: contiguous dot products).
-    fn a_mul(&self, x: &[f64], y: &mut [f64], loc: &mut [f64]) {
-        for blk in &self.blocks {
-            match blk.kind {
-                Kind::Nonneg => {
-                    for r in blk.start..blk.start + blk.dim {
-                        let (lo, hi) = (self.row_ptr[r], self.row_ptr[r + 1]);
-                        if self.row_contiguous[r] {
-                            let c0 = self.row_col[lo];
-                            y[r] = dot4(&self.row_val[lo..hi], &x[c0..c0 + hi - lo]);
-                            continue;
-                        }
-                        let mut acc = 0.0;
-                        for e in lo..hi {
-                            acc += self.row_val[e] * x[self.row_col[e]];
-                        }
-                        y[r] = acc;
-                    }
-                }
-                Kind::Soc => {
-                    let c = blk.ncols;
-                    let cols = &self.soc_cols[blk.cols_start..blk.cols_start + c];
-                    let xl = &mut loc[..c];
-                    for (v, &j) in xl.iter_mut().zip(cols) {
-                        *v = x[j];
-                    }
-                    for r in 0..blk.dim {
-                        y[blk.start + r] = dot4(&self.soc_a[blk.a_off + r * c..blk.a_off + (r + 1) * c], xl);
-                    }
-                }
-            }
-        }
-    }
-
-    /// y += α Aᵀ v, block by block.
-    fn a_t_mul_add(&self, v: &[f64], alpha: f64, y: &mut [f64], loc: &mut [f64]) {
-        for blk in &self.blocks {
-            match blk.kind {
-                Kind::Nonneg => {
-                    for r in blk.start..blk.start + blk.dim {
-                        let vr = alpha * v[r];
-                        if vr == 0.0 {
-                            continue;
-                        }
-                        let (lo, hi) = (self.row_ptr[r], self.row_ptr[r + 1]);
-                        if self.row_contiguous[r] {
-                            let c0 = self.row_col[lo];
-                            for (o, &a) in y[c0..c0 + hi - lo].iter_mut().zip(&self.row_val[lo..hi]) {
-                                *o += a * vr;
-                            }
-                            continue;
-                        }
-                        for e in lo..hi {
-                            y[self.row_col[e]] += self.row_val[e] * vr;
-                        }
-                    }
-                }
-                Kind::Soc => {
-                    let c = blk.ncols;
-                    let yl = &mut loc[..c];
-                    yl.fill(0.0);
-                    for r in 0..blk.dim {
-                        let vr = v[blk.start + r];
-                        if vr == 0.0 {
-                            continue;
-                        }
-                        for (t, &aj) in yl.iter_mut().zip(&self.soc_a[blk.a_off + r * c..blk.a_off + (r + 1) * c]) {
-                            *t += vr * aj;
-                        }
-                    }
-                    for (&j, &t) in self.soc_cols[blk.cols_start..blk.cols_start + c].iter().zip(yl.iter()) {
-                        y[j] += alpha * t;
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Dot product with four accumulators (lets the compiler use SIMD without reassociating).
-#[inline]
-pub(crate) fn dot4(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let mut acc = [0.0f64; 4];
-    let chunks = n / 4;
-    for k in 0..chunks {
-        let i = 4 * k;
-        acc[0] += a[i] * b[i];
-        acc[1] += a[i + 1] * b[i + 1];
-        acc[2] += a[i + 2] * b[i + 2];
-        acc[3] += a[i + 3] * b[i + 3];
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for i in 4 * chunks..n {
-        s += a[i] * b[i];
-    }
-    s
-}
+use super::cones::{apply_w2, apply_winv2, jordan_div, jordan_product, jordan_square, max_step, push_into_cone, scale, scale_inv, shift_into_cone, soc_jnorm, soc_scale};
+use super::linalg::{chol_solve, cholesky_upper, dot, norm2, sym_upper_mul};
+use super::pattern::{Block, Kind, Pattern};
+use super::settings::{Clock, DenseIpmProfile, DenseIpmSettings};
+use crate::control::solver::{Cone, SolveStatus};
+use crate::error::UnsupportedProblem;
 
 /// A dense interior-point solver for one fixed sparsity pattern and cone layout.
 #[derive(Clone, Debug)]
-pub struct DenseIpm {
+pub(in crate::control::solver) struct DenseIpm {
     n: usize,
     m: usize,
     /// The pattern, cone layout and A's values (fixed during a solve but for the η's).
@@ -406,42 +127,29 @@ pub struct DenseIpm {
 impl DenseIpm {
     /// A solver for the pattern of `A` (m × n, CSC `a_colptr`, `a_rowval`), of `P`
     /// (n × n upper triangle, CSC; pass `colptr = [0; n+1]` for P = 0) and the cones
-    /// in row order. Fails on zero cones, on dimensions that do not add up, and on
-    /// entries of P below the diagonal.
-    pub fn new(
+    /// in row order, all consistent (a validated [`crate::control::solver::Problem`]'s,
+    /// or the null-space reduction's). Fails on zero cones.
+    pub(super) fn new(
         n: usize,
         m: usize,
         p_colptr: &[usize],
         p_rowval: &[usize],
         a_colptr: &[usize],
         a_rowval: &[usize],
-        cones: &[ConeJson],
-    ) -> Result<DenseIpm, Unsupported> {
-        let bad = |msg: String| Err(Unsupported(msg));
-        if a_colptr.len() != n + 1 || p_colptr.len() != n + 1 {
-            return bad(format!("column pointers must have n + 1 = {} entries", n + 1));
-        }
-        let check_csc = |colptr: &[usize], rowval: &[usize], rows: usize, upper: bool| -> bool {
-            colptr[0] == 0
-                && colptr.windows(2).all(|w| w[0] <= w[1])
-                && colptr[n] == rowval.len()
-                && (0..n).all(|c| rowval[colptr[c]..colptr[c + 1]].iter().all(|&r| r < rows && (!upper || r <= c)))
-        };
-        if !check_csc(a_colptr, a_rowval, m, false) {
-            return bad("A: inconsistent CSC pattern".into());
-        }
-        if !check_csc(p_colptr, p_rowval, n, true) {
-            return bad("P: inconsistent CSC pattern or entries below the diagonal".into());
-        }
+        cones: &[Cone],
+    ) -> Result<DenseIpm, UnsupportedProblem> {
+        debug_assert!(a_colptr.len() == n + 1 && p_colptr.len() == n + 1);
         let mut blocks = Vec::with_capacity(cones.len());
         let mut row = 0;
         let mut degree = 0.0;
         for c in cones {
             let (kind, dim) = match *c {
-                ConeJson::Zero(k) if k > 0 => return bad(format!("zero cone of {k} rows (equality rows are not supported)")),
-                ConeJson::Zero(_) => continue,
-                ConeJson::Nonneg(k) => (Kind::Nonneg, k),
-                ConeJson::Soc(k) => (Kind::Soc, k),
+                Cone::Zero(k) if k > 0 => {
+                    return Err(UnsupportedProblem { backend: "dense IPM", reason: format!("zero cone of {k} rows (equality rows are not supported)") })
+                }
+                Cone::Zero(_) => continue,
+                Cone::Nonneg(k) => (Kind::Nonneg, k),
+                Cone::Soc(k) => (Kind::Soc, k),
             };
             if dim == 0 {
                 continue;
@@ -450,9 +158,7 @@ impl DenseIpm {
             blocks.push(Block { kind, start: row, dim, cols_start: 0, ncols: 0, a_off: 0, g_off: 0, eta: 1.0 });
             row += dim;
         }
-        if row != m {
-            return bad(format!("cones cover {row} rows, A has {m}"));
-        }
+        debug_assert_eq!(row, m, "the cones cover A's rows");
         // Rows of A.
         let nnz = a_rowval.len();
         let mut row_count = vec![0usize; m + 1];
@@ -564,70 +270,63 @@ impl DenseIpm {
         })
     }
 
-    /// Number of variables n.
-    pub fn nvars(&self) -> usize {
-        self.n
-    }
-    /// Number of rows m.
-    pub fn nrows(&self) -> usize {
-        self.m
-    }
     /// Primal solution x of the last solve (n); meaningful when the status is solved.
-    pub fn x(&self) -> &[f64] {
+    pub(super) fn x(&self) -> &[f64] {
         &self.x
     }
-    /// Slacks s of the last solve (m).
-    pub fn s(&self) -> &[f64] {
-        &self.s
-    }
-    /// Dual variables z of the last solve (m).
-    pub fn z(&self) -> &[f64] {
-        &self.z
-    }
     /// Newton steps of the last solve.
-    pub fn iterations(&self) -> u32 {
+    pub(super) fn iterations(&self) -> u32 {
         self.iterations
     }
     /// Cholesky factorizations of the last solve (iterations + 1 unless N needed more regularization).
-    pub fn factorizations(&self) -> u32 {
+    pub(super) fn factorizations(&self) -> u32 {
         self.factorizations
     }
     /// Counters and (with [`DenseIpmSettings::profile`]) times since the last [`DenseIpm::reset_profile`].
-    pub fn profile(&self) -> &DenseIpmProfile {
+    pub(super) fn profile(&self) -> &DenseIpmProfile {
         &self.profile
     }
-    pub fn reset_profile(&mut self) {
+    pub(super) fn reset_profile(&mut self) {
         self.profile = DenseIpmProfile::default();
     }
-    /// Status of the last solve.
-    pub fn status(&self) -> SolveStatus {
-        self.status
-    }
-    /// Primal objective ½xᵀPx + qᵀx at the last iterate.
-    pub fn objective(&self) -> f64 {
-        self.objective
-    }
-
     /// The x a warm start begins from (the last solution); [`super::null_space`] maps it
     /// into the next step's basis. Only used when the last solve succeeded.
-    pub(crate) fn warm_x_mut(&mut self) -> &mut [f64] {
+    pub(super) fn warm_x_mut(&mut self) -> &mut [f64] {
         &mut self.x
     }
     /// Adds time spent preparing this solver's data (e.g. a null-space reduction) to `load`.
-    pub(crate) fn add_load_time(&mut self, seconds: f64) {
+    pub(super) fn add_load_time(&mut self, seconds: f64) {
         self.profile.load += seconds;
     }
 
     /// Solves with the given values of P (upper triangle, in the pattern's slot
-    /// order), q, A (slot order) and b. Never panics on the values; non-finite
-    /// data give [`SolveStatus::NonFiniteData`], and no non-finite x is ever
-    /// reported as solved.
-    pub fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
+    /// order), q, A (slot order) and b, which must be finite and of the pattern's
+    /// lengths (checked once by the caller: a validated problem's [`Finite`](crate::control::solver::Finite),
+    /// or the null-space reduction's check of its reduced data). Never panics on
+    /// the values, and no non-finite x is ever reported as solved.
+    pub(super) fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
+        debug_assert!(p_nzval.len() == self.p_rowval.len() && q.len() == self.n && a_nzval.len() == self.a_nnz && b.len() == self.m);
+        self.begin_solve();
+        self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
+        self.end_solve()
+    }
+
+    /// What a solve of non-finite data ends in (a solve that stops at the data
+    /// check): [`SolveStatus::NonFiniteData`], and no warm start from it.
+    pub(super) fn reject_non_finite(&mut self) -> SolveStatus {
+        self.begin_solve();
+        self.status = SolveStatus::NonFiniteData;
+        self.end_solve()
+    }
+
+    fn begin_solve(&mut self) {
         self.iterations = 0;
         self.factorizations = 0;
         self.objective = f64::NAN;
         self.profile.solves += 1;
-        self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
+    }
+
+    fn end_solve(&mut self) -> SolveStatus {
         self.profile.iterations += self.iterations as u64;
         if self.status.is_solved() && !self.x.iter().all(|v| v.is_finite()) {
             self.status = SolveStatus::NonFiniteSolution;
@@ -638,12 +337,6 @@ impl DenseIpm {
 
     fn solve_inner(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
         let (n, m) = (self.n, self.m);
-        if p.len() != self.p_rowval.len() || q.len() != n || a.len() != self.a_nnz || b.len() != m {
-            return SolveStatus::NumericalError;
-        }
-        if !p.iter().chain(q).chain(a).chain(b).all(|v| v.is_finite()) {
-            return SolveStatus::NonFiniteData;
-        }
         let mut clk = Clock::new(st.profile);
         self.load(a);
         self.profile.load += clk.lap();
@@ -1170,385 +863,5 @@ impl DenseIpm {
     }
 }
 
-/// v ← W² v: nonneg w²v, SOC η²(2w̄(w̄ᵀv) − Jv).
-fn apply_w2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        match blk.kind {
-            Kind::Nonneg => v[r.clone()].iter_mut().zip(&w[r]).for_each(|(x, wi)| *x *= wi * wi),
-            Kind::Soc => {
-                let (w, v) = (&w[r.clone()], &mut v[r]);
-                let e2 = blk.eta * blk.eta;
-                let wv = dot(w, v);
-                v[0] = e2 * (2.0 * w[0] * wv - v[0]);
-                for i in 1..v.len() {
-                    v[i] = e2 * (2.0 * w[i] * wv + v[i]);
-                }
-            }
-        }
-    }
-}
-
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-#[inline]
-fn norm2(a: &[f64]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-/// ‖v‖_J = sqrt(v₀² − ‖v₁‖²), computed as sqrt((v₀ − ‖v₁‖)(v₀ + ‖v₁‖)); NaN outside the cone.
-#[inline]
-fn soc_jnorm(v: &[f64]) -> f64 {
-    let t = norm2(&v[1..]);
-    let d = (v[0] - t) * (v[0] + t);
-    if v[0] - t > 0.0 {
-        d.sqrt()
-    } else {
-        f64::NAN
-    }
-}
-
 /// The warm start pushes z off the cones' boundaries by this fraction of s's push.
 const DUAL_PUSH: f64 = 0.1;
-
-/// y = P x for P given by its upper triangle (CSC).
-fn sym_upper_mul(colptr: &[usize], rowval: &[usize], nz: &[f64], x: &[f64], y: &mut [f64]) {
-    y.fill(0.0);
-    for c in 0..x.len() {
-        for k in colptr[c]..colptr[c + 1] {
-            let r = rowval[k];
-            y[r] += nz[k] * x[c];
-            if r != c {
-                y[c] += nz[k] * x[r];
-            }
-        }
-    }
-}
-
-/// W v for an SOC, W = η [a bᵀ; b I + bbᵀ/(1+a)] with w̄ = (a, b) (so W² = η²(2w̄w̄ᵀ − J)).
-#[inline]
-fn soc_scale(eta: f64, w: &[f64], v: &mut [f64]) {
-    let a = w[0];
-    let bv = dot(&w[1..], &v[1..]);
-    let v0 = v[0];
-    let c = v0 + bv / (1.0 + a);
-    v[0] = eta * (a * v0 + bv);
-    for i in 1..v.len() {
-        v[i] = eta * (v[i] + c * w[i]);
-    }
-}
-
-/// W⁻¹ v for an SOC: W⁻¹ = η⁻¹ [a −bᵀ; −b I + bbᵀ/(1+a)].
-#[inline]
-fn soc_scale_inv(eta: f64, w: &[f64], v: &mut [f64]) {
-    let a = w[0];
-    let bv = dot(&w[1..], &v[1..]);
-    let v0 = v[0];
-    let c = -v0 + bv / (1.0 + a);
-    v[0] = (a * v0 - bv) / eta;
-    for i in 1..v.len() {
-        v[i] = (v[i] + c * w[i]) / eta;
-    }
-}
-
-fn scale(blocks: &[Block], w: &[f64], v: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        match blk.kind {
-            Kind::Nonneg => v[r.clone()].iter_mut().zip(&w[r]).for_each(|(x, wi)| *x *= wi),
-            Kind::Soc => soc_scale(blk.eta, &w[r.clone()], &mut v[r]),
-        }
-    }
-}
-
-fn scale_inv(blocks: &[Block], w: &[f64], v: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        match blk.kind {
-            Kind::Nonneg => v[r.clone()].iter_mut().zip(&w[r]).for_each(|(x, wi)| *x /= wi),
-            Kind::Soc => soc_scale_inv(blk.eta, &w[r.clone()], &mut v[r]),
-        }
-    }
-}
-
-/// v ← W⁻² v: nonneg v/w², SOC η⁻²(2u(uᵀv) − Jv) with u = Jw̄.
-fn apply_winv2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        match blk.kind {
-            Kind::Nonneg => v[r.clone()].iter_mut().zip(&w[r]).for_each(|(x, wi)| *x /= wi * wi),
-            Kind::Soc => {
-                let (w, v) = (&w[r.clone()], &mut v[r]);
-                let inv = 1.0 / (blk.eta * blk.eta);
-                let uv = w[0] * v[0] - dot(&w[1..], &v[1..]);
-                v[0] = inv * (2.0 * w[0] * uv - v[0]);
-                for i in 1..v.len() {
-                    v[i] = inv * (v[i] - 2.0 * w[i] * uv);
-                }
-            }
-        }
-    }
-}
-
-/// out = u ∘ v (Jordan product per cone).
-fn jordan_product(blocks: &[Block], u: &[f64], v: &[f64], out: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        let (u, v, o) = (&u[r.clone()], &v[r.clone()], &mut out[r]);
-        match blk.kind {
-            Kind::Nonneg => {
-                for i in 0..o.len() {
-                    o[i] = u[i] * v[i];
-                }
-            }
-            Kind::Soc => {
-                o[0] = dot(u, v);
-                for i in 1..o.len() {
-                    o[i] = u[0] * v[i] + v[0] * u[i];
-                }
-            }
-        }
-    }
-}
-
-fn jordan_square(blocks: &[Block], u: &[f64], out: &mut [f64]) {
-    jordan_product(blocks, u, u, out);
-}
-
-/// v ← λ ⋄\ v, the x with λ∘x = v.
-fn jordan_div(blocks: &[Block], l: &[f64], v: &mut [f64]) {
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        let (l, v) = (&l[r.clone()], &mut v[r]);
-        match blk.kind {
-            Kind::Nonneg => v.iter_mut().zip(l).for_each(|(x, li)| *x /= li),
-            Kind::Soc => {
-                let t = norm2(&l[1..]);
-                let det = (l[0] - t) * (l[0] + t);
-                let x0 = (l[0] * v[0] - dot(&l[1..], &v[1..])) / det;
-                v[0] = x0;
-                for i in 1..v.len() {
-                    v[i] = (v[i] - x0 * l[i]) / l[0];
-                }
-            }
-        }
-    }
-}
-
-/// Largest α ≥ 0 (possibly ∞) with v + αd ∈ K, for v in the interior of K.
-fn max_step(blocks: &[Block], v: &[f64], d: &[f64]) -> f64 {
-    let mut alpha = f64::INFINITY;
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        let (v, d) = (&v[r.clone()], &d[r]);
-        match blk.kind {
-            Kind::Nonneg => {
-                for i in 0..v.len() {
-                    if d[i] < 0.0 {
-                        alpha = alpha.min(-v[i] / d[i]);
-                    }
-                }
-            }
-            Kind::Soc => {
-                // Smallest positive root of f(α) = qa α² + 2 qb α + qc, f = ‖v + αd‖_J².
-                let t = norm2(&v[1..]);
-                let qc = (v[0] - t) * (v[0] + t);
-                let qa = d[0] * d[0] - dot(&d[1..], &d[1..]);
-                let qb = v[0] * d[0] - dot(&v[1..], &d[1..]);
-                let root = if qc <= 0.0 {
-                    0.0
-                } else if qa == 0.0 {
-                    if qb < 0.0 {
-                        -qc / (2.0 * qb)
-                    } else {
-                        f64::INFINITY
-                    }
-                } else {
-                    let disc = qb * qb - qa * qc;
-                    if disc < 0.0 {
-                        f64::INFINITY
-                    } else {
-                        let sq = disc.sqrt();
-                        let h = -(qb + if qb >= 0.0 { sq } else { -sq });
-                        let (r1, r2) = (h / qa, if h != 0.0 { qc / h } else { f64::INFINITY });
-                        let mut best = f64::INFINITY;
-                        for rt in [r1, r2] {
-                            if rt > 0.0 && rt < best {
-                                best = rt;
-                            }
-                        }
-                        best
-                    }
-                };
-                // Also the first entry must stay positive (the path cannot jump to −K without a root,
-                // but guard against rounding).
-                let lin = if d[0] < 0.0 { -v[0] / d[0] } else { f64::INFINITY };
-                alpha = alpha.min(root).min(lin);
-            }
-        }
-    }
-    if alpha.is_nan() {
-        0.0
-    } else {
-        alpha
-    }
-}
-
-/// Per cone, v moved off the boundary to at least κ × the cone's size: a nonnegative
-/// block's rows to κ·max|v|, an SOC's first entry to ‖v₁‖ + κ·max(‖v‖, mean ‖v‖ of the
-/// SOCs of its dimension) (sizes floored at 1e-6). The mean is for the contact points'
-/// friction cones, alike in scale: an unloaded point's cone sits at its apex (zero
-/// force), where its own size would leave it, and every step that loads it is blocked.
-/// `sizes` is scratch of one number per block.
-fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64, sizes: &mut [f64]) {
-    // Each SOC's size first (sizes[i] for block i), then the moves.
-    for (size, blk) in sizes.iter_mut().zip(blocks) {
-        *size = norm2(&v[blk.start..blk.start + blk.dim]);
-    }
-    for (i, blk) in blocks.iter().enumerate() {
-        let v = &mut v[blk.start..blk.start + blk.dim];
-        match blk.kind {
-            Kind::Nonneg => {
-                let t = kappa * v.iter().fold(1e-6f64, |m, x| m.max(x.abs()));
-                v.iter_mut().for_each(|x| *x = x.max(t));
-            }
-            Kind::Soc => {
-                let (mut sum, mut count) = (0.0, 0usize);
-                for (other, &size) in blocks.iter().zip(sizes.iter()) {
-                    if other.kind == Kind::Soc && other.dim == blk.dim {
-                        sum += size;
-                        count += 1;
-                    }
-                }
-                let t = kappa * sizes[i].max(sum / count as f64).max(1e-6);
-                let r = norm2(&v[1..]);
-                if v[0] < r + t {
-                    v[0] = r + t;
-                }
-            }
-        }
-    }
-}
-
-/// v ← v + (1 + t)e if v is not safely interior, t = −(smallest "eigenvalue" of v over all cones).
-fn shift_into_cone(blocks: &[Block], v: &mut [f64]) {
-    let mut t = f64::NEG_INFINITY;
-    for blk in blocks {
-        let r = blk.start..blk.start + blk.dim;
-        let v = &v[r];
-        match blk.kind {
-            Kind::Nonneg => v.iter().for_each(|&x| t = t.max(-x)),
-            Kind::Soc => t = t.max(norm2(&v[1..]) - v[0]),
-        }
-    }
-    let nrm = norm2(v);
-    if t >= -1e-8 * nrm.max(1.0) {
-        let shift = 1.0 + t;
-        for blk in blocks {
-            match blk.kind {
-                Kind::Nonneg => v[blk.start..blk.start + blk.dim].iter_mut().for_each(|x| *x += shift),
-                Kind::Soc => v[blk.start] += shift,
-            }
-        }
-    }
-}
-
-/// U with UᵀU = upper(N) + diag(rel·N_ii + abs), N's upper triangle row-major (n × n).
-/// False if not positive definite.
-fn cholesky_upper(nm: &[f64], u: &mut [f64], n: usize, rel: f64, abs: f64) -> bool {
-    for i in 0..n {
-        u[i * n..i * n + i].fill(0.0);
-        u[i * n + i..(i + 1) * n].copy_from_slice(&nm[i * n + i..(i + 1) * n]);
-        u[i * n + i] += rel * u[i * n + i].abs() + abs;
-    }
-    for k in 0..n {
-        let d = u[k * n + k];
-        if !(d > 0.0 && d.is_finite()) {
-            return false;
-        }
-        let r = d.sqrt();
-        let inv = 1.0 / r;
-        u[k * n + k] = r;
-        for x in &mut u[k * n + k + 1..(k + 1) * n] {
-            *x *= inv;
-        }
-        // Right-looking update of the trailing upper triangle, one contiguous row at a time.
-        let (head, tail) = u.split_at_mut((k + 1) * n);
-        let rowk = &head[k * n..(k + 1) * n];
-        for i in k + 1..n {
-            let f = rowk[i];
-            if f == 0.0 {
-                continue;
-            }
-            let rowi = &mut tail[(i - k - 1) * n + i..(i - k) * n];
-            for (x, &y) in rowi.iter_mut().zip(&rowk[i..]) {
-                *x -= f * y;
-            }
-        }
-    }
-    true
-}
-
-/// v ← (UᵀU)⁻¹ v.
-fn chol_solve(u: &[f64], n: usize, v: &mut [f64]) {
-    // Uᵀ y = v (forward, column-oriented over U's rows).
-    for k in 0..n {
-        let yk = v[k] / u[k * n + k];
-        v[k] = yk;
-        if yk != 0.0 {
-            for (x, &ukj) in v[k + 1..n].iter_mut().zip(&u[k * n + k + 1..(k + 1) * n]) {
-                *x -= ukj * yk;
-            }
-        }
-    }
-    // U x = y (backward).
-    for k in (0..n).rev() {
-        let s = dot4(&u[k * n + k + 1..(k + 1) * n], &v[k + 1..n]);
-        v[k] = (v[k] - s) / u[k * n + k];
-    }
-}
-
-
-#[cfg(test)]
-mod tests {
-    use super::{chol_solve, cholesky_upper};
-
-    /// The factorization against nalgebra's Cholesky, on seeded SPD matrices of several
-    /// sizes (with zero entries, which take the skip path).
-    #[test]
-    fn cholesky_upper_matches_nalgebra() {
-        let mut seed = 12345u64;
-        let mut uniform = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
-        for n in [1usize, 2, 3, 4, 5, 7, 8, 9, 33, 45, 46] {
-            let b = nalgebra::DMatrix::from_fn(n, n + 3, |i, j| if (i + j) % 5 == 0 { 0.0 } else { uniform() });
-            let a = &b * b.transpose() + nalgebra::DMatrix::identity(n, n) * 1e-3;
-            // Upper triangle, row-major.
-            let mut nm = vec![0.0; n * n];
-            for i in 0..n {
-                for j in i..n {
-                    nm[i * n + j] = a[(i, j)];
-                }
-            }
-            let mut u = vec![0.0; n * n];
-            assert!(cholesky_upper(&nm, &mut u, n, 0.0, 0.0), "n = {n}");
-            let l = a.clone().cholesky().expect("SPD").l();
-            for i in 0..n {
-                for j in i..n {
-                    let d = (u[i * n + j] - l[(j, i)]).abs();
-                    assert!(d < 1e-12 * (1.0 + l[(j, i)].abs()), "n = {n}: U[{i},{j}] = {} vs {}", u[i * n + j], l[(j, i)]);
-                }
-            }
-            let rhs: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
-            let mut x = rhs.clone();
-            chol_solve(&u, n, &mut x);
-            let r = &a * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(rhs);
-            assert!(r.amax() < 1e-9, "n = {n}: residual {}", r.amax());
-        }
-    }
-}
