@@ -1,102 +1,60 @@
-//! H⁻¹ without forming it: the LᵀL factorization of the mass matrix that
-//! exploits branch-induced sparsity (Featherstone, RBDA §6.5), and the
-//! cross-coupling inverse operational-space inertias of eqs. (18)-(19).
+//! The operational-space quantities of the conic formulation (eqs. 17-19):
+//! X = H⁻¹[S_aᵀ J_spᵀ (Cq̇+G)] by the tree-structured LᵀL factorization of H
+//! ([`crate::dynamics::TreeCholesky`], no fill-in; H⁻¹ is never formed), then
+//! Λ = [Λ_tτ⁻¹ Λ_ts⁻¹] = A_t X over each task row's structural dofs and b_t.
 
-use crate::model::Model;
-use nalgebra::DMatrix;
+use super::Controller;
 
-/// H = LᵀL with L lower triangular and `L[i][j] ≠ 0` only where dof j is on
-/// the path from dof i to the root: no fill-in (RBDA Table 6.3).
-#[derive(Clone, Debug)]
-pub struct TreeCholesky {
-    /// L in the lower triangle (the upper triangle is not used).
-    l: DMatrix<f64>,
-    /// Parent dof of each dof (`usize::MAX` at a root).
-    parent: Vec<usize>,
-}
-
-const ROOT: usize = usize::MAX;
-
-impl TreeCholesky {
-    pub fn new(model: &Model) -> TreeCholesky {
-        TreeCholesky { l: DMatrix::zeros(model.nv, model.nv), parent: model.dof_parent.clone() }
-    }
-
-    /// Factors `h` (only its lower triangle on the tree pattern is read).
-    /// Returns false if H is not positive definite (or not finite).
-    pub fn factor(&mut self, h: &DMatrix<f64>) -> bool {
-        let n = self.parent.len();
-        debug_assert_eq!(h.nrows(), n);
-        let l = &mut self.l;
-        for k in 0..n {
-            let mut i = k;
-            while i != ROOT {
-                l[(k, i)] = h[(k, i)];
-                i = self.parent[i];
+impl Controller {
+    /// X = H⁻¹[S_aᵀ J_spᵀ (Cq̇+G)], Λ = A_t X[:, ..nu+3nc], b_t (eqs. 17-19). False if H is not positive definite.
+    pub(super) fn operational_quantities(&mut self, nc: usize) -> bool {
+        let ws = &mut self.ws;
+        let (nv, nu) = (self.nv, self.nu);
+        if !ws.chol.factor(&self.data.mass_matrix) {
+            return false;
+        }
+        let ncols = nu + 3 * nc;
+        ws.x.fill(0.0);
+        for (a, entries) in self.actuation.columns.iter().enumerate() {
+            for &(d, g) in entries {
+                ws.x[(d, a)] = g;
             }
         }
-        for k in (0..n).rev() {
-            let d = l[(k, k)];
-            if !(d > 0.0 && d.is_finite()) {
-                return false;
+        for r in 0..3 * nc {
+            for c in 0..nv {
+                ws.x[(c, nu + r)] = ws.jsp[(r, c)];
             }
-            let s = d.sqrt();
-            l[(k, k)] = s;
-            let mut i = self.parent[k];
-            while i != ROOT {
-                l[(k, i)] /= s;
-                i = self.parent[i];
+        }
+        for c in 0..nv {
+            ws.x[(c, ncols)] = self.data.nonlinear_effects[c];
+        }
+        ws.chol.solve_columns(&mut ws.x, ncols + 1);
+        // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
+        // row its leg's path, a momentum row every dof), and eq. (17):
+        // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇. Row d of X is copied out contiguous
+        // (Xᵀ) first, so that each row of Λ is a sum of contiguous axpys
+        // (with the zero-skipping tree solve, 16–20 vs 26 µs for this whole function on
+        // the kick sequence, 21 vs 33 µs in balance).
+        let stride = ws.xt.nrows();
+        for d in 0..nv {
+            let xt = &mut ws.xt.as_mut_slice()[d * stride..][..=ncols];
+            for (c, v) in xt.iter_mut().enumerate() {
+                *v = ws.x[(d, c)];
             }
-            let mut i = self.parent[k];
-            while i != ROOT {
-                let lki = l[(k, i)];
-                let mut j = i;
-                while j != ROOT {
-                    l[(i, j)] -= lki * l[(k, j)];
-                    j = self.parent[j];
-                }
-                i = self.parent[i];
+        }
+        for (r, dofs) in self.row_dofs.iter().enumerate() {
+            let acc = &mut ws.row_acc[..=ncols];
+            acc.fill(0.0);
+            for &d in dofs {
+                let a = ws.a_t[(r, d)];
+                let xt = &ws.xt.as_slice()[d * stride..][..=ncols];
+                acc.iter_mut().zip(xt).for_each(|(o, &x)| *o += a * x);
             }
+            for c in 0..ncols {
+                ws.lambda[(r, c)] = acc[c];
+            }
+            ws.b_t[r] = ws.rate[r] + acc[ncols] - ws.bias[r];
         }
         true
-    }
-
-    /// x ← H⁻¹ x.
-    pub fn solve_in_place(&self, x: &mut [f64]) {
-        let n = self.parent.len();
-        debug_assert_eq!(x.len(), n);
-        let l = &self.l;
-        // Lᵀ y = x, leaves first: y_k = x_k / L_kk, then remove it from the ancestors.
-        // A zero stays zero (a column of S_aᵀ or J_spᵀ is zero off its dof's or foot's
-        // path to the root, and only that path is touched).
-        for k in (0..n).rev() {
-            if x[k] == 0.0 {
-                continue;
-            }
-            let yk = x[k] / l[(k, k)];
-            x[k] = yk;
-            let mut i = self.parent[k];
-            while i != ROOT {
-                x[i] -= l[(k, i)] * yk;
-                i = self.parent[i];
-            }
-        }
-        // L z = y, root first.
-        for k in 0..n {
-            let mut s = x[k];
-            let mut i = self.parent[k];
-            while i != ROOT {
-                s -= l[(k, i)] * x[i];
-                i = self.parent[i];
-            }
-            x[k] = s / l[(k, k)];
-        }
-    }
-
-    /// Every column of `x` ← H⁻¹ column, for the first `ncols` columns.
-    pub fn solve_columns(&self, x: &mut DMatrix<f64>, ncols: usize) {
-        for c in 0..ncols {
-            self.solve_in_place(x.column_mut(c).as_mut_slice());
-        }
     }
 }

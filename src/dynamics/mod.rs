@@ -12,6 +12,7 @@ mod energy;
 mod jacobians;
 mod kinematics;
 mod rnea;
+mod tree_cholesky;
 
 pub use aba::{aba, aba_accelerations, aba_kinematics, aba_with_external_forces};
 pub use centroidal::{ccrba, centroidal_momentum};
@@ -20,3 +21,4 @@ pub use energy::{kinetic_energy, potential_energy};
 pub use jacobians::{frame_acceleration_bias, frame_jacobian, point_velocity};
 pub use kinematics::{center_of_mass, forward_kinematics, forward_kinematics_pose, update_sites};
 pub use rnea::{gravity_forces, nonlinear_effects, rnea, rnea_with_external_forces};
+pub use tree_cholesky::TreeCholesky;

@@ -164,6 +164,20 @@ impl Model {
         self.bodies.len() > 1 && self.bodies[1].joint.kind == JointKind::Free
     }
 
+    /// The dofs on the path from `body` to the root (its joint's and every
+    /// ancestor's), ascending: where a Jacobian of the body can be nonzero.
+    pub fn path_dofs(&self, body: usize) -> Vec<usize> {
+        let mut dofs = Vec::new();
+        let mut b = body;
+        while b != 0 {
+            let j = &self.bodies[b].joint;
+            dofs.extend(j.idx_v..j.idx_v + j.kind.nv());
+            b = self.bodies[b].parent;
+        }
+        dofs.sort_unstable();
+        dofs
+    }
+
     /// The actuator moment matrix row: generalized force of actuator `a` per unit control, into `out` (nv).
     pub fn actuator_moment(&self, a: usize, out: &mut [f64]) {
         out.iter_mut().for_each(|x| *x = 0.0);

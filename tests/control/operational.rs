@@ -5,7 +5,8 @@
 
 use nalgebra::{DMatrix, DVector};
 use ptsc::control::presets::{hold_current_pose, humanoid_controller, HumanoidGains, HumanoidStack};
-use ptsc::control::{ControllerSettings, Support, TreeCholesky};
+use ptsc::control::{ControllerSettings, Support};
+use ptsc::dynamics::TreeCholesky;
 use ptsc::dynamics::{crba, forward_kinematics, frame_jacobian, nonlinear_effects};
 use ptsc::model::{Data, Model};
 use rand::Rng;
