@@ -26,32 +26,22 @@
 //! With eliminated errors, e = b_t − Λ_tτ⁻¹τ − Λ_ts⁻¹F is written into the cone rows
 //! directly (their A rows are W Λ and their b entries W b_t).
 
+use super::assembly::LevelData;
 use super::settings::{ConicObjective, ErrorVariables, PriorityHold};
 use super::solver::{dot4, Cone, Sink};
 use nalgebra::{DMatrix, DVector};
-use std::ops::Range;
 
 /// Everything one level's data is made of.
 pub(crate) struct ConicContext<'a> {
-    pub nu: usize,
-    /// Contact points in support.
-    pub nc: usize,
-    pub level_rows: &'a [Range<usize>],
-    pub weight: &'a DVector<f64>,
+    /// What the QP's levels are written from too.
+    pub common: LevelData<'a>,
     /// With [`ConicObjective::Squared`] and eliminated errors: [W_k Λ_k  W_k b_k] of the
     /// level being written, in its first m_k rows (columns 0..=nu + 3·nc).
     pub weighted: &'a DMatrix<f64>,
     /// [Λ_tτ⁻¹ Λ_ts⁻¹], m × (nu + 3·npoints); the first nu + 3·nc columns are used.
     pub lambda: &'a DMatrix<f64>,
+    /// b_t of eq. (17), one per stack row.
     pub b_t: &'a DVector<f64>,
-    pub e_star: &'a DVector<f64>,
-    pub eps: &'a [f64],
-    /// Per level j, the factor its hold cone is scaled by (see [`PriorityHold::Relaxed`]).
-    pub hold_scale: &'a [f64],
-    pub lower: &'a [f64],
-    pub upper: &'a [f64],
-    pub mu: f64,
-    pub hold: PriorityHold,
     pub errors: ErrorVariables,
     /// ρ of [`super::ControllerSettings::force_regularization`] (last level only).
     pub force_regularization: f64,
@@ -61,10 +51,10 @@ pub(crate) struct ConicContext<'a> {
 impl ConicContext<'_> {
     /// Number of variables of level k.
     pub fn nvars(&self, k: usize) -> usize {
-        let base = self.nu + 3 * self.nc + self.epigraph() as usize;
+        let base = self.common.nu + 3 * self.common.nc + self.epigraph() as usize;
         match self.errors {
             ErrorVariables::Eliminated | ErrorVariables::Accelerations => base,
-            ErrorVariables::Explicit => base + self.level_rows[k].end,
+            ErrorVariables::Explicit => base + self.common.level_rows[k].end,
         }
     }
 
@@ -74,7 +64,7 @@ impl ConicContext<'_> {
 
     /// ρ of the tie-break on level k: on the last level only.
     fn rho(&self, k: usize) -> f64 {
-        if k + 1 == self.level_rows.len() { self.force_regularization } else { 0.0 }
+        if k + 1 == self.common.level_rows.len() { self.force_regularization } else { 0.0 }
     }
 
     /// Writes level k's objective: P's upper triangle (through `p`, in a fixed
@@ -83,10 +73,10 @@ impl ConicContext<'_> {
     /// e = b_t − Λx gives P = ΛᵀW²Λ + ρ, q = −ΛᵀW²b_t (the constant is dropped).
     pub fn objective<S: Sink>(&self, k: usize, p: &mut S, q: &mut [f64]) {
         q.iter_mut().for_each(|v| *v = 0.0);
-        let (nu, nx) = (self.nu, self.nu + 3 * self.nc);
+        let (nu, nx) = (self.common.nu, self.common.nu + 3 * self.common.nc);
         let rho = self.rho(k);
         let is_force = |c: usize| (nu..nx).contains(&c);
-        let rows = self.level_rows[k].clone();
+        let rows = self.common.level_rows[k].clone();
         match (self.objective, self.errors) {
             (ConicObjective::Epigraph, _) => {
                 if rho > 0.0 {
@@ -99,7 +89,7 @@ impl ConicContext<'_> {
                     p.entry(c, c, rho);
                 }
                 for r in rows {
-                    let w = self.weight[r];
+                    let w = self.common.weight[r];
                     p.entry(nx + r, nx + r, w * w);
                 }
             }
@@ -129,17 +119,17 @@ impl ConicContext<'_> {
     pub fn assemble<S: Sink>(&self, k: usize, a: &mut S, b: &mut Vec<f64>, cones: &mut Vec<Cone>) {
         b.clear();
         cones.clear();
-        let nx = self.nu + 3 * self.nc;
+        let nx = self.common.nu + 3 * self.common.nc;
         let explicit = self.errors == ErrorVariables::Explicit;
         let e_col = |r: usize| nx + r;
-        let held = 0..self.level_rows[k].start;
-        let exact = matches!(self.hold, PriorityHold::Exact);
+        let held = 0..self.common.level_rows[k].start;
+        let exact = matches!(self.common.hold, PriorityHold::Exact);
         let mut row = 0;
         // Zero rows.
         let zero_start = row;
         if explicit {
             // eq. (21) for every row up to this level.
-            for r in 0..self.level_rows[k].end {
+            for r in 0..self.common.level_rows[k].end {
                 for c in 0..nx {
                     a.entry(row, c, self.lambda[(r, c)]);
                 }
@@ -151,15 +141,15 @@ impl ConicContext<'_> {
         if exact {
             // eq. (22), exactly, on the weighted errors.
             for r in held.clone() {
-                let w = self.weight[r];
+                let w = self.common.weight[r];
                 if explicit {
                     a.entry(row, e_col(r), w);
-                    b.push(w * self.e_star[r]);
+                    b.push(w * self.common.e_star[r]);
                 } else {
                     for c in 0..nx {
                         a.entry(row, c, w * self.lambda[(r, c)]);
                     }
-                    b.push(w * (self.b_t[r] - self.e_star[r]));
+                    b.push(w * (self.b_t[r] - self.common.e_star[r]));
                 }
                 row += 1;
             }
@@ -169,18 +159,7 @@ impl ConicContext<'_> {
         }
         // Torque limits.
         let nn_start = row;
-        for i in 0..self.nu {
-            if self.upper[i].is_finite() {
-                a.entry(row, i, 1.0);
-                b.push(self.upper[i]);
-                row += 1;
-            }
-            if self.lower[i].is_finite() {
-                a.entry(row, i, -1.0);
-                b.push(-self.lower[i]);
-                row += 1;
-            }
-        }
+        self.common.torque_limit_rows(a, b, &mut row, 0);
         if row > nn_start {
             cones.push(Cone::Nonneg(row - nn_start));
         }
@@ -190,35 +169,27 @@ impl ConicContext<'_> {
             a.entry(row, z, -1.0);
             b.push(0.0);
             row += 1;
-            for r in self.level_rows[k].clone() {
+            for r in self.common.level_rows[k].clone() {
                 self.error_row(a, b, row, r, explicit, nx, 0.0, 1.0);
                 row += 1;
             }
-            cones.push(Cone::Soc(1 + self.level_rows[k].len()));
+            cones.push(Cone::Soc(1 + self.common.level_rows[k].len()));
         }
         // Earlier levels, each within ε_j of its own optimum.
         if !exact {
             for j in 0..k {
-                let c = self.hold_scale[j];
-                b.push(c * self.eps[j]);
+                let c = self.common.hold_scale[j];
+                b.push(c * self.common.eps[j]);
                 row += 1;
-                for r in self.level_rows[j].clone() {
-                    self.error_row(a, b, row, r, explicit, nx, self.e_star[r], c);
+                for r in self.common.level_rows[j].clone() {
+                    self.error_row(a, b, row, r, explicit, nx, self.common.e_star[r], c);
                     row += 1;
                 }
-                cones.push(Cone::Soc(1 + self.level_rows[j].len()));
+                cones.push(Cone::Soc(1 + self.common.level_rows[j].len()));
             }
         }
         // Friction cones, eq. (23): (μ f_z, f_x, f_y).
-        for p in 0..self.nc {
-            let f = self.nu + 3 * p;
-            a.entry(row, f + 2, -self.mu);
-            a.entry(row + 1, f, -1.0);
-            a.entry(row + 2, f + 1, -1.0);
-            b.extend_from_slice(&[0.0, 0.0, 0.0]);
-            row += 3;
-            cones.push(Cone::Soc(3));
-        }
+        self.common.friction_cones(a, b, cones, &mut row, self.common.nu);
         debug_assert_eq!(row, b.len());
     }
 
@@ -226,7 +197,7 @@ impl ConicContext<'_> {
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn error_row<S: Sink>(&self, a: &mut S, b: &mut Vec<f64>, row: usize, r: usize, explicit: bool, nx: usize, center: f64, c: f64) {
-        let w = c * self.weight[r];
+        let w = c * self.common.weight[r];
         if explicit {
             a.entry(row, nx + r, -w);
             b.push(-w * center);

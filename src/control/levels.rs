@@ -3,6 +3,7 @@
 //! [`super::conic`], QP and the conic with accelerations: [`super::qp`]), the solve
 //! through the level's fallback chain, and its report.
 
+use super::assembly::LevelData;
 use super::conic::ConicContext;
 use super::dump;
 use super::qp::QpContext;
@@ -12,16 +13,13 @@ use super::Controller;
 use web_time::Instant;
 
 impl Controller {
-    /// `rho_scale` multiplies the tie-break ρ (see [`ConicObjective::Squared`]).
-    pub(super) fn conic_context(&self, nc: usize, rho_scale: f64) -> ConicContext<'_> {
-        ConicContext {
+    /// The step's data both formulations' levels are written from.
+    fn level_data(&self, nc: usize) -> LevelData<'_> {
+        LevelData {
             nu: self.nu,
             nc,
             level_rows: &self.level_rows,
             weight: &self.ws.weight,
-            weighted: &self.ws.wa,
-            lambda: &self.ws.lambda,
-            b_t: &self.ws.b_t,
             e_star: &self.ws.e_star,
             eps: &self.ws.eps,
             hold_scale: &self.ws.hold_scale,
@@ -29,27 +27,30 @@ impl Controller {
             upper: &self.actuation.upper,
             mu: self.settings.friction_coefficient,
             hold: self.settings.priority_hold,
+        }
+    }
+
+    /// The conic level's context; `rho_scale` multiplies the tie-break ρ (see [`ConicObjective::Squared`]).
+    pub(super) fn conic_context(&self, nc: usize, rho_scale: f64) -> ConicContext<'_> {
+        ConicContext {
+            common: self.level_data(nc),
+            weighted: &self.ws.wa,
+            lambda: &self.ws.lambda,
+            b_t: &self.ws.b_t,
             errors: self.settings.error_variables,
             force_regularization: self.settings.force_regularization * rho_scale,
             objective: self.settings.conic_objective,
         }
     }
 
+    /// The QP level's context (and the conic one's with accelerations as variables).
     pub(super) fn qp_context(&self, nc: usize) -> QpContext<'_> {
         QpContext {
+            common: self.level_data(nc),
             nv: self.nv,
-            nu: self.nu,
-            nc,
-            level_rows: &self.level_rows,
-            weight: &self.ws.weight,
             a_t: &self.ws.a_t,
             bias: &self.ws.bias,
             rate: &self.ws.rate,
-            e_star: &self.ws.e_star,
-            eps: &self.ws.eps,
-            hold_scale: &self.ws.hold_scale,
-            lower: &self.actuation.lower,
-            upper: &self.actuation.upper,
             mass_matrix: &self.data.mass_matrix,
             nonlinear: &self.data.nonlinear_effects,
             h_pattern: &self.h_pattern,
@@ -62,9 +63,7 @@ impl Controller {
             foot_dofs: &self.foot_dofs,
             implied: &self.ws.implied,
             row_dofs: &self.row_dofs,
-            mu: self.settings.friction_coefficient,
             sides: self.settings.pyramid_sides,
-            hold: self.settings.priority_hold,
         }
     }
 

@@ -21,7 +21,21 @@
 //! assert!((out.total_normal_force() - model.total_mass * 9.81).abs() < 1.0);
 //! ```
 //!
-//! # Formulations ([`Formulation`], [`ErrorVariables`])
+//! # The pipeline, file by file
+//!
+//! * `mod.rs` — the [`Controller`], its construction and API.
+//! * `layout.rs` — the layout cache: each stack's rows and buffers ([`Controller::set_stack`]).
+//! * `step.rs` — [`Controller::step`] top to bottom, and the fallback torques.
+//! * `operational.rs` — X = H⁻¹[S_aᵀ J_spᵀ (Cq̇+G)], Λ and b_t (eqs. 17-19).
+//! * `hold.rs` — eq. (22): the holds' ε and scaling, level skipping, e*.
+//! * `structure.rs` — the solver cache: level problems and solvers per support set.
+//! * `levels.rs` — one level's values written and solved, its report.
+//! * `assembly.rs`, `conic.rs`, `qp.rs` — the level problems (one shared context,
+//!   one eq. (2) writer).
+//! * [`solver`] — the solver layer (validated problems, Clarabel and dense
+//!   backends, the fallback chain); [`dump`] — the JSON form of level problems.
+//!
+
 //!
 //! * **Conic** (the paper, Table I): per level k, min z over (τ, F_sp, z)
 //!   subject to ‖W_k e_k‖ ≤ z with e = b_t − Λ_tτ⁻¹τ − Λ_ts⁻¹F (eqs. 16-21),
@@ -86,6 +100,7 @@
 //! quantities, assembly and solves, with `web_time::Instant` (std's clock
 //! natively, `performance.now()` in wasm32).
 
+mod assembly;
 mod commands;
 mod conic;
 mod contacts;

@@ -32,9 +32,8 @@ impl Controller {
         // Λ = A_t X over each row's structural dofs (a pose row is one dof, a foot
         // row its leg's path, a momentum row every dof), and eq. (17):
         // b_t = ṙ_c + A_t H⁻¹(Cq̇ + G) − Ȧ_t q̇. Row d of X is copied out contiguous
-        // (Xᵀ) first, so that each row of Λ is a sum of contiguous axpys
-        // (with the zero-skipping tree solve, 16–20 vs 26 µs for this whole function on
-        // the kick sequence, 21 vs 33 µs in balance).
+        // (Xᵀ) first, so that each row of Λ is a sum of contiguous axpys (timings in
+        // docs/performance.md).
         let stride = ws.xt.nrows();
         for d in 0..nv {
             let xt = &mut ws.xt.as_mut_slice()[d * stride..][..=ncols];

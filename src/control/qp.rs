@@ -19,26 +19,18 @@
 //! tree: H is nonzero only between dofs on a common root path, a Jacobian
 //! only on its body's path.
 
+use super::assembly::LevelData;
 use super::settings::PriorityHold;
 use super::solver::{Cone, Sink};
 use nalgebra::{DMatrix, DVector};
-use std::ops::Range;
 
 pub(crate) struct QpContext<'a> {
+    /// What the conic levels are written from too.
+    pub common: LevelData<'a>,
     pub nv: usize,
-    pub nu: usize,
-    pub nc: usize,
-    pub level_rows: &'a [Range<usize>],
-    pub weight: &'a DVector<f64>,
     pub a_t: &'a DMatrix<f64>,
     pub bias: &'a DVector<f64>,
     pub rate: &'a DVector<f64>,
-    pub e_star: &'a DVector<f64>,
-    pub eps: &'a [f64],
-    /// Per level j, the factor its hold rows are scaled by.
-    pub hold_scale: &'a [f64],
-    pub lower: &'a [f64],
-    pub upper: &'a [f64],
     pub mass_matrix: &'a DMatrix<f64>,
     pub nonlinear: &'a DVector<f64>,
     /// Dofs in row i's structural pattern of H.
@@ -60,43 +52,22 @@ pub(crate) struct QpContext<'a> {
     pub implied: &'a [bool],
     /// For each stack row, the dofs of its structural support.
     pub row_dofs: &'a [Vec<usize>],
-    pub mu: f64,
+    /// Sides N of the friction pyramids (eq. 11).
     pub sides: usize,
-    pub hold: PriorityHold,
 }
 
 impl QpContext<'_> {
     pub fn nvars(&self) -> usize {
-        self.nv + self.nu + 3 * self.nc
+        self.nv + self.common.nu + 3 * self.common.nc
     }
 
     /// Writes A (through `a`), b and cones of level k.
     pub fn assemble<S: Sink>(&self, k: usize, a: &mut S, b: &mut Vec<f64>, cones: &mut Vec<Cone>) {
         b.clear();
         cones.clear();
-        let (nv, nu) = (self.nv, self.nu);
+        let (nv, nu) = (self.nv, self.common.nu);
         let f0 = nv + nu;
-        let mut row = 0;
-        // eq. (2), one row per dof.
-        for i in 0..nv {
-            for &j in &self.h_pattern[i] {
-                a.entry(row, j, self.mass_matrix[(i, j)]);
-            }
-            b.push(-self.nonlinear[i]);
-            row += 1;
-        }
-        for (act, entries) in self.actuation.iter().enumerate() {
-            for &(dof, gear) in entries {
-                a.entry(dof, nv + act, -gear);
-            }
-        }
-        for p in 0..self.nc {
-            for &dof in &self.foot_dofs[self.point_foot[p]] {
-                for d in 0..3 {
-                    a.entry(dof, f0 + 3 * p + d, -self.jsp[(3 * p + d, dof)]);
-                }
-            }
-        }
+        let mut row = self.dynamics_rows(a, b);
         // eq. (12).
         for &f in self.support_feet {
             let jac = &self.foot_jac[f];
@@ -108,11 +79,11 @@ impl QpContext<'_> {
                 row += 1;
             }
         }
-        let held = 0..self.level_rows[k].start;
-        let exact = matches!(self.hold, PriorityHold::Exact);
+        let held = 0..self.common.level_rows[k].start;
+        let exact = matches!(self.common.hold, PriorityHold::Exact);
         if exact {
             for r in held.clone().filter(|&r| !self.implied[r]) {
-                let w = self.weight[r];
+                let w = self.common.weight[r];
                 for &dof in &self.row_dofs[r] {
                     a.entry(row, dof, w * self.a_t[(r, dof)]);
                 }
@@ -123,34 +94,23 @@ impl QpContext<'_> {
         cones.push(Cone::Zero(row));
         let nn_start = row;
         if !exact {
-            for (j, range) in self.level_rows[..k].iter().enumerate() {
+            for (j, range) in self.common.level_rows[..k].iter().enumerate() {
                 for r in range.clone().filter(|&r| !self.implied[r]) {
-                    let w = self.hold_scale[j] * self.weight[r];
+                    let w = self.common.hold_scale[j] * self.common.weight[r];
                     let c = w * self.held_target(r);
                     for sign in [1.0, -1.0] {
                         for &dof in &self.row_dofs[r] {
                             a.entry(row, dof, sign * w * self.a_t[(r, dof)]);
                         }
-                        b.push(sign * c + self.hold_scale[j] * self.eps[j]);
+                        b.push(sign * c + self.common.hold_scale[j] * self.common.eps[j]);
                         row += 1;
                     }
                 }
             }
         }
-        for i in 0..nu {
-            if self.upper[i].is_finite() {
-                a.entry(row, nv + i, 1.0);
-                b.push(self.upper[i]);
-                row += 1;
-            }
-            if self.lower[i].is_finite() {
-                a.entry(row, nv + i, -1.0);
-                b.push(-self.lower[i]);
-                row += 1;
-            }
-        }
-        let mu_face = self.mu * (std::f64::consts::PI / self.sides as f64).cos();
-        for p in 0..self.nc {
+        self.common.torque_limit_rows(a, b, &mut row, nv);
+        let mu_face = self.common.mu * (std::f64::consts::PI / self.sides as f64).cos();
+        for p in 0..self.common.nc {
             let f = f0 + 3 * p;
             for s in 0..self.sides {
                 let th = std::f64::consts::TAU * s as f64 / self.sides as f64;
@@ -174,9 +134,65 @@ impl QpContext<'_> {
     pub fn assemble_conic<S: Sink>(&self, k: usize, a: &mut S, b: &mut Vec<f64>, cones: &mut Vec<Cone>) {
         b.clear();
         cones.clear();
-        let (nv, nu) = (self.nv, self.nu);
+        let (nv, nu) = (self.nv, self.common.nu);
         let f0 = nv + nu;
-        let z = f0 + 3 * self.nc;
+        let z = f0 + 3 * self.common.nc;
+        let mut row = self.dynamics_rows(a, b);
+        let exact = matches!(self.common.hold, PriorityHold::Exact);
+        if exact {
+            for r in 0..self.common.level_rows[k].start {
+                let w = self.common.weight[r];
+                for &dof in &self.row_dofs[r] {
+                    a.entry(row, dof, w * self.a_t[(r, dof)]);
+                }
+                b.push(w * self.held_target(r));
+                row += 1;
+            }
+        }
+        cones.push(Cone::Zero(row));
+        let nn_start = row;
+        self.common.torque_limit_rows(a, b, &mut row, nv);
+        if row > nn_start {
+            cones.push(Cone::Nonneg(row - nn_start));
+        }
+        // (z, W e) with W e = W(ṙ_c − Ȧq̇) − W A q̈.
+        a.entry(row, z, -1.0);
+        b.push(0.0);
+        row += 1;
+        for r in self.common.level_rows[k].clone() {
+            let w = self.common.weight[r];
+            for &dof in &self.row_dofs[r] {
+                a.entry(row, dof, w * self.a_t[(r, dof)]);
+            }
+            b.push(w * (self.rate[r] - self.bias[r]));
+            row += 1;
+        }
+        cones.push(Cone::Soc(1 + self.common.level_rows[k].len()));
+        if !exact {
+            for j in 0..k {
+                let c = self.common.hold_scale[j];
+                b.push(c * self.common.eps[j]);
+                row += 1;
+                for r in self.common.level_rows[j].clone() {
+                    let w = c * self.common.weight[r];
+                    for &dof in &self.row_dofs[r] {
+                        a.entry(row, dof, w * self.a_t[(r, dof)]);
+                    }
+                    b.push(w * self.held_target(r));
+                    row += 1;
+                }
+                cones.push(Cone::Soc(1 + self.common.level_rows[j].len()));
+            }
+        }
+        self.common.friction_cones(a, b, cones, &mut row, f0);
+        debug_assert_eq!(row, b.len());
+    }
+
+    /// Eq. (2), H q̈ − S_aᵀτ − J_spᵀ f = −(C q̇ + G), as the first nv rows (one per
+    /// dof; the rows of A and b, the caller's zero cone); returns the next row.
+    fn dynamics_rows<S: Sink>(&self, a: &mut S, b: &mut Vec<f64>) -> usize {
+        let (nv, nu) = (self.nv, self.common.nu);
+        let f0 = nv + nu;
         let mut row = 0;
         for i in 0..nv {
             for &j in &self.h_pattern[i] {
@@ -190,92 +206,26 @@ impl QpContext<'_> {
                 a.entry(dof, nv + act, -gear);
             }
         }
-        for p in 0..self.nc {
+        for p in 0..self.common.nc {
             for &dof in &self.foot_dofs[self.point_foot[p]] {
                 for d in 0..3 {
                     a.entry(dof, f0 + 3 * p + d, -self.jsp[(3 * p + d, dof)]);
                 }
             }
         }
-        let exact = matches!(self.hold, PriorityHold::Exact);
-        if exact {
-            for r in 0..self.level_rows[k].start {
-                let w = self.weight[r];
-                for &dof in &self.row_dofs[r] {
-                    a.entry(row, dof, w * self.a_t[(r, dof)]);
-                }
-                b.push(w * self.held_target(r));
-                row += 1;
-            }
-        }
-        cones.push(Cone::Zero(row));
-        let nn_start = row;
-        for i in 0..nu {
-            if self.upper[i].is_finite() {
-                a.entry(row, nv + i, 1.0);
-                b.push(self.upper[i]);
-                row += 1;
-            }
-            if self.lower[i].is_finite() {
-                a.entry(row, nv + i, -1.0);
-                b.push(-self.lower[i]);
-                row += 1;
-            }
-        }
-        if row > nn_start {
-            cones.push(Cone::Nonneg(row - nn_start));
-        }
-        // (z, W e) with W e = W(ṙ_c − Ȧq̇) − W A q̈.
-        a.entry(row, z, -1.0);
-        b.push(0.0);
-        row += 1;
-        for r in self.level_rows[k].clone() {
-            let w = self.weight[r];
-            for &dof in &self.row_dofs[r] {
-                a.entry(row, dof, w * self.a_t[(r, dof)]);
-            }
-            b.push(w * (self.rate[r] - self.bias[r]));
-            row += 1;
-        }
-        cones.push(Cone::Soc(1 + self.level_rows[k].len()));
-        if !exact {
-            for j in 0..k {
-                let c = self.hold_scale[j];
-                b.push(c * self.eps[j]);
-                row += 1;
-                for r in self.level_rows[j].clone() {
-                    let w = c * self.weight[r];
-                    for &dof in &self.row_dofs[r] {
-                        a.entry(row, dof, w * self.a_t[(r, dof)]);
-                    }
-                    b.push(w * self.held_target(r));
-                    row += 1;
-                }
-                cones.push(Cone::Soc(1 + self.level_rows[j].len()));
-            }
-        }
-        for p in 0..self.nc {
-            let f = f0 + 3 * p;
-            a.entry(row, f + 2, -self.mu);
-            a.entry(row + 1, f, -1.0);
-            a.entry(row + 2, f + 1, -1.0);
-            b.extend_from_slice(&[0.0, 0.0, 0.0]);
-            row += 3;
-            cones.push(Cone::Soc(3));
-        }
-        debug_assert_eq!(row, b.len());
+        row
     }
 
     /// A_r q̈ that holds row r at its earlier optimum: ṙ*_r − Ȧ_r q̇ = ṙ_c − e*_r − Ȧ_r q̇.
     fn held_target(&self, r: usize) -> f64 {
-        self.rate[r] - self.e_star[r] - self.bias[r]
+        self.rate[r] - self.common.e_star[r] - self.bias[r]
     }
 
     /// The upper-triangular pattern of P for level k: (row, col) pairs, column-major.
     pub fn p_pattern(&self, k: usize) -> Vec<(usize, usize)> {
         let nv = self.nv;
         let mut mask = vec![false; nv * nv];
-        for r in self.level_rows[k].clone() {
+        for r in self.common.level_rows[k].clone() {
             let d = &self.row_dofs[r];
             for &i in d {
                 for &j in d {

@@ -351,9 +351,8 @@ impl DenseIpm {
                 self.s[i] = b[i] - self.tm[i];
             }
             // z a tenth as far as s: the new data moves the slacks (s = b − Ax changes
-            // with b and A), while the multipliers change little from step to step.
-            // Measured (`ptsc bench control`): last level's iterations 4.6 → 3.9 on the
-            // kick, 7.2 → 6.7 in balance, against pushing both by κ.
+            // with b and A), while the multipliers change little from step to step
+            // (fewer iterations than pushing both by κ: docs/performance.md).
             push_into_cone(&self.pat.blocks, &mut self.s, st.warm_start, &mut self.tm2);
             push_into_cone(&self.pat.blocks, &mut self.z, DUAL_PUSH * st.warm_start, &mut self.tm2);
             self.started = true;
@@ -490,8 +489,8 @@ impl DenseIpm {
             self.rhs_s.iter_mut().for_each(|v| *v = -*v);
             // The predictor only sets the step length, σ and the second-order term: it
             // is not refined, nor are its residuals computed (the corrector, which takes
-            // the step, is): 5 % of the solve time, the iteration counts unchanged on the
-            // recorded sequences and every dense test.
+            // the step, is); this saves time without changing the iteration counts on
+            // the recorded sequences and in every dense test (docs/performance.md).
             self.newton(p, 1.0, None, st, &mut clk);
             std::mem::swap(&mut self.dx, &mut self.dx_aff);
             std::mem::swap(&mut self.ds, &mut self.ds_aff);
