@@ -56,7 +56,8 @@ use super::cones::{apply_w2, apply_winv2, jordan_div, jordan_product, jordan_squ
 use super::linalg::{chol_solve, cholesky_upper, dot, norm2, sym_upper_mul};
 use super::pattern::{Block, Kind, Pattern};
 use super::settings::{Clock, DenseIpmProfile, DenseIpmSettings};
-use crate::control::solver::{Cone, SolveStatus};
+use crate::control::solver::problem::Cone;
+use crate::control::solver::status::SolveStatus;
 use crate::error::UnsupportedProblem;
 
 /// A dense interior-point solver for one fixed sparsity pattern and cone layout.

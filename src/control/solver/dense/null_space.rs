@@ -30,7 +30,8 @@
 use super::ipm::DenseIpm;
 use super::linalg::{apply_q, dot4, householder_qr};
 use super::settings::{DenseIpmProfile, DenseIpmSettings};
-use crate::control::solver::{Cone, SolveStatus};
+use crate::control::solver::problem::Cone;
+use crate::control::solver::status::SolveStatus;
 use crate::error::UnsupportedProblem;
 use web_time::Instant;
 
