@@ -298,3 +298,48 @@ fn bench_control_export_times_every_step() {
     assert!(ptsc::wasm::bench_control("kick".into(), "qp".into(), 1).is_err());
     assert!(ptsc::wasm::wasm_memory_bytes() >= 65536.0);
 }
+
+/// Hostile input from JavaScript (issue "hostile input"): every wrong type or
+/// out-of-range value is an error, never a trap, and the same `Demo` and the
+/// same module keep working after each rejected call.
+#[wasm_bindgen_test]
+fn demo_refuses_wrong_types_and_keeps_working() {
+    use ptsc::wasm::Demo;
+    use wasm_bindgen::JsValue;
+    let mut demo = Demo::new(JsValue::UNDEFINED).expect("default demo");
+    let not_strings: [JsValue; 4] = [JsValue::from(5), JsValue::from(true), js_sys::Object::new().into(), JsValue::NULL];
+    for bad in &not_strings {
+        assert!(demo.trigger(bad.clone()).is_err(), "trigger({bad:?})");
+        assert!(demo.set_option(bad.clone(), JsValue::from(200)).is_err(), "setOption({bad:?}, 200)");
+        assert!(demo.push(bad.clone(), vec![1.0, 0.0, 0.0], 0.1, None).is_err(), "push({bad:?}, ...)");
+        assert!(ptsc::wasm::bench_control(bad.clone(), "conic".into(), 2).is_err(), "benchControl({bad:?}, ...)");
+    }
+    let bad_counts: [JsValue; 6] =
+        [f64::NAN.into(), "abc".into(), (2f64.powi(32) + 5.0).into(), 1.9.into(), (-1.0).into(), 20_001.0.into()];
+    for bad in &bad_counts {
+        assert!(demo.step(bad.clone()).is_err(), "step({bad:?})");
+    }
+    assert!(demo.advance(JsValue::from(1000.0)).is_err(), "advance(1000) would freeze the page");
+    assert!(demo.advance(JsValue::from(f64::NAN)).is_err());
+    assert!(demo.set_option("telemetryCapacity".into(), JsValue::from(1e6)).is_err());
+    assert!(demo.set_option("simTimestep".into(), JsValue::from(0.004)).is_err());
+    assert!(demo.set_option("controlHz".into(), JsValue::from(0.001)).is_err());
+    // Options must be a plain object: a Map's entries would be ignored.
+    let map = js_sys::Map::new();
+    map.set(&"controlHz".into(), &JsValue::from(200));
+    assert!(Demo::new(map.into()).is_err());
+    assert!(Demo::new(JsValue::from("controlHz")).is_err());
+    // Deeply nested default classes load in linear time and memory (or are refused), not in minutes.
+    let mut xml = String::from("<mujoco><default>");
+    for i in 0..3000 {
+        xml += &format!(r#"<default class="c{i}"><joint damping="1"/>"#);
+    }
+    xml += &"</default>".repeat(3001);
+    xml += r#"<worldbody><body><freejoint/><geom size="0.1"/></body></worldbody></mujoco>"#;
+    let opts = js_sys::Object::new();
+    js_sys::Reflect::set(&opts, &"mjcf".into(), &xml.into()).unwrap();
+    let _ = Demo::new(opts.into());
+    // After all of it, the same demo and the module still work.
+    assert_eq!(demo.step(JsValue::from(200)).expect("step after rejected calls"), 200);
+    assert!(Demo::new(JsValue::UNDEFINED).is_ok(), "a new Demo in the same module");
+}
