@@ -1,7 +1,7 @@
 //! Every name a user types or reads is the library's: the page's option
 //! controls, the option names in the page's and the tests' JavaScript and in
 //! www/README.md are options of the table in `src/world/options.rs`; the
-//! `DemoStatus` TypeScript interface has exactly the fields the world's
+//! `DemoStatus` TypeScript interface (src/wasm/types.rs) has exactly the fields the world's
 //! status serializes to.
 
 use ptsc::world::{World, WorldSettings, OPTION_NAMES};
@@ -43,8 +43,8 @@ fn the_page_and_its_docs_use_the_option_names() {
 
 #[test]
 fn demo_status_declaration_matches_the_serialized_status() {
-    let wasm = read("src/wasm.rs");
-    let start = wasm.find("export interface DemoStatus {").expect("DemoStatus in src/wasm.rs");
+    let wasm = read("src/wasm/types.rs");
+    let start = wasm.find("export interface DemoStatus {").expect("DemoStatus in src/wasm/types.rs");
     let body = &wasm[start..];
     let body = &body[body.find('{').unwrap() + 1..body.find("\n}").unwrap()];
     // Field names at the top level of the interface: `name:` or `name?:` outside nested braces and comments.
@@ -74,5 +74,5 @@ fn demo_status_declaration_matches_the_serialized_status() {
     world.step(10).unwrap();
     let status = serde_json::to_value(world.status()).unwrap();
     let serialized: BTreeSet<String> = status.as_object().unwrap().keys().cloned().collect();
-    assert_eq!(declared, serialized, "DemoStatus in src/wasm.rs against WorldStatus's serde names");
+    assert_eq!(declared, serialized, "DemoStatus in src/wasm/types.rs against WorldStatus's serde names");
 }

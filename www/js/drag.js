@@ -1,0 +1,90 @@
+// Drag-pushing: pick a body under the pointer, pull it with a spring force
+// while the pointer moves (and orbit the camera otherwise).
+
+import { $, guarded } from './errors.js';
+
+export function bindPointer(app) {
+  const c = app.canvas;
+  let mode = null, lx = 0, ly = 0;
+  c.addEventListener('contextmenu', (e) => e.preventDefault());
+  c.addEventListener('pointerdown', (e) => {
+    c.setPointerCapture(e.pointerId);
+    const { x, y } = local(app, e);
+    lx = x;
+    ly = y;
+    const hit = e.button === 0 && !e.shiftKey ? app.renderer.pick(x, y) : null;
+    if (hit) {
+      mode = 'push';
+      startDrag(app, hit.geom, x, y);
+    } else {
+      mode = e.button === 2 || e.shiftKey ? 'pan' : 'orbit';
+    }
+    c.classList.add('dragging');
+  });
+  c.addEventListener('pointermove', (e) => {
+    const { x, y } = local(app, e);
+    if (mode === 'orbit') app.camera.orbit(-(x - lx) * 0.008, (y - ly) * 0.006);
+    else if (mode === 'pan') {
+      app.camera.pan(x - lx, y - ly);
+      app.camera.follow = false;
+      $('show-follow').checked = false;
+    } else if (mode === 'push' && app.drag) {
+      app.drag.mx = x;
+      app.drag.my = y;
+    } else if (!mode) c.classList.toggle('over-body', !!app.renderer.pick(x, y));
+    lx = x;
+    ly = y;
+  });
+  const end = () => {
+    mode = null;
+    app.drag = null;
+    $('drag-readout').hidden = true;
+    c.classList.remove('dragging');
+  };
+  c.addEventListener('pointerup', end);
+  c.addEventListener('pointercancel', end);
+  c.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      app.camera.zoom(Math.exp(e.deltaY * 0.0012));
+    },
+    { passive: false },
+  );
+}
+
+export function local(app, e) {
+  const r = app.canvas.getBoundingClientRect();
+  return { x: e.clientX - r.left, y: e.clientY - r.top };
+}
+
+export function startDrag(app, geom, x, y) {
+  const poses = app.demo.geomPoses();
+  const o = geom * 12;
+  const R = poses.slice(o, o + 9), p = poses.slice(o + 9, o + 12);
+  const world = app.camera.pointOnViewPlane(x, y, p);
+  // Remember the grab point in the geom's frame, so it moves with the body.
+  const d = [world[0] - p[0], world[1] - p[1], world[2] - p[2]];
+  const local = [0, 1, 2].map((k) => R[3 * k] * d[0] + R[3 * k + 1] * d[1] + R[3 * k + 2] * d[2]);
+  app.drag = { geom, body: app.geomBody[geom], local, mx: x, my: y, from: world, to: world, force: [0, 0, 0] };
+}
+
+export function updateDrag(app, poses) {
+  const d = app.drag;
+  const o = d.geom * 12;
+  const R = poses.subarray(o, o + 9);
+  const p = [poses[o + 9], poses[o + 10], poses[o + 11]];
+  const l = d.local;
+  d.from = [0, 1, 2].map((k) => p[k] + R[k] * l[0] + R[3 + k] * l[1] + R[6 + k] * l[2]);
+  d.to = app.camera.pointOnViewPlane(d.mx, d.my, d.from);
+  const K = 600, FMAX = 800; // N/m, N
+  let f = [0, 1, 2].map((k) => K * (d.to[k] - d.from[k]));
+  const n = Math.hypot(...f);
+  if (n > FMAX) f = f.map((v) => (v * FMAX) / n);
+  d.force = f;
+  const ro = $('drag-readout');
+  ro.hidden = false;
+  ro.style.left = `${d.mx}px`;
+  ro.style.top = `${d.my}px`;
+  ro.textContent = `${d.body}: ${Math.hypot(...f).toFixed(0)} N`;
+}

@@ -1,0 +1,55 @@
+// Errors shown on the page (a banner), not only in the console; the page's
+// global record `window.ptsc` that the browser tests read.
+
+export const $ = (id) => document.getElementById(id);
+
+// --- errors on the page, not only in the console ---------------------------
+
+export function showError(title, err, level = 'error') {
+  const msg = err instanceof Error ? err.message : String(err);
+  const banner = $('error-banner');
+  banner.classList.toggle('warn', level === 'warn');
+  $('error-title').textContent = title;
+  $('error-text').textContent = msg;
+  banner.hidden = false;
+  window.ptsc.messages.push({ level, title, message: msg });
+  clearTimeout(showError.timer);
+  if (level === 'warn') showError.timer = setTimeout(() => (banner.hidden = true), 6000);
+}
+$('error-close').addEventListener('click', () => ($('error-banner').hidden = true));
+window.addEventListener('error', (e) => showError('Script error', e.error ?? e.message));
+window.addEventListener('unhandledrejection', (e) => showError('Script error', e.reason));
+
+// State the end-to-end test (tests/browser/e2e.mjs) and curious users can read.
+window.ptsc = { ready: false, messages: [], frames: 0 };
+
+/** Runs a call into wasm; a Rust error (a JS exception with the Rust message) goes to the banner. */
+export function guarded(title, fn, level = 'error') {
+  try {
+    return fn();
+  } catch (e) {
+    showError(title, e, level);
+    return undefined;
+  }
+}
+
+
+export function fmtErr(e) {
+  const a = Math.abs(e);
+  return a === 0 ? '0' : a < 0.01 ? e.toExponential(1) : a < 100 ? e.toFixed(2) : e.toFixed(0);
+}
+
+export function escapeHtml(s) {
+  return String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
+}
+
+boot()
+  .then(({ demo, wasm }) => {
+    $('loading').hidden = true;
+    new App(demo, wasm);
+  })
+  .catch((e) => {
+    $('loading').textContent = 'The demo could not start (see the message above).';
+    showError('Startup failed', e);
+    window.ptsc.failed = true;
+  });

@@ -1,0 +1,134 @@
+// The HUD (time, state, rates) and the explainer panel: what the controller
+// is doing in this state, with the paper's equations, and the priority table.
+
+import { $, escapeHtml, fmtErr } from './errors.js';
+import { explainState } from './explain.js';
+import { percentiles } from './plot.js';
+
+export function updateHud(app, now, s) {
+  const r = app.rate;
+  r.frames++;
+  if (!Number.isFinite(r.sim0)) {
+    r.sim0 = s.time;
+    r.wall0 = now;
+    r.ctrl = 0;
+    r.frames = 0;
+  }
+  const wall = (now - r.wall0) / 1000;
+  if (wall >= 1) {
+    r.rtf = (s.time - r.sim0) / wall;
+    r.hz = r.ctrl / wall;
+    r.fps = r.frames / wall;
+    r.sim0 = s.time;
+    r.wall0 = now;
+    r.ctrl = 0;
+    r.frames = 0;
+  }
+  if (now - app.lastHud < 250) return;
+  app.lastHud = now;
+  $('hud-time').textContent = `${s.time.toFixed(2)} s`;
+  const rtf = $('hud-rtf');
+  if (app.paused) {
+    rtf.textContent = 'paused';
+    rtf.className = 'warn';
+  } else {
+    rtf.textContent = Number.isFinite(r.rtf) ? `${r.rtf.toFixed(2)} (target ${app.speed})` : '–';
+    rtf.className = Number.isFinite(r.rtf) && r.rtf < 0.95 * app.speed ? 'bad' : 'good';
+  }
+  const want = app.status.controlHz;
+  $('hud-rate').textContent = Number.isFinite(r.hz) ? `${r.hz.toFixed(0)} Hz (set ${want} Hz)` : '–';
+  if (app.solveCount) {
+    const [p50, p95, mx] = percentiles(app.solveRing, app.solveCount, [50, 95, 100]);
+    $('hud-solve').textContent = `${s.formulation}: ${p50.toFixed(2)} / ${p95.toFixed(2)} / ${mx.toFixed(2)} ms`;
+  } else {
+    $('hud-solve').textContent = s.controller ? '–' : 'no controller';
+  }
+  $('hud-fps').textContent = Number.isFinite(r.fps) ? `${r.fps.toFixed(0)} fps, ${(app.stepCostMs * 1000).toFixed(0)} µs/step` : '–';
+  const chip = $('state-chip');
+  const label = s.fell ? `${s.state} · fallen` : s.state;
+  chip.textContent = app.paused ? `${label} (paused)` : label;
+  chip.classList.toggle('paused', app.paused);
+  chip.classList.toggle('fallen', s.fell);
+}
+
+export function updateExplainer(app, s, contacts) {
+  $('ex-state').textContent = s.state;
+  $('ex-state-time').textContent = `${s.stateTime.toFixed(2)} s`;
+  let text = explainState(s.fell ? 'fallen' : s.state, { armsLocked: $('opt-arms-locked').checked });
+  if (s.message) text = `${text} ${s.message}`;
+  $('ex-text').textContent = text;
+
+  const tbody = $('ex-levels').tBodies[0];
+  const rows = [];
+  if (!s.levels.length) {
+    rows.push('<tr><td class="prio">–</td><td class="muted" colspan="2">no task hierarchy: the controller is not running</td></tr>');
+  }
+  for (const lvl of s.levels) {
+    const tasks = lvl.tasks
+      .map((t) => `<div>${escapeHtml(t.name)}</div>`)
+      .join('');
+    const errs = lvl.tasks
+      .map((t) => {
+        const w = Math.max(1, Math.min(50, (50 * Math.log10(1 + Math.abs(t.error))) / 3));
+        return `<div>${fmtErr(t.error)}<span class="bar" style="width:${w.toFixed(0)}px"></span></div>`;
+      })
+      .join('');
+    // How the level was settled at the last step: an exact level is held at zero error
+    // by the next one instead of being solved (ControllerSettings::skip_achieved_levels).
+    const how = lvl.skipped
+      ? '<div class="muted" title="Exact at the previous step: not solved, held at zero error (within its ε) by the next level, whose solve proves it">exact, held</div>'
+      : `<div class="muted" title="Interior-point iterations of this level's solve (${escapeHtml(lvl.solver)})">${lvl.iterations} it</div>`;
+    rows.push(`<tr><td class="prio">${lvl.priority}${how}</td><td>${tasks}</td><td class="err">${errs}</td></tr>`);
+  }
+  tbody.innerHTML = rows.join('');
+
+  // Contact points: the sole corners one by one (they carry the robot), the
+  // rest of the body grouped by geom (any of those touching means a fall).
+  const S = app.info.layout.contactStride, cf = app.renderer.cf;
+  const pts = app.info.contactPoints;
+  const soles = new Map();
+  const touching = new Map();
+  for (let k = 0; k < pts.length && (k + 1) * S <= contacts.length; k++) {
+    const on = contacts[k * S + cf.active] > 0.5;
+    const slip = cf.slip !== undefined && contacts[k * S + cf.slip] > 0.5;
+    const fz = contacts[k * S + cf.fz];
+    if (pts[k].sole) {
+      if (!soles.has(pts[k].bodyName)) soles.set(pts[k].bodyName, []);
+      soles.get(pts[k].bodyName).push({ name: pts[k].name, on, slip, fz });
+    } else if (on) {
+      const g = pts[k].name.split(':')[0];
+      touching.set(g, (touching.get(g) ?? 0) + 1);
+    }
+  }
+  const items = [];
+  for (const [foot, corners] of soles) {
+    const n = corners.filter((c) => c.on).length;
+    items.push(`<div class="foot"><span class="k">${escapeHtml(foot.replace('_', ' '))}</span> ${n}/${corners.length} touching</div>`);
+    for (const c of corners) {
+      const cls = c.on ? (c.slip ? 'slip' : 'on') : 'off';
+      const label = c.on ? `${c.fz.toFixed(0)} N${c.slip ? ' slipping' : ''}` : 'in the air';
+      const corner = c.name.replace(`${foot}_`, '').replace('_', ' ');
+      items.push(`<div class="${cls}" title="${escapeHtml(c.name)}">${c.on ? '●' : '○'} ${escapeHtml(corner)}: ${label}</div>`);
+    }
+  }
+  const others = [...touching].map(([g, n]) => `${escapeHtml(g)} (${n})`).join(', ');
+  items.push(
+    touching.size
+      ? `<div class="bad wide">● touching the ground elsewhere: ${others}</div>`
+      : `<div class="off wide">hands, knees, pelvis, head: clear of the ground</div>`,
+  );
+  $('ex-contacts').innerHTML = items.join('');
+
+  const bal = $('ex-balance');
+  if (s.comInSupport === null || s.comInSupport === undefined) {
+    bal.innerHTML = '<span class="bad">no support: the robot is in the air or down</span>';
+  } else {
+    const cls = s.comInSupport ? 'good' : 'bad';
+    bal.innerHTML =
+      `CoM ground projection <span class="${cls}">${s.comInSupport ? 'inside' : 'outside'}</span> the support polygon ` +
+      `(margin ${(s.supportMargin * 100).toFixed(1)} cm) · pelvis height ${s.pelvisHeight.toFixed(3)} m`;
+  }
+  if (s.controller) {
+    bal.innerHTML += `<br><span class="k">friction: the controller assumes μ = ${app.muController}; cones drawn with the simulator's μ under each point</span>`;
+  }
+}
