@@ -17,7 +17,7 @@ crate::named_enum!(Formulation, "formulation" { Conic => "conic", Qp => "qp" });
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ErrorVariables {
     /// e is substituted by b_t − Λ_tτ⁻¹τ − Λ_ts⁻¹F (eq. 21) inside the cones:
-    /// fewer variables, no equality rows. Measured faster (see the README).
+    /// fewer variables, no equality rows; the faster form (docs/performance.md).
     Eliminated,
     /// e is a variable (one per task row that the level optimizes or holds) tied
     /// by eq. (21) as equality rows, literally as in Table I. More variables
@@ -52,11 +52,8 @@ pub enum ConicObjective {
     /// objectives, and for its sparse LDLᵀ the dense Λ rows cost less as one dense
     /// block of P over the level's variables than as cone rows coupling rows and
     /// variables. Every other constraint of Table I stays (the holds of eq. 22 as
-    /// cones, exact friction cones (23), torque limits). Measured (`ptsc bench
-    /// control`, `control_ratio_squared_*`, both on Clarabel): conic/QP 1.05 on the
-    /// kick and 1.7 in balance, against 2.6–3.6 and 2.9–3.2 with the epigraph
-    /// (last-level KKT nnz(L) 1151 vs 2400, iterations 8.0 vs 13.3 on the kick).
-    /// The price is the QP's accuracy class: a squared objective meets the gap
+    /// cones, exact friction cones (23), torque limits). About twice as fast on
+    /// Clarabel (docs/performance.md). The price is the QP's accuracy class: a squared objective meets the gap
     /// tolerance at errors up to √(2 tol_gap) where the optimum is exact (the
     /// epigraph at tol_gap), so exact levels come back with ‖W e‖ ~ 1e-3 instead of
     /// ~1e-9 (tests/control/conic_objective.rs). The last level's tie-break is
@@ -94,11 +91,8 @@ pub enum PriorityHold {
     ///   ε for every level (the QP's rows are accelerations, and its data scale
     ///   is set by eq. (2)).
     ///
-    /// Measured on the humanoid (neutral stance; single, double support and
-    /// flight): a multiple of 10 still fails in double support, where every
-    /// level is exactly achievable; 100 solves every case tried. With the
-    /// defaults the held foot accelerations move by at most ~5e-4 m/s² and the
-    /// momentum rates by ~7e-3 N (conic).
+    /// The default multiple, 100, is the smallest tried that solves every
+    /// support phase of the humanoid (docs/performance.md).
     Relaxed { tolerance_multiple: f64 },
 }
 
@@ -161,11 +155,10 @@ pub struct ControllerSettings {
     pub equilibrate: bool,
     /// Clarabel's iterative refinement of each KKT solve. Default false.
     pub iterative_refinement: bool,
-    /// Clarabel's static KKT regularization constant (its default is 1e-8).
-    /// Measured on the humanoid: with 1e-8 about 1 in 8 double-support QPs
-    /// ends in a numerical error at level 1 (the QP's objective is flat in τ
-    /// and f, and straight legs make eq. (12)'s rows nearly dependent); 1e-6
-    /// solves them all, for both formulations, at the same tolerances. Default 1e-6.
+    /// Clarabel's static KKT regularization constant (its default is 1e-8):
+    /// the QP's objective is flat in τ and f, and straight legs make eq. (12)'s
+    /// rows nearly dependent, which 1e-8 does not always carry
+    /// (docs/performance.md). Default 1e-6.
     pub static_regularization: f64,
     /// What to output when the first level fails. Default [`Fallback::HoldLastTorques`].
     pub fallback: Fallback,
@@ -173,10 +166,8 @@ pub struct ControllerSettings {
     /// (1/(N·m)², 1/N², relative to the task rates' squared units). The QP's
     /// objective does not involve τ or f, and where it is flat in q̈ too (a level
     /// the support constraint already satisfies) the KKT system is singular
-    /// but for Clarabel's 1e-8 static regularization; measured on the
-    /// KKT system relies on Clarabel's static regularization there (see
-    /// `static_regularization`, which is what made those solves reliable;
-    /// ρ alone did not). ρ > 0 makes each level strictly convex in τ and f
+    /// but for Clarabel's static regularization (`static_regularization`, which
+    /// is what makes those solves reliable; ρ alone does not). ρ > 0 makes each level strictly convex in τ and f
     /// and biases them by O(ρ|τ|). Default 0 (the paper's QP).
     pub qp_regularization: f64,
     /// Keep one Clarabel solver per (support, stack, level) and update it in
@@ -184,12 +175,10 @@ pub struct ControllerSettings {
     /// every step (the slow reference path). Default true.
     pub persistent_solvers: bool,
     /// Which solver solves the levels (the tolerances and `max_iter` apply to both;
-    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Dense`]: about
-    /// 1.8× faster than Clarabel on the recorded sequences (`ptsc bench control`), and,
-    /// since the last level's tie-break (`force_regularization`) makes the planned
-    /// forces unique, the behaviors run alike with either (before it, the two solvers
-    /// stopped at different points of a double-support optimum and the dense one's
-    /// squeezed sole points to their friction limits). Clarabel stays the reference:
+    /// the Clarabel-only fields to Clarabel). Default [`SolverBackend::Dense`], the
+    /// faster (docs/performance.md); with the last level's tie-break
+    /// (`force_regularization`) making the planned forces unique, the behaviors
+    /// run alike with either. Clarabel stays the reference:
     /// it solves every level the dense solver does not (equality rows, or a failed
     /// dense solve), and the conic/QP ratio is measured with Clarabel on both sides
     /// (and, for comparison, with the dense solver on both: `dense_equality_rows`).
@@ -199,12 +188,9 @@ pub struct ControllerSettings {
     /// error norm), a tie-break. Why: in double support a level's optimum is a set
     /// (internal forces between the contact points, with the torques that balance
     /// them, do not change q̈), and where in it an interior-point method stops
-    /// depends on its path: Clarabel and the dense solver planned forces up to
-    /// 43 N apart on the balance sequence, and the dense solver's choice squeezed
-    /// points to their friction limits (the simulator flagged slips). ρ > 0 makes
-    /// the optimum unique, the least-norm forces of the optimal set: the two
-    /// solvers then agree to ~2 N and no level's error moves beyond its hold ε
-    /// (tests/control/force_tiebreak.rs). ρ = 0 is the paper's problem. The earlier
+    /// depends on its path, so two solvers may plan different forces. ρ > 0 makes
+    /// the optimum unique, the least-norm forces of the optimal set
+    /// (tests/control/force_tiebreak.rs; figures in docs/performance.md). ρ = 0 is the paper's problem. The earlier
     /// levels are unchanged. Default 1e-6.
     pub force_regularization: f64,
     /// Skip the solve of a level that the previous step with the same stack and
@@ -226,22 +212,16 @@ pub struct ControllerSettings {
     /// (at least of the typical size of its kind, so that an unloaded contact point's
     /// friction cone leaves its apex) and z by a tenth of that; 0 starts cold (the
     /// least-squares point) every time. A warm start that fails falls back to Clarabel
-    /// like any dense failure. Measured (`ptsc bench control`): 0.3 cuts the last
-    /// level's iterations from ~12.6 to 3.9 on the kick sequence and to 6.7 on balance
-    /// (4.6 and 7.2 with z pushed as far as s, 9.3 in balance before the apex rule);
-    /// 0.1 and below fail more often. Default 0.3.
+    /// like any dense failure (figures in docs/performance.md). Default 0.3.
     pub dense_warm_start: f64,
     /// Dense solver only: solve levels with equality rows (zero cones: every QP level)
     /// with the dense solver too, after reducing them to the rows' null space
     /// ([`super::solver`], one Householder QR per solve); a rank-deficient E falls
     /// back to Clarabel. For the one-solver comparison of `ptsc bench control` and
     /// `ptsc bench closed-loop --solver dense` (the paper ran both formulations on one
-    /// solver). Measured on the QP: faster than Clarabel (`qp_dense` 0.22–0.24 ms vs
-    /// `qp` 0.32–0.35 ms on the recorded sequences), but off by default because it
-    /// is less accurate there: with the QP's squared objective the 1e-7 gap is met at
-    /// weighted task errors ~1e-4, which Clarabel's last step happens to overshoot
-    /// (two QP tests of `control_stack` that hold Clarabel's accuracy fail with it:
-    /// q̈ 5e-4 where 1e-4 is asked, a level error 0.16). Default false.
+    /// solver). Faster than Clarabel on the QP but less accurate there: with the
+    /// QP's squared objective the 1e-7 gap is met at weighted task errors ~1e-4
+    /// (docs/performance.md). Default false.
     pub dense_equality_rows: bool,
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.
