@@ -22,11 +22,15 @@
 //! desired angular momentum of the kick is k_G,des = [0, −γ I_yy,0 θ̇_d, 0]
 //! (the paper's formula in our sign convention for θ).
 
-mod machine;
+mod balance;
+mod jump;
+mod kick;
+mod layer;
 pub mod settings;
+mod shared;
 pub mod spline;
 
-pub use machine::BehaviorLayer;
+pub use layer::BehaviorLayer;
 pub use settings::{BehaviorSettings, JumpSettings, KickSettings, Side};
 
 use crate::control::presets::{self, HumanoidGains, HumanoidStack, HumanoidTasks};
