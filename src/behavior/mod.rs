@@ -21,6 +21,13 @@
 //! positive forward, so a leg swinging forward turns about −y and the
 //! desired angular momentum of the kick is k_G,des = [0, −γ I_yy,0 θ̇_d, 0]
 //! (the paper's formula in our sign convention for θ).
+//!
+//! Files, one state machine each next to its figure: `balance.rs` (the
+//! balance regime every behavior starts and ends in), `kick.rs` (Fig. 5),
+//! `jump.rs` (Fig. 8); `layer.rs` runs them ([`BehaviorLayer`]), `shared.rs`
+//! holds what they share (model indices, kinematics helpers); `settings.rs`
+//! every number (how the defaults were found: `docs/tuning.md`), `spline.rs`
+//! the cubics.
 
 mod balance;
 mod jump;

@@ -1,6 +1,8 @@
 //! Every timing, gain, distance and weight of the behaviors, in plain structs
 //! with `Default`. The defaults are the ones that reproduce the paper's
-//! behaviors on `models/humanoid26.xml` (see the tests `tests/behavior/`).
+//! behaviors on `models/humanoid26.xml` (see the tests `tests/behavior/`);
+//! how they were found, with the commands that reproduce the measurements, is
+//! in `docs/tuning.md`.
 
 use crate::control::presets::HumanoidStack;
 use crate::settings::{self, SettingsError};
@@ -59,9 +61,8 @@ pub struct BehaviorSettings {
     #[serde(deserialize_with = "settings::nonneg")]
     pub pose_kd: f64,
     /// Pose weight of the shoulder and elbow rows, relative to 1 for the other
-    /// joints (eq. 16, W): low, so the arms are free to move. Default 0.3
-    /// (at 0.1 the arms spin as reaction wheels: over 100° in the kick, whose
-    /// returning foot then lands ~0.4 m behind at 1 kHz, and whole turns in the jump).
+    /// joints (eq. 16, W): low, so the arms are free to move, but not so low
+    /// that they spin as reaction wheels (see docs/tuning.md). Default 0.3.
     /// Constant in every state of every behavior.
     #[serde(deserialize_with = "settings::nonneg")]
     pub arm_weight: f64,
@@ -100,18 +101,12 @@ pub struct BehaviorSettings {
     pub support_kp: f64,
     #[serde(deserialize_with = "settings::nonneg")]
     pub support_kd: f64,
-    /// In the kick's Balance states, orientation PD of each foot whose switch is closed toward
-    /// level (its sole's normal vertical, its yaw kept) (1/s², 1/s); 0, 0
-    /// holds it as it is. Kick only: after a jump's landing the feet stand on
-    /// ground of unknown slope (the uneven course's tilted block) and keep the
-    /// rotation they landed with; and the jump's 200 Hz runs on flat and uneven
-    /// ground are sensitive enough to change outcome with it (the
-    /// locked-vs-free torso comparison flips, uneven seed 2 stops settling), so
-    /// balance and the jump hold their feet as before. Default 60, 20: with
-    /// 30, 10 feet that came back from the kick on an edge rocked (the CoP
-    /// jumping between heel and toe) until the robot fell; the kick sweep
-    /// (`ptsc robustness --behavior kick --set level_kp=30 --set level_kd=10`)
-    /// then makes 98 / 94 of 100 (seeds 1 / 2) instead of 98 / 97.
+    /// In the kick's Balance states, orientation PD of each foot whose switch
+    /// is closed toward level (its sole's normal vertical, its yaw kept)
+    /// (1/s², 1/s), so a foot left on an edge does not stay there; 0, 0 holds
+    /// it as it is. Kick only: after a jump's landing the feet stand on ground
+    /// of unknown slope and keep the rotation they landed with. Default 60, 20
+    /// (why kick only, and softer gains: see docs/tuning.md).
     #[serde(deserialize_with = "settings::nonneg")]
     pub level_kp: f64,
     #[serde(deserialize_with = "settings::nonneg")]
@@ -121,33 +116,23 @@ pub struct BehaviorSettings {
     #[serde(deserialize_with = "settings::nonneg")]
     pub level_tilt: f64,
     /// After a jump's landing (Land and the Balance that follows): the desired
-    /// centroidal angular momentum k_G,d = K ẑ_p × ẑ (N·m·s per unit tilt; ẑ_p
-    /// the pelvis's up axis), which turns a body that landed tilted back upright
-    /// through momentum instead of damping k_G to zero (the paper's k_G,d = 0,
-    /// which K = 0 restores). Zero when upright. Elsewhere (the kick, balance
-    /// before a jump) k_G,d stays 0: with both feet held the body cannot turn,
-    /// so a standing tilt would ask the arms to windmill (with it on there too,
-    /// the kick sweep made 93 of 100 instead of 94). Measured (`ptsc robustness --runs 100 --behavior
-    /// jump [--terrain flat] --set upright_momentum_gain=K`): K = 0 leaves
-    /// perturbed jumps standing pitched 10–30° with the arms creeping (83 of 100
-    /// succeed on flat ground, 83 on uneven courses); K = 5 gives 99 / 99
-    /// (seed 1) and 98 / 99 (seed 2). Default 5.
+    /// centroidal angular momentum k_G,d = K ẑ_p × ẑ of eq. (27) (N·m·s per
+    /// unit tilt; ẑ_p the pelvis's up axis), which turns a body that landed
+    /// tilted back upright through momentum instead of damping k_G to zero (the
+    /// paper's k_G,d = 0, which K = 0 restores). Zero when upright. Elsewhere
+    /// (the kick, balance before a jump) k_G,d stays 0: with both feet held the
+    /// body cannot turn, so a standing tilt would ask the arms to windmill.
+    /// Default 5 (sweep results: docs/tuning.md).
     #[serde(deserialize_with = "settings::nonneg")]
     pub upright_momentum_gain: f64,
     /// The same desired k_G,d = K ẑ_p × ẑ with the arms locked
     /// ([`BehaviorSettings::arms_locked`]), and then in every Balance and Land
-    /// state, not only after a landing. With the arms pinned in the first level,
-    /// double support leaves the pose task no freedom at all (feet 12 and arms 8
-    /// of the 26 DoF, k_G and l_G the other 6), so the pelvis's pitch is only what
-    /// momentum control leaves it: with k_G,d = 0 it drifted 10° back, the knees
-    /// straightened to 3–5° and the feet rocked heel to toe (2400–3400 slip steps
-    /// in `ptsc run --behavior balance --arms-locked` at 200 Hz / 1 kHz; free arms
-    /// 13–18), and the locked jump fell after landing. The squat and thrust keep
-    /// k_G,d = 0, so the Fig. 9 comparison is the paper's. Perturbed locked
-    /// jumps that land and balance, of 100 (`ptsc robustness --behavior jump
-    /// --terrain flat --arms-locked --set locked_upright_momentum_gain=K`,
-    /// seed 1): K = 0: 2, 5: 5, 15: 23, 30: 41, 45: 52, 60: 37, 120: 3 of 30
-    /// (seed 2: 30: 44, 45: 52, 60: 46). Default 45.
+    /// state, not only after a landing (N·m·s per unit tilt). With the arms
+    /// pinned in the first level, double support leaves the pose task no
+    /// freedom at all (feet 12 and arms 8 of the 26 DoF, k_G and l_G the other
+    /// 6), so the pelvis's pitch is only what momentum control leaves it. The
+    /// squat and thrust keep k_G,d = 0, so the Fig. 9 comparison is the
+    /// paper's. Default 45 (what k_G,d = 0 does, and the sweep: docs/tuning.md).
     #[serde(deserialize_with = "settings::nonneg")]
     pub locked_upright_momentum_gain: f64,
     pub kick: KickSettings,
@@ -297,10 +282,8 @@ pub struct JumpSettings {
     /// negative: backward), tracked with the k_G damping of eq. (27). In
     /// flight k_G is conserved while the feet swing forward for landing, and
     /// that tuck turns the body forward by reaction; taking off with this
-    /// backward momentum cancels most of it. Measured on flat ground (torso
-    /// pitch over Flight, 200 Hz / 1 kHz): 0 → −3.9..20.0° / 3.5..21.9°
-    /// (k_G,y at takeoff is only −0.5 N·m·s: the tuck, not the takeoff, turns
-    /// the body), −5 → −6.4..6.3° / 0.8..12.2°, −10 lands pitched back. Default −5.
+    /// backward momentum cancels most of it. Default −5 (torso pitch in flight
+    /// against this value: docs/tuning.md).
     #[serde(deserialize_with = "settings::finite")]
     pub thrust_pitch_momentum: f64,
     /// CoM PD during thrust (1/s², 1/s). Default 60, 8 (a softer velocity
@@ -311,22 +294,12 @@ pub struct JumpSettings {
     #[serde(deserialize_with = "settings::nonneg")]
     pub thrust_kd: f64,
     /// Flight begins when both knees are straighter than this (rad), or both
-    /// switches open, or after `thrust_timeout` s. Default 0.9 rad, 0.5 s.
-    /// A nearly straight knee (0.25 rad) lets the legs snap into their limit
-    /// and singularity while still pushing; their momentum then whips the free
-    /// arms through whole turns and the body tumbles in flight. At 0.7 the
-    /// unperturbed jump lands, but under the robustness sweep's perturbations
-    /// (`ptsc robustness --behavior jump --terrain flat`, 200 Hz, first 40 runs
-    /// of seed 1) the arms still swing over the top in flight and 17 of 40
-    /// runs touch down with the torso pitched more than 20° (−50..+45°, at
-    /// the same takeoff k_G,y of −3..−7 N·m·s: the arms, not the momentum,
-    /// decide); at 0.9 and 1.0 none does (0.8: 1), and 30 and 33 of 40 runs
-    /// succeed against 18. 1.0 leaves only a hop (median CoM rise 0.02 m
-    /// against 0.05 m at 0.9); 1.1 falls in Balance again (11 of 40). With
-    /// `land_velocity_gain` and `thrust_min_extension`, all 100 runs (seeds
-    /// 1, 2): 80 and 81 succeed, 2 and 3 fall, against 53 and 60, 29 and 19
-    /// with 0.7 and the fixed landing offset; the rest never stand still for
-    /// 2 s within 10 s (see `landed_stack`).
+    /// switches open, or after `thrust_timeout` s (Fig. 8's Thrust → Flight).
+    /// Default 0.9 rad, 0.5 s. Far from straight on purpose: legs that snap
+    /// into their limit and singularity while still pushing whip the free arms
+    /// through whole turns and the body tumbles in flight; much straighter
+    /// than the default leaves only a hop (sweep over the threshold:
+    /// docs/tuning.md).
     #[serde(deserialize_with = "settings::nonneg")]
     pub knee_threshold: f64,
     #[serde(deserialize_with = "settings::positive")]
@@ -344,13 +317,10 @@ pub struct JumpSettings {
     /// nominal pose, and `land_lift` (m) higher (knees bent for landing).
     /// The speed term puts the soles under the landing's capture point
     /// (x + v_x/ω, ω = √(g/h), 1/ω ≈ 0.3 s at this CoM height), where the
-    /// CoM comes to rest over the feet: a fixed 0.12 m was right for the
-    /// nominal takeoff (~0.45 m/s) but left a slower jump's CoM stopping behind
-    /// the heels, where it falls back. `land_forward` adds length to the jump
-    /// (0.03 m: 0.32 m at 200 Hz, 0.335 m at 1 kHz, against 0.29/0.31 at 0)
-    /// at a small cost in the flat sweep (seeds 1 and 2: 92 and 93 of 100,
-    /// against 93 and 97 at 0).
-    /// Defaults 0.03 m, 0.3 s, 0.06 m, 0.8.
+    /// CoM comes to rest over the feet, whatever the takeoff speed;
+    /// `land_forward` adds length to the jump. Defaults 0.03 m, 0.3 s, 0.06 m,
+    /// 0.8 (what a fixed offset did, and the cost of `land_forward`:
+    /// docs/tuning.md).
     #[serde(deserialize_with = "settings::finite")]
     pub land_forward: f64,
     #[serde(deserialize_with = "settings::nonneg")]
@@ -382,23 +352,14 @@ pub struct JumpSettings {
     pub land_depth: f64,
     /// Priorities of the Balance regime after a landing (the other jump states
     /// keep Fig. 8's stance order (1) feet, (2) k_G and l_G, (3) pose).
-    /// With k_G damped to zero a level above the pose, a posture the landing
-    /// left off (torso pitched back 10–30°, arms swung out) can only come back
-    /// through motions of zero angular momentum: the free arms act as reaction
-    /// wheels and creep for seconds while the torso stays pitched, and in the
-    /// robustness sweep 5–15 runs in 100 never stood still for 2 s within 10 s.
-    /// [`HumanoidStack::Kick`] (k_G shares the pose's level, as in the
-    /// kick's Balance) lets the feet's moment restore the pose: with
-    /// `knee_threshold` 0.9, first 40 runs of seed 1 on flat ground, 30
-    /// succeed (8 never still) with [`HumanoidStack::Balance`] here and 37
-    /// (1) with Kick; Kick in Land too gave 33 (6); all 100 runs with the
-    /// other defaults: 82 with Balance, 92 with Kick. But the switch of levels
-    /// at Balance entry, with the torso still pitched and the CoM near the
-    /// heels, can throw the body into a whip (torso −11° → −35° in 0.3 s, the
-    /// arms through whole turns): the uneven course's seed 2 falls so at
-    /// 200 Hz with Kick and lands with Balance. Not [`HumanoidStack::Flight`]
-    /// (no momentum task on the ground). Default [`HumanoidStack::Balance`]
-    /// (Fig. 8's stance order, as before).
+    /// [`HumanoidStack::Balance`] keeps that order: k_G damped to zero a level
+    /// above the pose, so a posture the landing left off comes back only
+    /// through motions of zero angular momentum (slowly, the arms creeping).
+    /// [`HumanoidStack::Kick`] puts k_G on the pose's level, as in the kick's
+    /// Balance, so the feet's moment can restore the pose, at the risk of a
+    /// whip when the levels switch at Balance entry. Not
+    /// [`HumanoidStack::Flight`] (no momentum task on the ground). Default
+    /// [`HumanoidStack::Balance`] (the trade-off, measured: docs/tuning.md).
     pub landed_stack: HumanoidStack,
 }
 

@@ -47,18 +47,16 @@
 //!   ω = √(8k/m) = 103 rad/s (ω·Δt = 0.05), damping ratio 8b/(2√(8k·m)) = 0.21;
 //! * the critical mode is a foot pitching about the ankle (I ≈ 0.026 kg·m² with
 //!   armature) on its toe and heel dampers: λ_max ≈ 4.9·b per second, so
-//!   Δt·λ = 2.44 at b = 1000, which is unstable (measured: toe chatter, and
-//!   0.5 ms runs that diverge from 0.1 ms runs), and 0.98 at b = 400; a
-//!   landing from 0.3 m then has the same peak penetration (2.3 cm) and pelvis
-//!   path (within 2 mm) at Δt = 0.5, 0.25 and 0.1 ms (tests/sim/humanoid.rs);
+//!   Δt·λ = 2.44 at b = 1000, which is unstable, and 0.98 at b = 400, where a
+//!   landing does not depend on Δt (tests/sim/humanoid.rs; what was seen at
+//!   each: docs/tuning.md);
 //! * `ContactSettings::damping_limit` (1.8) caps every body's damping
 //!   automatically from λ_max at the neutral pose (with all its points in
 //!   contact, a conservative count), so light bodies of other models, or a
 //!   denser sole lattice, stay stable; on humanoid26 it only scales the
 //!   forearms (hand box + capsules: 10 points on 1.65 kg) to 0.71;
-//! * a 0.3 m drop lands at 2.4 m/s; the deepest penetrations measured in
-//!   passive drops are 2.6–3.5 cm (the 43 kg torso landing on one or two
-//!   points), far less than any body's thickness: nothing tunnels.
+//! * a 0.3 m drop lands at 2.4 m/s with penetrations of a few centimetres, far
+//!   less than any body's thickness: nothing tunnels (docs/tuning.md).
 //!
 //! The joint-limit penalty (k = 1e4 N·m/rad, b = 10 N·m·s/rad) obeys the same
 //! bound on the lightest limited joint (ankle roll: ω·Δt ≈ 0.47).

@@ -1,6 +1,6 @@
 //! The composition root: one [`World`] owns the model, the simulator and the
-//! control layer (behavior state machine + PTSC controller, once they exist),
-//! and advances them together with [`World::step`].
+//! control layer (the behavior state machines of `crate::behavior` driving the
+//! PTSC controller), and advances them together with [`World::step`].
 //!
 //! One simulation step is Δt_sim ([`SimSettings::timestep`], 0.5 ms by
 //! default); the control layer runs every `steps_per_control` steps (the
@@ -143,13 +143,13 @@ pub struct WorldStatus {
 /// controller, which together turn the state into actuator commands.
 ///
 /// * [`Brain::Passive`]: zero torques (the robot falls; it exercises the simulator).
-/// * [`Brain::Ptsc`]: the PTSC controller with the presets of section IV
-///   (`control::presets`). Until the behavior layer (`src/behavior`) exists it
-///   runs one regime, "Balance": priorities (1) feet, (2) centroidal momentum,
-///   (3) pose, both feet held where they are, the CoM held where it was when
-///   the regime started, angular momentum damped, the pose held at the model's
-///   neutral configuration; the support set is the feet whose switch is on. The behavior state machines plug in here: they own the
-///   task targets and the support set; nothing else in the world changes.
+/// * [`Brain::Ptsc`]: the behavior layer ([`BehaviorLayer`]: balance, the
+///   kick, the jump) driving the PTSC controller built with the presets of
+///   section IV ([`crate::behavior::humanoid_controller`]). The layer owns the
+///   task targets, the priority stack and the support set, from the state and
+///   the foot switches alone; the controller turns them into joint torques
+///   (and, in compare mode, the other formulation solves the same commands in
+///   the shadow).
 enum Brain {
     /// No controller: every actuator command is zero.
     Passive,
@@ -193,7 +193,8 @@ impl BrainReport {
     const NONE: BrainReport = BrainReport { solve_ms: f64::NAN, conic_ms: f64::NAN, qp_ms: f64::NAN, iterations: f64::NAN };
 }
 
-/// The behavior settings the world's arms option applies to.
+/// A controller of `formulation` for the humanoid, with the world's controller
+/// settings otherwise and the behaviors' gains, weights and arms option.
 fn build_controller(
     model: &Model,
     formulation: Formulation,
