@@ -157,6 +157,7 @@ impl JumpMemory {
 
     /// The commands of `state` (Squat, Thrust, Flight or Land), `tau` s after
     /// its entry; Land reads the balance regime's CoM offset.
+    #[allow(clippy::too_many_arguments)]
     pub fn command(&self, core: &Shared, balance: &BalanceMemory, state: State, s: &Sensors, tau: f64, switches: Support, c: &mut Commands) {
         let js = &core.settings.jump;
         let z = Vector3::zeros();
