@@ -1,6 +1,6 @@
 //! The names users type for the library's choices (formulation, solver,
 //! terrain, behavior, ...): one table per enum, next to the enum, from which
-//! [`named_enum!`] derives `name()`, `ALL`, `NAMES`, `Display`, `FromStr` and
+//! [`crate::named_enum!`] derives `name()`, `ALL`, `NAMES`, `Display`, `FromStr` and
 //! serde (the value is its name). The CLI parses its options with them
 //! (`Named::NAMES` are its possible values), the wasm options and status use
 //! the same names, and an unknown name is an [`InputError::UnknownChoice`]

@@ -2,7 +2,7 @@
 //! control layer (the behavior state machines of `crate::behavior` driving the
 //! PTSC controller), and advances them together with [`World::step`].
 //!
-//! One simulation step is Δt_sim ([`SimSettings::timestep`], 0.5 ms by
+//! One simulation step is Δt_sim ([`crate::sim::SimSettings::timestep`], 0.5 ms by
 //! default); the control layer runs every `steps_per_control` steps (the
 //! control rate, 1 kHz by default) and its actuator command is held in
 //! between (zero-order hold), as on a real robot. Once per control period the
@@ -16,6 +16,12 @@
 //!
 //! Nothing in [`World::step`] allocates: every buffer is sized in [`World::new`].
 //!
+//! Files: this one (the `World`, its step and its commands), `settings.rs`
+//! (what a world can be told), `options.rs` (the same as the page's flat
+//! options), `brain.rs` (behaviors + controller, or nothing), `telemetry.rs`
+//! (one row per control period), `views.rs` (poses, contacts, support polygon
+//! and terrain for drawing), `status.rs` (the HUD's snapshot).
+//!
 //! ```
 //! use ptsc::world::{World, WorldSettings};
 //! let mut world = World::humanoid(WorldSettings::default()).unwrap();
@@ -25,21 +31,20 @@
 //! ```
 
 pub use crate::behavior::Behavior;
-use crate::behavior::{BehaviorLayer, Sensors, STATE_NAMES};
-use crate::control::presets::HumanoidTasks;
-use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation, SolverBackend};
-use serde::Serialize;
 use crate::dynamics::{center_of_mass, forward_kinematics, forward_kinematics_pose};
 use crate::error::Error;
 use crate::geometry;
 use crate::model::{Data, Model};
 use crate::sim::{ContactKind, Simulator};
-use crate::spatial::{Transform, Vector3};
+use crate::spatial::Vector3;
 use std::sync::Arc;
 
+mod brain;
 pub mod options;
 mod settings;
+mod status;
 mod telemetry;
+mod views;
 
 /// The most simulation steps one call of [`World::step`] or [`World::advance`]
 /// runs (10 s at the default 0.5 ms step): a caller, a web page above all,
@@ -49,332 +54,10 @@ use settings::invalid;
 pub use settings::{InitialStance, WorldSettings, MAX_TELEMETRY_CAPACITY, MIN_CONTROL_HZ};
 pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
+pub use status::{LevelSummary, TaskReport, WorldStatus};
+pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE};
+use brain::{make_brain, Brain, BrainReport};
 
-
-/// Names of the per-contact-point values of [`World::contact_view`], in order.
-pub const CONTACT_FIELDS: [&str; 12] = ["x", "y", "z", "fx", "fy", "fz", "nx", "ny", "nz", "mu", "active", "slip"];
-/// Values per contact point.
-pub const CONTACT_STRIDE: usize = CONTACT_FIELDS.len();
-/// Values per pose: the rotation's 9 entries column by column, then the translation.
-pub const POSE_STRIDE: usize = 12;
-
-/// The terrain sampled on a regular grid, for drawing (the page has no other view of it).
-#[derive(Clone, Debug, PartialEq)]
-pub struct TerrainGrid {
-    /// Preset name ("flat", "uneven", "slippery").
-    pub kind: &'static str,
-    /// Friction outside every patch.
-    pub mu_base: f64,
-    /// Grid origin (m) and spacing (m); node (i, j) is at (x0 + i·dx, y0 + j·dx).
-    pub x0: f64,
-    pub y0: f64,
-    pub dx: f64,
-    pub nx: usize,
-    pub ny: usize,
-    /// Heights (m) and friction at the nodes, x fastest: `heights[j * nx + i]`.
-    pub heights: Vec<f64>,
-    pub mu: Vec<f64>,
-}
-
-/// One entry of the priority stack, for the explainer: a task and its current error.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TaskReport {
-    pub name: String,
-    /// ‖e‖ of the task's rows (task-rate units).
-    pub error: f64,
-}
-
-/// One priority level (1 = highest) and its tasks.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct LevelSummary {
-    pub priority: usize,
-    pub tasks: Vec<TaskReport>,
-    /// The last step's solve of this level: interior-point iterations, and whether it
-    /// was skipped as exact (held at zero error by a lower level, see
-    /// [`crate::control::ControllerSettings::skip_achieved_levels`]).
-    pub iterations: u32,
-    pub skipped: bool,
-    /// The solver that solved it.
-    pub solver: SolverBackend,
-}
-
-/// A snapshot for the page's HUD and explainer (built on request, at frame rate;
-/// it allocates). Serialized with camelCase names, it is the page's `DemoStatus`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct WorldStatus {
-    pub time: f64,
-    /// Current state of the state machine (its name), and the time spent in it (s).
-    pub state: &'static str,
-    pub state_time: f64,
-    /// The behavior last triggered.
-    pub behavior: Behavior,
-    /// True once a point on a body other than the feet (hand, knee, pelvis, head) touched the ground ([`World::fell`]).
-    pub fell: bool,
-    /// Whether a controller drives the robot (false: zero torques, a passive robot).
-    pub controller: bool,
-    /// A sentence for the page when something is missing or went wrong, else `None`.
-    pub message: Option<String>,
-    pub com: [f64; 3],
-    pub com_velocity: [f64; 3],
-    /// The CoM's vertical projection onto the terrain.
-    pub com_ground: [f64; 3],
-    /// Centre of pressure of the sole forces (None without vertical force).
-    pub cop: Option<[f64; 3]>,
-    /// CoM projection inside the support polygon (None without support), and the
-    /// signed distance to its boundary (m, positive inside).
-    pub com_in_support: Option<bool>,
-    pub support_margin: Option<f64>,
-    /// Mean height of the active sole points (m), where the polygon is drawn.
-    pub support_height: f64,
-    pub pelvis_height: f64,
-    /// Foot switches as the behavior sees them: any sole point of the foot touching.
-    pub foot_contact: [bool; 2],
-    pub contacts_active: usize,
-    pub sole_contacts_active: usize,
-    pub levels: Vec<LevelSummary>,
-    pub control_hz: f64,
-    pub formulation: Formulation,
-    /// Solve time of the last control step (ms), NaN without a controller.
-    pub last_solve_ms: f64,
-    /// Control steps and simulation steps since the last reset.
-    pub control_steps: u64,
-    pub sim_steps: u64,
-    /// Telemetry rows lost because nobody took them in time.
-    pub telemetry_dropped: u64,
-}
-
-/// What runs once per control period: the behavior state machine and the
-/// controller, which together turn the state into actuator commands.
-///
-/// * [`Brain::Passive`]: zero torques (the robot falls; it exercises the simulator).
-/// * [`Brain::Ptsc`]: the behavior layer ([`BehaviorLayer`]: balance, the
-///   kick, the jump) driving the PTSC controller built with the presets of
-///   section IV ([`crate::behavior::humanoid_controller`]). The layer owns the
-///   task targets, the priority stack and the support set, from the state and
-///   the foot switches alone; the controller turns them into joint torques
-///   (and, in compare mode, the other formulation solves the same commands in
-///   the shadow).
-enum Brain {
-    /// No controller: every actuator command is zero.
-    Passive,
-    Ptsc(Box<PtscBrain>),
-}
-
-impl std::fmt::Debug for Brain {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Brain::Passive => write!(f, "Passive"),
-            Brain::Ptsc(_) => write!(f, "Ptsc"),
-        }
-    }
-}
-
-/// The behavior layer, the controller (and, in compare mode, the other
-/// formulation in the shadow, driven by the same commands).
-struct PtscBrain {
-    controller: Controller,
-    tasks: HumanoidTasks,
-    /// The other formulation, stepped on the same state, not applied (Fig. 7).
-    shadow: Option<(Controller, HumanoidTasks)>,
-    formulation: Formulation,
-    /// The state machine: it owns the task targets, the stack and the support set.
-    layer: BehaviorLayer,
-    /// The last step's status, for the page.
-    status: ControlStatus,
-}
-
-/// Per-control-step outputs of the brain that the world records.
-#[derive(Clone, Copy, Debug)]
-struct BrainReport {
-    /// Solve times (ms) of the driving formulation, and of each formulation (NaN if not run).
-    solve_ms: f64,
-    conic_ms: f64,
-    qp_ms: f64,
-    iterations: f64,
-}
-
-impl BrainReport {
-    const NONE: BrainReport = BrainReport { solve_ms: f64::NAN, conic_ms: f64::NAN, qp_ms: f64::NAN, iterations: f64::NAN };
-}
-
-/// A controller of `formulation` for the humanoid, with the world's controller
-/// settings otherwise and the behaviors' gains, weights and arms option.
-fn build_controller(
-    model: &Model,
-    formulation: Formulation,
-    settings: &WorldSettings,
-) -> Result<(Controller, HumanoidTasks), Error> {
-    let cs = ControllerSettings { formulation, ..settings.controller.clone() };
-    Ok(crate::behavior::humanoid_controller(model, cs, &settings.behavior)?)
-}
-
-impl PtscBrain {
-    fn new(model: &Model, settings: &WorldSettings) -> Result<PtscBrain, Error> {
-        let (controller, tasks) = build_controller(model, settings.controller.formulation, settings)?;
-        let shadow = if settings.compare {
-            let other = match settings.controller.formulation {
-                Formulation::Conic => Formulation::Qp,
-                Formulation::Qp => Formulation::Conic,
-            };
-            Some(build_controller(model, other, settings)?)
-        } else {
-            None
-        };
-        Ok(PtscBrain {
-            controller,
-            tasks,
-            shadow,
-            formulation: settings.controller.formulation,
-            layer: BehaviorLayer::new(model, settings.behavior.clone())?,
-            status: ControlStatus::NotRun,
-        })
-    }
-
-    /// Starts `behavior` from the state (q, q̇ = v, t); the foot switches are
-    /// taken as closed (the world starts standing).
-    fn start(&mut self, model: &Model, behavior: Behavior, q: &[f64], v: &[f64], t: f64) -> Result<(), Error> {
-        let sensors = Sensors { t, q, v, foot_contact: [true, true] };
-        self.layer.start(model, behavior, &sensors)?;
-        Ok(())
-    }
-}
-
-impl Brain {
-    fn state_names(&self) -> &'static [&'static str] {
-        match self {
-            Brain::Passive => &["Passive"],
-            Brain::Ptsc(_) => &STATE_NAMES,
-        }
-    }
-
-    fn state(&self) -> usize {
-        match self {
-            Brain::Passive => 0,
-            Brain::Ptsc(b) => b.layer.state() as usize,
-        }
-    }
-
-    fn state_time(&self, now: f64) -> f64 {
-        match self {
-            Brain::Passive => now,
-            Brain::Ptsc(b) => now - b.layer.state_start(),
-        }
-    }
-
-    fn available_behaviors(&self) -> &'static [Behavior] {
-        match self {
-            Brain::Passive => &[],
-            Brain::Ptsc(_) => &Behavior::ALL,
-        }
-    }
-
-    fn trigger(&mut self, behavior: Behavior, model: &Model, q: &[f64], v: &[f64], t: f64) -> Result<(), Error> {
-        match self {
-            Brain::Ptsc(b) => b.start(model, behavior, q, v, t),
-            Brain::Passive => Err(invalid(format!(
-                "behavior '{}' not available yet: this build has no controller (the robot is passive, \
-                 every joint torque is zero)",
-                behavior.name()
-            ))),
-        }
-    }
-
-    /// Writes the actuator commands for the state (q, v, t) into `ctrl`.
-    fn control(
-        &mut self,
-        model: &Model,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        foot_contact: Option<[bool; 2]>,
-        ctrl: &mut [f64],
-    ) -> Result<BrainReport, Error> {
-        match self {
-            Brain::Passive => {
-                ctrl.iter_mut().for_each(|u| *u = 0.0);
-                Ok(BrainReport::NONE)
-            }
-            Brain::Ptsc(b) => {
-                // The switches (both closed before the first step, when no
-                // contact has been computed yet). The behavior layer chooses
-                // the support set from them and its state.
-                let sensors = Sensors { t, q, v, foot_contact: foot_contact.unwrap_or([true, true]) };
-                let commands = *b.layer.update(model, &sensors)?;
-                crate::behavior::apply_commands(model, &mut b.controller, &b.tasks, &commands)?;
-                let support = commands.support;
-                let out = b.controller.step(model, q, v, support)?;
-                ctrl.copy_from_slice(&out.tau);
-                b.status = out.status;
-                let ms = out.timing.total * 1e3;
-                let iterations: u32 = out.levels.iter().map(|l| l.iterations).sum();
-                let mut report = BrainReport { solve_ms: ms, conic_ms: f64::NAN, qp_ms: f64::NAN, iterations: iterations as f64 };
-                let shadow_ms = match &mut b.shadow {
-                    Some((c, ids)) => {
-                        crate::behavior::apply_commands(model, c, ids, &commands)?;
-                        c.step(model, q, v, support)?.timing.total * 1e3
-                    }
-                    None => f64::NAN,
-                };
-                match b.formulation {
-                    Formulation::Conic => (report.conic_ms, report.qp_ms) = (ms, shadow_ms),
-                    Formulation::Qp => (report.qp_ms, report.conic_ms) = (ms, shadow_ms),
-                }
-                Ok(report)
-            }
-        }
-    }
-
-    /// The priority levels with their tasks and the last step's error norms.
-    fn levels(&self) -> Vec<LevelSummary> {
-        let Brain::Ptsc(b) = self else { return Vec::new() };
-        let c = &b.controller;
-        let errors = &c.output().task_errors;
-        let tasks = c.tasks();
-        c.stack()
-            .levels
-            .iter()
-            .enumerate()
-            .map(|(k, level)| LevelSummary {
-                priority: k + 1,
-                iterations: c.output().levels.get(k).map_or(0, |l| l.iterations),
-                skipped: c.output().levels.get(k).is_some_and(|l| l.skipped),
-                solver: c.output().levels.get(k).map_or(c.settings().solver, |l| l.backend),
-                tasks: level
-                    .iter()
-                    .map(|&id| {
-                        let error = c
-                            .task_rows()
-                            .iter()
-                            .find(|(t, _)| *t == id)
-                            .and_then(|(_, rows)| errors.get(rows.clone()))
-                            .map_or(f64::NAN, |e| e.iter().map(|x| x * x).sum::<f64>().sqrt());
-                        TaskReport { name: tasks.get(id).map_or_else(|| format!("task {id}"), |t| t.name.clone()), error }
-                    })
-                    .collect(),
-            })
-            .collect()
-    }
-
-    /// A sentence about the controller's health, if it is not fine.
-    fn message(&self) -> Option<String> {
-        match self {
-            Brain::Passive => Some(
-                "The controller is off, so the robot is passive (zero joint torques) and falls: this shows the simulator alone."
-                    .to_string(),
-            ),
-            Brain::Ptsc(b) => match b.status {
-                ControlStatus::Degraded { failed_level } => Some(format!(
-                    "Level {failed_level} could not be solved this step; the solution of the levels above it is applied."
-                )),
-                ControlStatus::Fallback { .. } => {
-                    Some("The first level could not be solved: the controller holds its last good torques.".to_string())
-                }
-                _ => None,
-            },
-        }
-    }
-}
 
 /// Indices the world needs every step, resolved once from the model's names.
 #[derive(Clone, Debug)]
@@ -953,172 +636,6 @@ impl World {
         Ok(rebuild)
     }
 
-    // --- views for drawing ---------------------------------------------------
-
-    /// World pose of every geom (`POSE_STRIDE` values each, in `model.geoms` order).
-    pub fn geom_poses(&mut self) -> &[f64] {
-        forward_kinematics_pose(&self.model, &mut self.data, self.sim.q());
-        for (k, g) in self.model.geoms.iter().enumerate() {
-            let x = self.data.world_from_body[g.body] * g.body_from_geom;
-            write_pose(&x, &mut self.geom_poses[k * POSE_STRIDE..(k + 1) * POSE_STRIDE]);
-        }
-        &self.geom_poses
-    }
-
-    /// World pose of every body (`POSE_STRIDE` values each; body 0 is the world).
-    pub fn body_poses(&mut self) -> &[f64] {
-        forward_kinematics_pose(&self.model, &mut self.data, self.sim.q());
-        for i in 0..self.model.nbodies() {
-            let x = self.data.world_from_body[i];
-            write_pose(&x, &mut self.body_poses[i * POSE_STRIDE..(i + 1) * POSE_STRIDE]);
-        }
-        &self.body_poses
-    }
-
-    /// World position of every site (3 values each).
-    pub fn site_positions(&mut self) -> &[f64] {
-        forward_kinematics_pose(&self.model, &mut self.data, self.sim.q());
-        for (k, s) in self.model.sites.iter().enumerate() {
-            let p = self.data.world_from_body[s.body].transform_point(&s.body_from_frame.translation);
-            self.site_positions[3 * k..3 * k + 3].copy_from_slice(p.as_slice());
-        }
-        &self.site_positions
-    }
-
-    /// Every contact point of the last step (`CONTACT_STRIDE` values each, see
-    /// [`CONTACT_FIELDS`]): position, force on the robot, terrain normal, the
-    /// terrain's μ under it, active and slipping flags (0/1).
-    pub fn contact_view(&mut self) -> &[f64] {
-        let out = self.sim.output();
-        let terrain = self.sim.terrain();
-        for (k, c) in out.contacts.iter().enumerate() {
-            let o = k * CONTACT_STRIDE;
-            let row = &mut self.contacts[o..o + CONTACT_STRIDE];
-            row[0..3].copy_from_slice(c.position.as_slice());
-            row[3..6].copy_from_slice(c.force.as_slice());
-            let n = if c.normal.norm() > 0.5 { c.normal } else { Vector3::z() };
-            row[6..9].copy_from_slice(n.as_slice());
-            row[9] = terrain.friction(c.position.x, c.position.y);
-            row[10] = if c.in_contact { 1.0 } else { 0.0 };
-            row[11] = if c.slipping { 1.0 } else { 0.0 };
-        }
-        &self.contacts
-    }
-
-    /// The support polygon: convex hull of the active sole points, counter-clockwise,
-    /// as x, y pairs (empty without support).
-    pub fn support_polygon(&mut self) -> &[f64] {
-        self.hull_scratch.clear();
-        let out = self.sim.output();
-        for (p, c) in self.sim.contact_points().iter().zip(&out.contacts) {
-            if p.kind == ContactKind::Sole && c.in_contact {
-                self.hull_scratch.push([c.position.x, c.position.y]);
-            }
-        }
-        let n = geometry::convex_hull_in_place(&mut self.hull_scratch);
-        self.hull_scratch.truncate(n);
-        self.support.clear();
-        for p in &self.hull_scratch {
-            self.support.extend_from_slice(p);
-        }
-        &self.support
-    }
-
-    /// The terrain sampled every `dx` m over the rectangle [x0, x1] × [y0, y1].
-    pub fn terrain_grid(&self, x0: f64, x1: f64, y0: f64, y1: f64, dx: f64) -> Result<TerrainGrid, Error> {
-        let ok = [x0, x1, y0, y1, dx].iter().all(|v| v.is_finite()) && x1 > x0 && y1 > y0 && dx > 0.0;
-        let nx = ((x1 - x0) / dx).floor() as usize + 1;
-        let ny = ((y1 - y0) / dx).floor() as usize + 1;
-        if !ok || nx * ny > 1_000_000 {
-            return Err(invalid(format!(
-                "terrain grid: need x0 < x1, y0 < y1, dx > 0 and at most 1e6 nodes, got [{x0}, {x1}] × [{y0}, {y1}] every {dx}"
-            )));
-        }
-        let terrain = self.sim.terrain();
-        let mut heights = Vec::with_capacity(nx * ny);
-        let mut mu = Vec::with_capacity(nx * ny);
-        for j in 0..ny {
-            for i in 0..nx {
-                let (x, y) = (x0 + i as f64 * dx, y0 + j as f64 * dx);
-                heights.push(terrain.height(x, y));
-                mu.push(terrain.friction(x, y));
-            }
-        }
-        Ok(TerrainGrid {
-            kind: self.settings.terrain.name(),
-            mu_base: terrain.friction,
-            x0,
-            y0,
-            dx,
-            nx,
-            ny,
-            heights,
-            mu,
-        })
-    }
-
-    /// A snapshot for the HUD and the explainer (allocates; call at frame rate).
-    pub fn status(&mut self) -> WorldStatus {
-        let model = &*self.model;
-        forward_kinematics(model, &mut self.data, self.sim.q(), self.sim.v());
-        center_of_mass(model, &mut self.data);
-        let com = self.data.com;
-        let comv = self.data.com_velocity;
-        let pelvis_height = self.data.world_from_body[self.landmarks.torso].translation.z;
-        let t = self.sim.time();
-        let out = self.sim.output();
-        let cop = out.center_of_pressure.map(|p| [p.x, p.y, p.z]);
-        let (contacts_active, sole_contacts_active) = (out.contacts_active, out.sole_contacts_active);
-        let mut zsum = 0.0;
-        let mut zn = 0usize;
-        for (p, c) in self.sim.contact_points().iter().zip(&out.contacts) {
-            if p.kind == ContactKind::Sole && c.in_contact {
-                zsum += c.position.z;
-                zn += 1;
-            }
-        }
-        let ground = self.sim.terrain().height(com.x, com.y);
-        let support_height = if zn > 0 { zsum / zn as f64 } else { ground };
-        let foot_contact = self.foot_switches();
-        self.support_polygon();
-        let (com_in_support, support_margin) = match geometry::polygon_margin(&self.hull_scratch, [com.x, com.y]) {
-            Some(m) => (Some(m > 0.0), Some(m)),
-            None => (None, None),
-        };
-        let names = self.brain.state_names();
-        let fell = self.body_touched;
-        let message = match &self.stopped {
-            Some(why) => Some(format!("The simulation stopped: {why}. Reset to go on.")),
-            None => self.brain.message(),
-        };
-        WorldStatus {
-            time: t,
-            state: names.get(self.brain.state()).copied().unwrap_or("?"),
-            state_time: self.brain.state_time(t),
-            behavior: self.behavior,
-            fell,
-            controller: self.has_controller(),
-            message,
-            com: [com.x, com.y, com.z],
-            com_velocity: [comv.x, comv.y, comv.z],
-            com_ground: [com.x, com.y, ground],
-            cop,
-            com_in_support,
-            support_margin,
-            support_height,
-            pelvis_height,
-            foot_contact,
-            contacts_active,
-            sole_contacts_active,
-            levels: self.brain.levels(),
-            control_hz: self.settings.control_hz,
-            formulation: self.settings.controller.formulation,
-            last_solve_ms: self.last_report.solve_ms,
-            control_steps: self.control_steps,
-            sim_steps: self.sim_steps,
-            telemetry_dropped: self.telemetry_dropped,
-        }
-    }
 }
 
 /// The control layer for these settings, aimed at the stance `q`.
@@ -1170,33 +687,12 @@ fn initial_configuration(model: &Model, settings: &WorldSettings, sim: &Simulato
     Ok(q)
 }
 
-fn make_brain(model: &Model, settings: &WorldSettings, q: &[f64], t: f64) -> Result<Brain, Error> {
-    if !settings.run_controller {
-        return Ok(Brain::Passive);
-    }
-    if !model.has_floating_base() || model.nu() == 0 {
-        return Err(invalid(format!(
-            "the controller drives a floating-base robot with actuators; model '{}' has {} and {} actuators \
-             (run it with the controller off to simulate it passive)",
-            model.name,
-            if model.has_floating_base() { "a free joint" } else { "no free joint" },
-            model.nu()
-        )));
-    }
-    let mut b = PtscBrain::new(model, settings)?;
-    let v = vec![0.0; model.nv];
-    b.start(model, Behavior::Balance, q, &v, t)?;
-    Ok(Brain::Ptsc(Box::new(b)))
-}
 
-fn write_pose(x: &Transform, out: &mut [f64]) {
-    out[0..9].copy_from_slice(x.rotation.as_slice()); // nalgebra stores column-major
-    out[9..12].copy_from_slice(x.translation.as_slice());
-}
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::Formulation;
     use crate::sim::TerrainKind;
 
     #[test]
@@ -1253,7 +749,7 @@ mod tests {
     }
 
     #[test]
-    fn behaviors_that_do_not_exist_yet_are_errors_not_panics() {
+    fn unknown_behaviors_are_errors_not_panics() {
         let mut passive = World::humanoid(WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
         let mut w = World::humanoid(WorldSettings::default()).unwrap();
         for name in ["balance", "kick", "jump"] {

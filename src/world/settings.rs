@@ -20,7 +20,7 @@ pub enum InitialStance {
 
 crate::named_enum!(InitialStance, "initial stance" { Neutral => "neutral", Nominal => "nominal" });
 
-/// Everything a [`World`] can be told. Plain data; [`WorldSettings::validate`] checks it.
+/// Everything a [`super::World`] can be told. Plain data; [`WorldSettings::validate`] checks it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WorldSettings {
     /// The simulator (step, contacts, joint limits). Default: [`SimSettings::default`] (Δt = 0.5 ms).

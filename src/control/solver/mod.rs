@@ -1,16 +1,16 @@
 //! The solver layer: one conic problem in Clarabel's standard form in, its
 //! solution out, whichever backend solves it.
 //!
-//! * [`problem`]: the validated [`Problem`] (P, q, A, b, cones; patterns fixed,
-//!   checked once when it is made), the [`Sink`] that writes its matrices (the
+//! * `problem`: the validated [`Problem`] (P, q, A, b, cones; patterns fixed,
+//!   checked once when it is made), the `Sink` that writes its matrices (the
 //!   pattern recorded once, then the values filled in place), and [`Finite`],
 //!   the once-per-solve finiteness check that the backends take.
-//! * [`backend`]: what a backend is to the fallback chain.
-//! * [`clarabel`]: the Clarabel backend (persistent, updated in place).
-//! * [`dense`]: the crate's dense interior-point method and its null-space
+//! * `backend`: what a backend is to the fallback chain.
+//! * `clarabel`: the Clarabel backend (persistent, updated in place).
+//! * `dense`: the crate's dense interior-point method and its null-space
 //!   reduction for equality rows (private; [`DenseSolver`] is its public face for
 //!   tests and diagnostics).
-//! * [`fallback`]: a level's solvers and the fallback chain (dense → Clarabel →
+//! * `fallback`: a level's solvers and the fallback chain (dense → Clarabel →
 //!   a fresh Clarabel), the one place that decides who solves.
 //!
 //! Nothing here knows about tasks, levels' meaning or JSON: the controller's

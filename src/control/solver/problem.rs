@@ -220,7 +220,7 @@ impl Cone {
 /// problems of the same id (the same problem, or a clone, with other values).
 static NEXT_PATTERN: AtomicU64 = AtomicU64::new(1);
 
-/// One conic problem with a fixed structure (see the [module docs](self)).
+/// One conic problem with a fixed structure.
 #[derive(Clone, Debug)]
 pub struct Problem {
     p: Csc,

@@ -2,7 +2,7 @@
 
 use web_time::Instant;
 
-/// Settings of [`DenseIpm`]; the defaults are Clarabel's (with the controller's tolerances).
+/// Settings of `DenseIpm`; the defaults are Clarabel's (with the controller's tolerances).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DenseIpmSettings {
     /// Absolute duality-gap tolerance (objective units). Default 1e-7.
@@ -14,7 +14,7 @@ pub struct DenseIpmSettings {
     /// Infeasibility certificate tolerances (absolute, relative), as Clarabel's. Default 1e-8, 1e-8.
     pub tol_infeas_abs: f64,
     pub tol_infeas_rel: f64,
-    /// Reduced tolerances for [`SolveStatus::AlmostSolved`] at the iteration limit or a stall
+    /// Reduced tolerances for [`crate::control::SolveStatus::AlmostSolved`] at the iteration limit or a stall
     /// (gap absolute and relative, feasibility). Default 5e-5, 5e-5, 1e-4 (Clarabel's).
     pub reduced_tol_gap: f64,
     pub reduced_tol_feas: f64,
@@ -44,7 +44,7 @@ pub struct DenseIpmSettings {
     pub trace: bool,
 }
 
-/// Where a [`DenseIpm`]'s time goes, summed over solves since the last reset (seconds;
+/// Where a `DenseIpm`'s time goes, summed over solves since the last reset (seconds;
 /// only with [`DenseIpmSettings::profile`], counters always).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct DenseIpmProfile {
