@@ -54,8 +54,12 @@ build-wasm: setup
 # each way). So the plain wasm builds (step 2, later wasm-pack build) keep
 # target/ and the tests get target/wasm-test.
 WASM_TEST_TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)/wasm-test
+# The release profile without LTO and with parallel codegen, as the native
+# tests' opt-test profile (wasm-pack test knows only dev/release/profiling):
+# the same code, a third of the build time.
 test-wasm: setup
-	CARGO_TARGET_DIR=$(WASM_TEST_TARGET_DIR) $(STEP) "wasm tests in Node: wasm-pack test --node --release" \
+	CARGO_TARGET_DIR=$(WASM_TEST_TARGET_DIR) CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+		$(STEP) "wasm tests in Node: wasm-pack test --node --release (no LTO)" \
 		wasm-pack test --node --release -- $(WASM_TESTS)
 
 # 4. Same model, same states, MuJoCo's numbers against ours (skips until the tool exists).

@@ -42,14 +42,3 @@ export function fmtErr(e) {
 export function escapeHtml(s) {
   return String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 }
-
-boot()
-  .then(({ demo, wasm }) => {
-    $('loading').hidden = true;
-    new App(demo, wasm);
-  })
-  .catch((e) => {
-    $('loading').textContent = 'The demo could not start (see the message above).';
-    showError('Startup failed', e);
-    window.ptsc.failed = true;
-  });

@@ -288,5 +288,15 @@ class App {
     }
     this.rate.ctrl += n;
   }
-
 }
+
+boot()
+  .then(({ demo, wasm }) => {
+    $('loading').hidden = true;
+    new App(demo, wasm);
+  })
+  .catch((e) => {
+    $('loading').textContent = 'The demo could not start (see the message above).';
+    showError('Startup failed', e);
+    window.ptsc.failed = true;
+  });
