@@ -7,5 +7,6 @@ mod support;
 
 mod dynamics_identities;
 mod dynamics_no_alloc;
+mod fuzz;
 mod mjcf_hostile;
 mod mjcf_loader;

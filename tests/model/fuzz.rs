@@ -1,0 +1,112 @@
+//! The fuzzing harness's seeded part (in `make test`): the generators of
+//! `tests/support/fuzz_gen.rs` — mutated humanoid26 documents, random small
+//! MJCF trees, `ptsc dynamics` state JSON and world options — run a fixed
+//! number of cases from fixed seeds, so that a failure is reproducible and
+//! proptest shrinks it. The long run with fresh seeds is `make fuzz`
+//! (`examples/fuzz.rs`); see `docs/limits.md`, "Fuzzing".
+//!
+//! Properties: no panic; the load's peak heap (this thread's, counted by the
+//! test binary's allocator) within 64 bytes per input byte plus 16 MB; every
+//! rejection an error naming where; every accepted model finite dynamics at
+//! its neutral configuration; every accepted state finite dynamics; options
+//! either set or refused with an error naming them, leaving the settings as
+//! they were.
+
+#[path = "../support/fuzz_gen.rs"]
+mod fuzz_gen;
+
+use crate::support::alloc;
+use fuzz_gen::*;
+use proptest::strategy::Strategy;
+use proptest::test_runner::{TestCaseError, TestError};
+use std::fmt::Debug;
+use std::time::Instant;
+
+/// Cases per generator in `make test`: the four together take well under a
+/// minute on a loaded 2-core machine in the opt-test profile.
+const CASES: u32 = 1500;
+
+/// Runs `cases` cases of `strategy` from `seed`; on a failure (after
+/// shrinking) writes the reproducer to `target/fuzz/test-<name>.<ext>` and panics.
+fn fuzz<S: Strategy>(name: &str, ext: &str, strategy: S, cases: u32, seed: u64, render: impl Fn(&S::Value) -> String, check: impl Fn(&S::Value) -> Result<(), String>)
+where
+    S::Value: Debug,
+{
+    let started = Instant::now();
+    let mut runner = seeded_runner(cases, seed);
+    let result = runner.run(&strategy, |value| check(&value).map_err(TestCaseError::fail));
+    let seconds = started.elapsed().as_secs_f64();
+    println!("fuzz {name}: {cases} cases in {seconds:.1} s ({:.0} cases/s)", cases as f64 / seconds);
+    match result {
+        Ok(()) => {}
+        Err(TestError::Fail(reason, value)) => {
+            let text = render(&value);
+            let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz");
+            let path = dir.join(format!("test-{name}.{ext}"));
+            let _ = std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(&path, &text));
+            let shown: String = text.chars().take(3000).collect();
+            panic!("fuzz {name}: {reason}\nreproducer ({} bytes) written to {}:\n{shown}", text.len(), path.display());
+        }
+        Err(e) => panic!("fuzz {name}: {e}"),
+    }
+}
+
+#[test]
+fn fuzz_humanoid_mutations() {
+    fuzz("humanoid", "xml", humanoid_mutation(), CASES, 26, |x| x.clone(), |xml| check_mjcf(xml));
+}
+
+#[test]
+fn fuzz_random_trees() {
+    fuzz("tree", "xml", random_tree(), CASES, 1, |x| x.clone(), |xml| check_mjcf(xml));
+}
+
+#[test]
+fn fuzz_state_json() {
+    fuzz("state", "json", state_case(), CASES, 7, |c| c.render(), |c| check_state(state_model(c.model), &c.render()));
+}
+
+#[test]
+fn fuzz_world_options() {
+    fuzz("options", "json", options_case(), CASES / 5, 3, |c| c.render(), check_options);
+}
+
+/// The generators make what they claim: a good share of accepted models and
+/// of each joint kind, of rejections with a line, of accepted states.
+#[test]
+fn fuzz_generators_reach_both_sides() {
+    use proptest::strategy::ValueTree;
+    let mut runner = seeded_runner(1, 99);
+    let (mut accepted, mut ball, mut free, mut hinge, mut multi, mut located) = (0, 0, 0, 0, 0, 0);
+    let n = 300;
+    for _ in 0..n {
+        let xml = random_tree().new_tree(&mut runner).unwrap().current();
+        match ptsc::mjcf::load_str(&xml, FILE) {
+            Ok(m) => {
+                accepted += 1;
+                let kinds: Vec<_> = m.bodies[1..].iter().map(|b| b.joint.kind).collect();
+                ball += kinds.iter().any(|k| *k == ptsc::model::JointKind::Ball) as usize;
+                free += kinds.iter().any(|k| *k == ptsc::model::JointKind::Free) as usize;
+                hinge += kinds.iter().any(|k| matches!(k, ptsc::model::JointKind::Hinge { .. })) as usize;
+                multi += (m.nbodies() > 1 + xml.matches("<body").count()) as usize;
+            }
+            Err(e) => {
+                located += matches!(e, ptsc::error::ModelError::Mjcf { .. }) as usize;
+                if located < 40 {
+                    println!("  {e}");
+                }
+            }
+        }
+    }
+    println!("random trees: {accepted}/{n} accepted (ball {ball}, free {free}, hinge {hinge}, several joints in a body {multi}), {located} located rejections");
+    assert!(accepted >= n / 10 && located >= n / 4, "accepted {accepted}, located {located} of {n}");
+    assert!(ball > 0 && free > 0 && hinge > 0, "joint kinds: ball {ball}, free {free}, hinge {hinge}");
+    let mut accepted = 0;
+    for _ in 0..n {
+        let xml = humanoid_mutation().new_tree(&mut runner).unwrap().current();
+        accepted += ptsc::mjcf::load_str(&xml, FILE).is_ok() as usize;
+    }
+    println!("humanoid mutations: {accepted}/{n} accepted");
+    assert!(accepted >= n / 20, "{accepted} of {n} mutated humanoids accepted");
+    let _ = alloc::allocations();
+}
