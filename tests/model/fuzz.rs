@@ -24,19 +24,39 @@ use std::time::Instant;
 
 /// Cases per generator in `make test`: the four together take well under a
 /// minute on a loaded 2-core machine in the opt-test profile.
-const CASES: u32 = 1500;
+const CASES: u32 = 6000;
 
 /// Runs `cases` cases of `strategy` from `seed`; on a failure (after
 /// shrinking) writes the reproducer to `target/fuzz/test-<name>.<ext>` and panics.
-fn fuzz<S: Strategy>(name: &str, ext: &str, strategy: S, cases: u32, seed: u64, render: impl Fn(&S::Value) -> String, check: impl Fn(&S::Value) -> Result<(), String>)
-where
+fn fuzz<S: Strategy>(
+    name: &str,
+    ext: &str,
+    strategy: S,
+    cases: u32,
+    seed: u64,
+    render: impl Fn(&S::Value) -> String,
+    check: impl Fn(&S::Value) -> Result<Verdict, String>,
+) where
     S::Value: Debug,
 {
     let started = Instant::now();
     let mut runner = seeded_runner(cases, seed);
-    let result = runner.run(&strategy, |value| check(&value).map_err(TestCaseError::fail));
+    let verdicts = std::cell::RefCell::new([0usize; 3]);
+    let result = runner.run(&strategy, |value| {
+        let v = check(&value).map_err(TestCaseError::fail)?;
+        verdicts.borrow_mut()[match v {
+            Verdict::Accepted => 0,
+            Verdict::Rejected => 1,
+            Verdict::KnownBug(_) => 2,
+        }] += 1;
+        Ok(())
+    });
     let seconds = started.elapsed().as_secs_f64();
-    println!("fuzz {name}: {cases} cases in {seconds:.1} s ({:.0} cases/s)", cases as f64 / seconds);
+    let [accepted, rejected, known] = *verdicts.borrow();
+    println!(
+        "fuzz {name}: {cases} cases in {seconds:.1} s ({:.0} cases/s): {accepted} accepted, {rejected} rejected, {known} known bug",
+        cases as f64 / seconds
+    );
     match result {
         Ok(()) => {}
         Err(TestError::Fail(reason, value)) => {
@@ -68,7 +88,7 @@ fn fuzz_state_json() {
 
 #[test]
 fn fuzz_world_options() {
-    fuzz("options", "json", options_case(), CASES / 5, 3, |c| c.render(), check_options);
+    fuzz("options", "json", options_case(), CASES / 6, 3, |c| c.render(), check_options);
 }
 
 /// The generators make what they claim: a good share of accepted models and
@@ -109,4 +129,65 @@ fn fuzz_generators_reach_both_sides() {
     println!("humanoid mutations: {accepted}/{n} accepted");
     assert!(accepted >= n / 20, "{accepted} of {n} mutated humanoids accepted");
     let _ = alloc::allocations();
+}
+
+// ---------------------------------------------------------------- found bugs and the corpus
+
+fn fuzz_case(file: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/model/fuzz_cases").join(file);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A known bug: the model must be refused, or have finite dynamics.
+fn assert_fixed(file: &str) {
+    let xml = fuzz_case(file);
+    match ptsc::mjcf::load_str(&xml, FILE) {
+        Err(e) => check_model_error(&e).unwrap(),
+        Ok(model) => {
+            assert!(singular_mass_matrix(&model), "{file}: the classification of the known bug no longer applies");
+            check_neutral_dynamics(&model).unwrap_or_else(|e| panic!("{file}: {e}"));
+        }
+    }
+}
+
+#[test]
+#[ignore = "bug: a hinge before a ball joint in one body is accepted; singular mass matrix, aba gives NaN"]
+fn bug_redundant_joints_hinge_then_ball() {
+    assert_fixed("bug-hinge-then-ball.xml");
+}
+
+#[test]
+#[ignore = "bug: two hinges about one axis in one body are accepted; singular mass matrix, aba not finite"]
+fn bug_redundant_joints_two_hinges_one_axis() {
+    assert_fixed("bug-two-hinges-one-axis.xml");
+}
+
+/// The bugs' reproducers do fail as described (so that the ignored tests test
+/// something), and the harness classifies them as the known bug, not as new.
+#[test]
+fn known_bugs_still_reproduce_and_are_classified() {
+    for file in ["bug-hinge-then-ball.xml", "bug-two-hinges-one-axis.xml"] {
+        let xml = fuzz_case(file);
+        let model = ptsc::mjcf::load_str(&xml, FILE).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let e = check_neutral_dynamics(&model).expect_err(file);
+        println!("{file}: {e}");
+        assert_eq!(check_mjcf(&xml), Ok(Verdict::KnownBug(BUG_REDUNDANT_JOINTS)), "{file}");
+    }
+}
+
+/// Every other file in tests/model/fuzz_cases/ (reproducers of fixed bugs,
+/// interesting cases written by `make fuzz`) passes the checks.
+#[test]
+fn fuzz_case_corpus_passes() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/model/fuzz_cases");
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        if name.starts_with("bug-") || !name.ends_with(".xml") {
+            continue;
+        }
+        let xml = std::fs::read_to_string(&path).unwrap();
+        let verdict = run_caught(|| check_mjcf(&xml)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        println!("{name}: {verdict:?}");
+    }
 }

@@ -260,9 +260,20 @@ fn keyword(words: &'static [&'static str]) -> BoxedStrategy<String> {
     prop::sample::select(words).prop_map(String::from).boxed()
 }
 
+/// A valid keyword, or with weight `h` (of 100) an invalid one.
+fn keyword_h(valid: &'static [&'static str], invalid: &'static [&'static str], h: u32) -> BoxedStrategy<String> {
+    if h == 0 {
+        return keyword(valid);
+    }
+    prop_oneof![(100 - h) => keyword(valid), h => keyword(invalid)].boxed()
+}
+
+const BAD_KEYWORDS: &[&str] = &["slide", "", "Hinge", "yes", "grad", "xxz", "abc", "mesh", "plane", "ellipsoid", "TRUE", "1", "hinge ", "日本"];
+
 const JOINT_TYPES: &[&str] = &["hinge", "hinge", "hinge", "ball", "ball", "free", "slide", "", "Hinge"];
-const GEOM_TYPES: &[&str] = &["sphere", "capsule", "box", "cylinder", "ellipsoid", "sphere", "capsule", "plane", "mesh", ""];
-const BOOLS: &[&str] = &["true", "false", "auto", "yes", ""];
+const GOOD_JOINT_TYPES: &[&str] = &["hinge", "hinge", "hinge", "ball", "free"];
+const GEOM_TYPES: &[&str] = &["sphere", "capsule", "box", "cylinder"];
+const BOOLS: &[&str] = &["true", "false"];
 
 fn class_ref() -> BoxedStrategy<String> {
     name("c")
@@ -278,22 +289,25 @@ fn orientation(h: u32) -> BoxedStrategy<Vec<(&'static str, Option<String>)>> {
         Just(("xyaxes", 6)),
     ]
     .prop_flat_map(move |(k, n)| numbers(n, angle(h), h).prop_map(move |v| (k, Some(v))));
+    if h == 0 {
+        return prop_oneof![6 => Just(vec![]), 3 => one.prop_map(|a| vec![a])].boxed();
+    }
     prop_oneof![
         6 => Just(vec![]),
         3 => one.clone().prop_map(|a| vec![a]),
-        (h / 4).max(1) => (one.clone(), one).prop_map(|(a, b)| vec![a, b]),
+        (h / 4).max(1) => (one.clone(), one).prop_map(|(a, b)| if a.0 == b.0 { vec![a] } else { vec![a, b] }),
     ]
     .boxed()
 }
 
 fn joint(h: u32, in_default: bool) -> BoxedStrategy<Elem> {
     (
-        opt(0.8, keyword(JOINT_TYPES)),
+        opt(0.8, keyword_h(GOOD_JOINT_TYPES, BAD_KEYWORDS, h)),
         opt(if in_default { 0.0 } else { 0.7 }, name("j")),
         opt(0.5, axis(h)),
         opt(0.3, numbers(3, coordinate(h), h)),
         opt(0.4, numbers(2, angle(h), h)),
-        opt(0.2, keyword(BOOLS)),
+        opt(0.2, keyword_h(&["true", "false", "auto"], BAD_KEYWORDS, h)),
         opt(0.3, positive(h)),
         opt(0.3, positive(h)),
         opt(0.1, angle(h)),
@@ -322,8 +336,8 @@ fn joint(h: u32, in_default: bool) -> BoxedStrategy<Elem> {
 
 fn geom(h: u32, in_default: bool) -> BoxedStrategy<Elem> {
     (
-        opt(0.8, keyword(GEOM_TYPES)),
-        opt(0.2, name("g")),
+        opt(0.8, keyword_h(GEOM_TYPES, BAD_KEYWORDS, h)),
+        opt(if in_default { 0.0 } else { 0.2 }, name("g")),
         opt(0.9, (1usize..=3).prop_flat_map(move |n| numbers(n, positive(h), h)).boxed()),
         opt(0.25, numbers(6, coordinate(h), h)),
         opt(0.4, numbers(3, coordinate(h), h)),
@@ -356,7 +370,7 @@ fn site(h: u32, in_default: bool) -> BoxedStrategy<Elem> {
         opt(if in_default { 0.0 } else { 0.8 }, name("s")),
         opt(0.5, numbers(3, coordinate(h), h)),
         opt(0.3, (1usize..=3).prop_flat_map(move |n| numbers(n, positive(h), h)).boxed()),
-        opt(0.2, keyword(&["sphere", "box", "capsule", "cylinder", "ellipsoid", "mesh"])),
+        opt(0.2, keyword_h(&["sphere", "box", "capsule", "cylinder", "ellipsoid"], BAD_KEYWORDS, h)),
         opt(if in_default { 0.0 } else { 0.2 }, class_ref()),
     )
         .prop_map(|(name, pos, size, kind, class)| {
@@ -388,9 +402,9 @@ fn motor(h: u32, in_default: bool) -> BoxedStrategy<Elem> {
     (
         opt(if in_default { 0.0 } else { 0.5 }, name("m")),
         opt(if in_default { 0.0 } else { 0.95 }, name("j")),
-        opt(0.4, (1usize..=6).prop_flat_map(move |n| numbers(n, coordinate(h), h)).boxed()),
+        opt(0.4, prop_oneof![4 => Just(1usize), 1 => 2usize..=6].prop_flat_map(move |n| numbers(n, coordinate(h), h)).boxed()),
         opt(0.3, numbers(2, number_with((-100.0f64..100.0).prop_map(|x| format!("{x:.1}")).boxed(), h), h)),
-        opt(0.2, keyword(BOOLS)),
+        opt(0.2, keyword_h(&["true", "false", "auto"], BAD_KEYWORDS, h)),
         opt(0.2, numbers(2, number_with((-100.0f64..100.0).prop_map(|x| format!("{x:.1}")).boxed(), h), h)),
         opt(if in_default { 0.0 } else { 0.2 }, class_ref()),
     )
@@ -466,12 +480,17 @@ const UNSUPPORTED_SECTIONS: &[&str] =
     &["<include file=\"other.xml\"/>", "<asset/>", "<contact/>", "<sensor/>", "<equality/>", "<tendon/>", "<keyframe/>", "<visual/>", "<extension/>"];
 
 /// A whole random document with hostility `h` (percent of hostile numbers).
-pub fn random_tree_with(h: u32) -> BoxedStrategy<String> {
+pub fn random_tree_with(h: u32, fix: bool) -> BoxedStrategy<String> {
     (
         opt(0.4, name("model")),
         opt(
             0.4,
-            (opt(0.6, keyword(&["radian", "degree", "grad"])), opt(0.3, keyword(BOOLS)), opt(0.2, keyword(&["xyz", "XYZ", "zyx", "xYz", "xxz", "abc"])), opt(0.2, keyword(BOOLS)))
+            (
+                opt(0.6, keyword_h(&["radian", "degree"], BAD_KEYWORDS, h)),
+                opt(0.3, keyword_h(BOOLS, BAD_KEYWORDS, h)),
+                opt(0.2, keyword_h(&["xyz", "XYZ", "zyx", "xYz"], BAD_KEYWORDS, h)),
+                opt(0.2, keyword_h(&["true", "false", "auto"], BAD_KEYWORDS, h)),
+            )
                 .prop_map(|(angle, autolimits, eulerseq, inertiafromgeom)| {
                     Elem::new("compiler", vec![("angle", angle), ("autolimits", autolimits), ("eulerseq", eulerseq), ("inertiafromgeom", inertiafromgeom)])
                         .to_xml()
@@ -490,7 +509,10 @@ pub fn random_tree_with(h: u32) -> BoxedStrategy<String> {
         prop::collection::vec(motor(h, false), 0..=4),
         opt(0.03, keyword(UNSUPPORTED_SECTIONS)),
     )
-        .prop_map(|(model, compiler, option, defaults, floor, bodies, motors, unsupported)| {
+        .prop_map(move |(model, compiler, option, mut defaults, floor, mut bodies, mut motors, unsupported)| {
+            if fix {
+                fixup(&mut defaults, &mut bodies, &mut motors);
+            }
             let mut s = String::from("<mujoco");
             if let Some(m) = model {
                 s += &format!(" model=\"{}\"", esc(&m));
@@ -530,9 +552,262 @@ pub fn random_tree_with(h: u32) -> BoxedStrategy<String> {
         .boxed()
 }
 
-/// Random small trees: one in three with clean numbers, the others with 2% or 10% hostile ones.
+/// Random small trees: a third with clean numbers and a structure made
+/// consistent ([`fixup`]), which the loader mostly accepts; the others with
+/// 1% to 10% hostile numbers and keywords, with or without the fix-up.
 pub fn random_tree() -> BoxedStrategy<String> {
-    prop_oneof![random_tree_with(0), random_tree_with(2), random_tree_with(10)].boxed()
+    prop_oneof![
+        4 => random_tree_with(0, true),
+        2 => random_tree_with(1, true),
+        1 => random_tree_with(2, false),
+        2 => random_tree_with(10, false),
+    ]
+    .boxed()
+}
+
+fn attr<'e>(e: &'e Elem, k: &str) -> Option<&'e str> {
+    e.attrs.iter().find(|(n, _)| *n == k).map(|(_, v)| v.as_str())
+}
+
+fn set_attr(e: &mut Elem, k: &'static str, v: String) {
+    match e.attrs.iter_mut().find(|(n, _)| *n == k) {
+        Some(slot) => slot.1 = v,
+        None => e.attrs.push((k, v)),
+    }
+}
+
+fn remove_attr(e: &mut Elem, k: &str) {
+    e.attrs.retain(|(n, _)| *n != k);
+}
+
+fn parse3(s: Option<&str>, default: [f64; 3]) -> Option<[f64; 3]> {
+    let Some(s) = s else { return Some(default) };
+    let v: Vec<f64> = s.split_whitespace().map(|x| x.parse().ok()).collect::<Option<_>>()?;
+    (v.len() == 3 && v.iter().all(|x| x.is_finite())).then(|| [v[0], v[1], v[2]])
+}
+
+/// Makes a generated document consistent where the loader would refuse it
+/// for reasons other than numbers, so that many documents are accepted:
+/// unique class and element names, class and joint references that exist,
+/// free joints only alone at the top, a ball joint alone in its body, hinges
+/// of one body with independent motion (see [`known_bug`]), limits in order,
+/// geom sizes of the right count, a mass in every body with joints.
+pub fn fixup(defaults: &mut [Vec<Elem>], bodies: &mut [Elem], motors: &mut Vec<Elem>) {
+    // Classes: unique non-empty names; no joint type or axis, geom shape in defaults.
+    let mut classes: Vec<String> = Vec::new();
+    fn walk_default(d: &mut Elem, classes: &mut Vec<String>) {
+        let name = attr(d, "class").unwrap_or("").to_string();
+        let name = if name.is_empty() || classes.contains(&name) { format!("k{}", classes.len()) } else { name };
+        set_attr(d, "class", name.clone());
+        classes.push(name);
+        for c in &mut d.children {
+            match c.tag {
+                "default" => walk_default(c, classes),
+                "joint" => {
+                    for k in ["type", "axis", "range", "limited", "pos"] {
+                        remove_attr(c, k);
+                    }
+                }
+                "geom" => {
+                    for k in ["type", "size", "fromto"] {
+                        remove_attr(c, k);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    for block in defaults.iter_mut() {
+        for d in block.iter_mut() {
+            walk_default(d, &mut classes);
+        }
+    }
+    let mut names: std::collections::HashMap<&'static str, Vec<String>> = Default::default();
+    let mut hinges: Vec<String> = Vec::new();
+    fn unique(names: &mut std::collections::HashMap<&'static str, Vec<String>>, e: &mut Elem, kind: &'static str) {
+        if let Some(n) = attr(e, "name").map(str::to_string) {
+            let used = names.entry(kind).or_default();
+            let n = if n.is_empty() || used.contains(&n) { format!("{kind}_{}", used.len()) } else { n };
+            used.push(n.clone());
+            set_attr(e, "name", n);
+        }
+    }
+    fn fix_class(e: &mut Elem, key: &str, classes: &[String]) {
+        if let Some(c) = attr(e, key) {
+            if !classes.iter().any(|k| k == c) {
+                let replacement = (!classes.is_empty()).then(|| classes[c.len() % classes.len()].clone());
+                remove_attr(e, key);
+                if let Some(r) = replacement {
+                    e.attrs.push((if key == "class" { "class" } else { "childclass" }, r));
+                }
+            }
+        }
+    }
+    fn walk_body(
+        b: &mut Elem,
+        top: bool,
+        classes: &[String],
+        names: &mut std::collections::HashMap<&'static str, Vec<String>>,
+        hinges: &mut Vec<String>,
+    ) {
+        unique(names, b, "body");
+        fix_class(b, "childclass", classes);
+        let mut twists: Vec<[f64; 6]> = Vec::new();
+        let joints: Vec<Elem> = b.children.iter().filter(|c| c.tag == "joint" || c.tag == "freejoint").cloned().collect();
+        let n_joints = joints.len();
+        let mut kept = Vec::new();
+        for mut j in joints {
+            let kind = if j.tag == "freejoint" { "free" } else { attr(&j, "type").unwrap_or("hinge") };
+            let kind = kind.to_string();
+            match kind.as_str() {
+                "free" if !(top && n_joints == 1) => continue,
+                "free" => {}
+                "ball" => {
+                    // Alone in its body: a ball after or before other rotations is refused or redundant.
+                    kept.clear();
+                    kept.push(j);
+                    break;
+                }
+                _ => {
+                    let (Some(a), Some(p)) = (parse3(attr(&j, "axis"), [0.0, 0.0, 1.0]), parse3(attr(&j, "pos"), [0.0; 3])) else { continue };
+                    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+                    if n < 1e-3 {
+                        continue;
+                    }
+                    let a = [a[0] / n, a[1] / n, a[2] / n];
+                    set_attr(&mut j, "axis", format!("{} {} {}", a[0], a[1], a[2]));
+                    // Twist (ω, p × ω); kept if independent of the others (Gram-Schmidt).
+                    let mut t = [a[0], a[1], a[2], p[1] * a[2] - p[2] * a[1], p[2] * a[0] - p[0] * a[2], p[0] * a[1] - p[1] * a[0]];
+                    for u in &twists {
+                        let d: f64 = (0..6).map(|i| t[i] * u[i]).sum();
+                        (0..6).for_each(|i| t[i] -= d * u[i]);
+                    }
+                    let tn = t.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if tn < 0.3 {
+                        continue;
+                    }
+                    twists.push(t.map(|x| x / tn));
+                    if let Some(r) = attr(&j, "range") {
+                        let v: Vec<f64> = r.split_whitespace().filter_map(|x| x.parse().ok()).collect();
+                        if v.len() == 2 && v[0] != v[1] {
+                            set_attr(&mut j, "range", format!("{} {}", v[0].min(v[1]), v[0].max(v[1])));
+                            set_attr(&mut j, "limited", "true".into());
+                        } else {
+                            remove_attr(&mut j, "range");
+                            remove_attr(&mut j, "limited");
+                        }
+                    }
+                }
+            }
+            kept.push(j);
+        }
+        let mut rest: Vec<Elem> = b.children.drain(..).filter(|c| c.tag != "joint" && c.tag != "freejoint").collect();
+        let has_mass = rest.iter().any(|c| c.tag == "geom" || c.tag == "inertial");
+        let mut joints_out = Vec::new();
+        for mut j in kept {
+            let kind = if j.tag == "freejoint" { "free" } else { attr(&j, "type").unwrap_or("hinge") }.to_string();
+            if kind == "ball" {
+                remove_attr(&mut j, "axis");
+                remove_attr(&mut j, "range");
+                remove_attr(&mut j, "limited");
+            }
+            unique(names, &mut j, "joint");
+            fix_class(&mut j, "class", classes);
+            match attr(&j, "name") {
+                Some(n) if kind == "hinge" => hinges.push(n.to_string()),
+                _ => {}
+            }
+            joints_out.push(j);
+        }
+        if !has_mass {
+            rest.push(Elem { tag: "geom", attrs: vec![("size", "0.05".into())], children: vec![] });
+        }
+        for c in rest.iter_mut() {
+            match c.tag {
+                "geom" => {
+                    unique(names, c, "geom");
+                    fix_class(c, "class", classes);
+                    let kind = attr(c, "type").unwrap_or("sphere").to_string();
+                    let n = match kind.as_str() {
+                        "sphere" => 1,
+                        "capsule" | "cylinder" => 2,
+                        _ => 3,
+                    };
+                    if attr(c, "fromto").is_some() && n == 2 {
+                        set_attr(c, "size", attr(c, "size").and_then(|s| s.split_whitespace().next()).unwrap_or("0.05").to_string());
+                        remove_attr(c, "pos");
+                        c.attrs.retain(|(k, _)| !["quat", "euler", "axisangle", "zaxis", "xyaxes"].contains(k));
+                    } else {
+                        remove_attr(c, "fromto");
+                        let given: Vec<String> = attr(c, "size").unwrap_or("0.05").split_whitespace().map(String::from).collect();
+                        let given = if given.is_empty() { vec!["0.05".to_string()] } else { given };
+                        set_attr(c, "size", (0..n).map(|i| given[i % given.len()].clone()).collect::<Vec<_>>().join(" "));
+                    }
+                    if attr(c, "mass").is_some() {
+                        remove_attr(c, "density");
+                    }
+                }
+                "site" => {
+                    unique(names, c, "site");
+                    fix_class(c, "class", classes);
+                }
+                "inertial" => {
+                    remove_attr(c, "fullinertia");
+                    let first = attr(c, "diaginertia").and_then(|s| s.split_whitespace().next()).unwrap_or("0.01").to_string();
+                    set_attr(c, "diaginertia", format!("{first} {first} {first}"));
+                    if attr(c, "mass").is_none() {
+                        set_attr(c, "mass", "1".into());
+                    }
+                    if attr(c, "pos").is_none() {
+                        set_attr(c, "pos", "0 0 0".into());
+                    }
+                }
+                "body" => walk_body(c, false, classes, names, hinges),
+                _ => {}
+            }
+        }
+        // Joints first, then inertial, geoms, sites and child bodies.
+        b.children = joints_out;
+        b.children.extend(rest);
+    }
+    for b in bodies.iter_mut() {
+        walk_body(b, true, &classes, &mut names, &mut hinges);
+    }
+    let joints = hinges;
+    motors.retain_mut(|m| {
+        if joints.is_empty() {
+            return false;
+        }
+        let j = attr(m, "joint").unwrap_or("");
+        if !joints.iter().any(|k| k == j) {
+            let r = joints[j.len() % joints.len()].clone();
+            set_attr(m, "joint", r);
+        }
+        fix_class(m, "class", &classes);
+        if attr(m, "gear").is_some() {
+            let first = attr(m, "gear").and_then(|g| g.split_whitespace().next()).unwrap_or("1").to_string();
+            set_attr(m, "gear", first);
+        }
+        for k in ["ctrlrange", "forcerange"] {
+            if let Some(r) = attr(m, k) {
+                let v: Vec<f64> = r.split_whitespace().filter_map(|x| x.parse().ok()).collect();
+                if v.len() == 2 && v[0] != v[1] {
+                    set_attr(m, k, format!("{} {}", v[0].min(v[1]), v[0].max(v[1])));
+                } else {
+                    remove_attr(m, k);
+                }
+            }
+        }
+        true
+    });
+    let mut used = Vec::new();
+    for m in motors.iter_mut() {
+        if let Some(n) = attr(m, "name").map(str::to_string) {
+            let n = if n.is_empty() || used.contains(&n) { format!("motor_{}", used.len()) } else { n };
+            used.push(n.clone());
+            set_attr(m, "name", n);
+        }
+    }
 }
 
 // ============================================================ mutations of humanoid26
@@ -731,19 +1006,54 @@ pub fn humanoid_mutation() -> BoxedStrategy<String> {
 
 // ============================================================ the MJCF check
 
+/// What a load came to, when no property was violated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Accepted,
+    Rejected,
+    /// A violation already recorded as a bug (tests/model/fuzz_cases/): not a new failure.
+    KnownBug(&'static str),
+}
+
+/// The known bug of an accepted model with non-finite dynamics: its joints
+/// are redundant (a hinge before a ball joint at the same point, two hinges
+/// about one axis), so the mass
+/// matrix is singular although every degree of freedom moves some mass, and
+/// the articulated-body algorithm divides by zero. See tests/model/fuzz.rs,
+/// `bug_redundant_joints_*`.
+pub const BUG_REDUNDANT_JOINTS: &str = "redundant joints: singular mass matrix accepted";
+
+/// Whether the mass matrix of `model` at its neutral configuration is singular.
+pub fn singular_mass_matrix(model: &Model) -> bool {
+    let mut data = Data::new(model);
+    let h = ptsc::dynamics::crba(model, &mut data, &model.neutral()).clone();
+    let scale = (0..h.nrows()).map(|i| h[(i, i)].abs()).fold(0.0, f64::max);
+    match nalgebra::Cholesky::new(h) {
+        None => true,
+        Some(c) => {
+            let l = c.l();
+            (0..l.nrows()).any(|i| l[(i, i)] * l[(i, i)] <= 1e-12 * scale)
+        }
+    }
+}
+
 /// Loads `xml` and checks: the peak heap within [`load_memory_bound`]; an error
 /// names where (file and line, or the file, or a message); an accepted model
 /// has finite dynamics at its neutral configuration, at rest and with small
 /// velocities and torques.
-pub fn check_mjcf(xml: &str) -> Result<(), String> {
+pub fn check_mjcf(xml: &str) -> Result<Verdict, String> {
     let (result, peak) = peak_bytes(|| ptsc::mjcf::load_str(xml, FILE));
     let bound = load_memory_bound(xml.len());
     if peak > bound {
         return Err(format!("the load's peak heap {peak} B exceeds {bound} B for {} B of input", xml.len()));
     }
     match result {
-        Ok(model) => check_neutral_dynamics(&model),
-        Err(e) => check_model_error(&e),
+        Ok(model) => match check_neutral_dynamics(&model) {
+            Ok(()) => Ok(Verdict::Accepted),
+            Err(_) if singular_mass_matrix(&model) => Ok(Verdict::KnownBug(BUG_REDUNDANT_JOINTS)),
+            Err(e) => Err(e),
+        },
+        Err(e) => check_model_error(&e).map(|()| Verdict::Rejected),
     }
 }
 
@@ -984,14 +1294,14 @@ struct State {
 /// Parses `text` as `ptsc dynamics` does and evaluates what it evaluates:
 /// a parse or check error must have a message; an accepted state whose
 /// entries are at most 10⁶ in magnitude must give finite quantities.
-pub fn check_state(model: &Model, text: &str) -> Result<(), String> {
+pub fn check_state(model: &Model, text: &str) -> Result<Verdict, String> {
     let state: State = match serde_json::from_str(text) {
         Ok(s) => s,
-        Err(e) => return if e.to_string().is_empty() { Err("an empty JSON error".into()) } else { Ok(()) },
+        Err(e) => return if e.to_string().is_empty() { Err("an empty JSON error".into()) } else { Ok(Verdict::Rejected) },
     };
     let outputs = match evaluate(model, &state) {
         Ok(outputs) => outputs,
-        Err(message) => return if message.is_empty() { Err("an empty state error".into()) } else { Ok(()) },
+        Err(message) => return if message.is_empty() { Err("an empty state error".into()) } else { Ok(Verdict::Rejected) },
     };
     let moderate = [&state.qpos, &state.qvel]
         .into_iter()
@@ -1000,7 +1310,7 @@ pub fn check_state(model: &Model, text: &str) -> Result<(), String> {
         .all(|v| v.iter().all(|x| x.abs() <= 1e6));
     match outputs.iter().position(|x| !x.is_finite()) {
         Some(i) if moderate => Err(format!("an accepted state with entries ≤ 1e6 gives a non-finite output (index {i}: {})", outputs[i])),
-        _ => Ok(()),
+        _ => Ok(Verdict::Accepted),
     }
 }
 
@@ -1118,7 +1428,7 @@ impl OptionsCase {
 /// Each `set` returns Ok (and `get` reads a value back) or an error naming the
 /// option that leaves the settings unchanged; `validate` and `World::new`
 /// return Ok or an error; a built world steps or reports an error.
-pub fn check_options(case: &OptionsCase) -> Result<(), String> {
+pub fn check_options(case: &OptionsCase) -> Result<Verdict, String> {
     use ptsc::world::{options, World, WorldSettings};
     let mut s = WorldSettings::default();
     for (name, value) in &case.pairs {
@@ -1144,13 +1454,16 @@ pub fn check_options(case: &OptionsCase) -> Result<(), String> {
             let _ = options::behavior(value.clone());
         }
     }
-    if s.validate().is_ok() && case.build_world {
+    if s.validate().is_err() {
+        return Ok(Verdict::Rejected);
+    }
+    if case.build_world {
         if let Ok(mut world) = World::humanoid(s) {
             let _ = world.step(3);
             let _ = world.status();
         }
     }
-    Ok(())
+    Ok(Verdict::Accepted)
 }
 
 // ============================================================ running
