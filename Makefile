@@ -3,6 +3,7 @@
 #   make demo   build the wasm package and serve the demo page on localhost (scripts/demo.sh)
 #   make test   install what is missing (scripts/setup.sh), then run every test:
 #               native, wasm build, wasm tests in Node, MuJoCo cross-check, browser test
+#   make fuzz   the long fuzzing run (SECONDS=300 by default; not in `make test`, which runs a seeded part)
 #   make bench-wasm / bench-browser / bench-memory   benchmarks (not in `make test`):
 #               wasm vs native control step in Node, the page's rate at 1 kHz, a 10-minute memory run
 #
@@ -25,7 +26,7 @@ STEP := scripts/step.sh
 # may use threads, files or criterion. Add more with `--test NAME`.
 WASM_TESTS := --test wasm_smoke
 
-.PHONY: all demo test setup test-native build-wasm test-wasm test-mujoco test-browser bench-wasm bench-browser bench-memory
+.PHONY: all demo test setup test-native build-wasm test-wasm test-mujoco test-browser bench-wasm bench-browser bench-memory fuzz
 
 all: test
 
@@ -91,3 +92,17 @@ bench-browser:
 bench-memory:
 	$(STEP) "wasm package for the page" scripts/build-wasm.sh
 	node tests/browser/memory.mjs --json target/browser-test/memory.json $(ARGS)
+
+# --- Fuzzing (not part of `make test`) ----------------------------------------
+
+# The fuzzing harness's long run: mutated humanoid26 documents, random MJCF
+# trees, state JSON and world options (tests/support/fuzz_gen.rs) with fresh
+# seeds for SECONDS seconds; prints cases/s per generator, writes each failure
+# (shrunk) and each case slower than FUZZ_BUDGET seconds to target/fuzz/, exits
+# non-zero if it wrote any. `make test` runs the same generators from fixed
+# seeds (tests/model/fuzz.rs). ARGS="--seed 42 --only tree": one seed, one generator.
+SECONDS ?= 300
+FUZZ_BUDGET ?= 2
+fuzz:
+	cargo run --profile opt-test --example fuzz -- --seconds $(SECONDS) --budget $(FUZZ_BUDGET) \
+		--out $(or $(CARGO_TARGET_DIR),target)/fuzz $(ARGS)
