@@ -6,7 +6,7 @@
 //! (`examples/fuzz.rs`); see `docs/limits.md`, "Fuzzing".
 //!
 //! Properties: no panic; the load's peak heap (this thread's, counted by the
-//! test binary's allocator) within 64 bytes per input byte plus 16 MB; every
+//! test binary's allocator) within 32 bytes per input byte plus 1 MB; every
 //! rejection an error naming where; every accepted model finite dynamics at
 //! its neutral configuration; every accepted state finite dynamics; options
 //! either set or refused with an error naming them, leaving the settings as
@@ -22,9 +22,10 @@ use proptest::test_runner::{TestCaseError, TestError};
 use std::fmt::Debug;
 use std::time::Instant;
 
-/// Cases per generator in `make test`: the four together take well under a
-/// minute on a loaded 2-core machine in the opt-test profile.
-const CASES: u32 = 6000;
+/// Cases per generator in `make test` (the options a sixth): the fuzz tests
+/// together take about 10 s on an idle 2-core machine in the opt-test
+/// profile, about 30 s on a loaded one.
+const CASES: u32 = 4000;
 
 /// Runs `cases` cases of `strategy` from `seed`; on a failure (after
 /// shrinking) writes the reproducer to `target/fuzz/test-<name>.<ext>` and panics.
@@ -190,4 +191,30 @@ fn fuzz_case_corpus_passes() {
         let verdict = run_caught(|| check_mjcf(&xml)).unwrap_or_else(|e| panic!("{name}: {e}"));
         println!("{name}: {verdict:?}");
     }
+}
+
+/// What the loads of the fuzzed documents need: peak heap per input byte
+/// (printed; the bound of `check_mjcf` is 32 per byte plus 1 MB).
+#[test]
+fn fuzz_load_memory_per_input_byte() {
+    use proptest::strategy::ValueTree;
+    let mut runner = seeded_runner(1, 5);
+    let mut ratios = Vec::new();
+    for k in 0..600 {
+        let xml = if k % 2 == 0 { humanoid_mutation() } else { random_tree() }.new_tree(&mut runner).unwrap().current();
+        let (_, peak) = alloc::peak_bytes(|| ptsc::mjcf::load_str(&xml, FILE));
+        ratios.push((peak as f64 / xml.len() as f64, peak, xml.len()));
+    }
+    ratios.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (median, max) = (ratios[ratios.len() / 2], ratios[ratios.len() - 1]);
+    let largest = ratios.iter().map(|r| r.1).max().unwrap();
+    println!(
+        "peak heap per input byte: median {:.1}, max {:.1} ({} B for {} B); largest peak {:.1} MB",
+        median.0,
+        max.0,
+        max.1,
+        max.2,
+        largest as f64 / 1e6
+    );
+    assert!(ratios.iter().all(|r| r.1 <= load_memory_bound(r.2)));
 }

@@ -35,9 +35,13 @@ use std::sync::OnceLock;
 /// The file name handed to the loader; errors must name it.
 pub const FILE: &str = "fuzz.xml";
 
-/// The memory bound of one load: 64 bytes of peak heap per input byte plus 16 MB.
+/// The memory bound of one load: 32 bytes of peak heap per input byte plus
+/// 1 MB. Measured over the generators (`fuzz_load_memory_per_input_byte`):
+/// a median of about 5 bytes per byte, at most about 25 for documents of
+/// kilobytes (the humanoid's), and a fixed part of a few kilobytes that
+/// dominates the ratio of tiny documents; the largest peak about 1.6 MB.
 pub fn load_memory_bound(input_bytes: usize) -> usize {
-    64 * input_bytes + (16 << 20)
+    32 * input_bytes + (1 << 20)
 }
 
 /// A runner whose cases are fixed by `seed` (no failure persistence).
