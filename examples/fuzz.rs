@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! cargo run --profile opt-test --example fuzz -- [--seconds 300] [--budget 2]
-//!     [--seed N] [--out target/fuzz] [--only humanoid,tree,state,options]
+//!     [--seed N] [--out target/fuzz] [--only humanoid,tree,state,options] [--known]
 //! ```
 //!
 //! Each case runs under `catch_unwind`; a failure (a panic or a violated
@@ -14,7 +14,8 @@
 //! a line on stdout. A case still running after ten budgets (at least 20 s) is
 //! a hang: it is written to `<out>/<generator>-hang.…` and the run stops. The
 //! exit status is 1 if anything was written. Cases of the known bug
-//! (`fuzz_gen::BUG_REDUNDANT_JOINTS`) are counted, not written.
+//! (`fuzz_gen::BUG_REDUNDANT_JOINTS`) are counted, not written (with
+//! `--known`: failures like the others).
 
 #[path = "../tests/support/alloc.rs"]
 #[allow(dead_code)]
@@ -36,11 +37,13 @@ struct Args {
     seed: u64,
     out: PathBuf,
     only: Option<Vec<String>>,
+    /// Treat cases of the known bug as failures (shrink and write them).
+    known: bool,
 }
 
 fn parse_args() -> Args {
     let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos() as u64).unwrap_or(1);
-    let mut a = Args { seconds: 300.0, budget: 2.0, seed: now, out: PathBuf::from("target/fuzz"), only: None };
+    let mut a = Args { seconds: 300.0, budget: 2.0, seed: now, out: PathBuf::from("target/fuzz"), only: None, known: false };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().unwrap_or_else(|| usage(&format!("{flag} needs a value")));
@@ -50,6 +53,7 @@ fn parse_args() -> Args {
             "--seed" => a.seed = value().parse().unwrap_or_else(|_| usage("--seed: an integer")),
             "--out" => a.out = PathBuf::from(value()),
             "--only" => a.only = Some(value().split(',').map(String::from).collect()),
+            "--known" => a.known = true,
             "-h" | "--help" => usage(""),
             other => usage(&format!("unknown argument {other}")),
         }
@@ -61,7 +65,7 @@ fn parse_args() -> Args {
 }
 
 fn usage(message: &str) -> ! {
-    eprintln!("{message}\nusage: fuzz [--seconds S] [--budget S] [--seed N] [--out DIR] [--only humanoid,tree,state,options]");
+    eprintln!("{message}\nusage: fuzz [--seconds S] [--budget S] [--seed N] [--out DIR] [--only humanoid,tree,state,options] [--known]");
     std::process::exit(2)
 }
 
@@ -93,6 +97,7 @@ struct Generator<'a> {
 
 struct Ctx {
     out: PathBuf,
+    known: bool,
     budget: f64,
     current: Current,
 }
@@ -140,7 +145,11 @@ where
             let text = render(&value);
             *ctx.current.lock().unwrap() = Some((name.to_string(), ext, text.clone(), Instant::now()));
             let started = Instant::now();
-            let result = caught(&check, &value);
+            let strict = |v: &S::Value| match check(v) {
+                Ok(Verdict::KnownBug(what)) if ctx.known => Err(format!("known bug: {what}")),
+                other => other,
+            };
+            let result = caught(&strict, &value);
             let seconds = started.elapsed().as_secs_f64();
             *ctx.current.lock().unwrap() = None;
             stats.cases += 1;
@@ -156,7 +165,7 @@ where
                     let shrink_until = Instant::now() + Duration::from_secs(30);
                     if tree.simplify() {
                         while Instant::now() < shrink_until {
-                            match caught(&check, &tree.current()) {
+                            match caught(&strict, &tree.current()) {
                                 Err(m) => {
                                     smallest = render(&tree.current());
                                     why = m;
@@ -205,7 +214,7 @@ fn main() {
         let _ = LAST_PANIC.try_with(|p| *p.borrow_mut() = text);
     }));
     let current: Current = Arc::new(Mutex::new(None));
-    let ctx = Ctx { out: args.out.clone(), budget: args.budget, current: current.clone() };
+    let ctx = Ctx { out: args.out.clone(), known: args.known, budget: args.budget, current: current.clone() };
 
     // The watchdog: a case running far past its budget is a hang.
     let hang_after = (10.0 * args.budget).max(20.0);

@@ -829,7 +829,7 @@ pub enum Mutation {
     Rename { elem: usize, tag: String },
     /// The n-th joint's type changed (or added).
     JointType { joint: usize, kind: &'static str },
-    /// A chain of `depth` bodies (with a hinge and a geom each, or jointless) inside the n-th body.
+    /// A chain of `depth` bodies (with a hinge and a geom each, at most 600, or jointless) inside the n-th body.
     DeepNest { body: usize, depth: usize, jointed: bool },
     /// A generated body inserted into the n-th body (or the worldbody).
     InsertBody { body: usize, xml: String },
@@ -975,12 +975,15 @@ pub fn apply(xml: &str, m: &Mutation) -> String {
         }
         Mutation::DeepNest { body, depth, jointed } => {
             let Some(at) = insertion_point(xml, &elements, *body) else { return xml.to_string() };
+            // With joints at most 600 deep: the dense mass matrix of a chain of
+            // n dofs costs n² memory and the known-bug check (a Cholesky) n³ time.
+            let depth = if *jointed { (*depth).min(600) } else { *depth };
             let open = if *jointed {
                 r#"<body pos="0 0 -0.01"><joint axis="0 1 0"/><geom size="0.01"/>"#
             } else {
                 r#"<body pos="0 0 -0.01"><geom size="0.01"/>"#
             };
-            splice(at..at, &(open.repeat(*depth) + &"</body>".repeat(*depth)))
+            splice(at..at, &(open.repeat(depth) + &"</body>".repeat(depth)))
         }
         Mutation::InsertBody { body, xml: inserted } => {
             let Some(at) = insertion_point(xml, &elements, *body) else { return xml.to_string() };
