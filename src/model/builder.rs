@@ -386,6 +386,10 @@ impl ModelBuilder {
         // Composite inertia at the neutral pose, in each body's frame: every
         // degree of freedom must move something, or H is singular.
         let mut composite: Vec<Inertia> = self.bodies.iter().map(|b| b.inertia).collect();
+        let mut children = vec![0usize; n];
+        for b in &self.bodies[1..] {
+            children[b.parent] += 1;
+        }
         let mut parent_from_body = vec![Transform::IDENTITY; n];
         for i in 1..n {
             let b = &self.bodies[i];
@@ -404,6 +408,7 @@ impl ModelBuilder {
                     )));
                 }
             }
+            check_independent_joints(&self.bodies, &children, &parent_from_body, &composite, i)?;
             let p = b.parent;
             let c = composite[i].transformed(&parent_from_body[i]);
             composite[p] += c;
@@ -459,4 +464,75 @@ impl ModelBuilder {
 
 fn inertia_is_finite(i: &Inertia) -> bool {
     i.mass.is_finite() && i.first_moment.iter().all(|x| x.is_finite()) && i.inertia_origin.iter().all(|x| x.is_finite())
+}
+
+/// Body `i`'s degrees of freedom, with those of the chain of massless,
+/// single-child ancestors above it (a body with several joints is such a
+/// chain), must move its subtree independently: otherwise the mass matrix is
+/// singular (two hinges about one axis, a hinge and a ball joint at one point)
+/// and forward dynamics divide by zero. Checked on the block Sᵀ I_c S (plus the
+/// joints' armature) at the neutral pose, by a Cholesky factorization with a
+/// relative pivot tolerance. At most 6 + 1 columns: O(1) per body.
+fn check_independent_joints(
+    bodies: &[Body],
+    children: &[usize],
+    parent_from_body: &[Transform],
+    composite: &[Inertia],
+    i: usize,
+) -> Result<(), ModelError> {
+    use crate::spatial::Motion;
+    let mut cols: Vec<(Motion, f64, usize)> = Vec::with_capacity(7);
+    let mut i_from_j = Transform::IDENTITY;
+    let mut j = i;
+    loop {
+        let b = &bodies[j];
+        for k in 0..b.joint.kind.nv() {
+            cols.push((i_from_j.act_motion(&b.joint.kind.motion_subspace_column(k)), b.joint.armature, j));
+        }
+        let p = b.parent;
+        let massless = p != WORLD && bodies[p].inertia.mass == 0.0 && bodies[p].inertia.to_matrix().iter().all(|x| *x == 0.0);
+        if !massless || children[p] != 1 || cols.len() > 6 {
+            break;
+        }
+        i_from_j = i_from_j * parent_from_body[j].inverse();
+        j = p;
+    }
+    if cols.len() == 1 {
+        return Ok(()); // one dof: the check above
+    }
+    let k = cols.len();
+    let mut g = [[0.0f64; 7]; 7];
+    for a in 0..k {
+        let f = composite[i].mul_motion(&cols[a].0);
+        for c in 0..k {
+            g[a][c] = cols[c].0.dot(&f);
+        }
+        g[a][a] += cols[a].1;
+    }
+    let scale = (0..k).map(|a| g[a][a].abs()).fold(0.0, f64::max);
+    // Cholesky in place; a pivot below 1e-10 of the largest diagonal entry is singular.
+    let mut singular = k > 6;
+    'outer: for a in 0..k.min(6) {
+        for c in 0..a {
+            let s: f64 = (0..c).map(|m| g[a][m] * g[c][m]).sum();
+            g[a][c] = (g[a][c] - s) / g[c][c];
+        }
+        let d = g[a][a] - (0..a).map(|m| g[a][m] * g[a][m]).sum::<f64>();
+        if !(d > 1e-10 * scale) {
+            singular = true;
+            break 'outer;
+        }
+        g[a][a] = d.sqrt();
+    }
+    if singular {
+        let mut names: Vec<String> = cols.iter().map(|c| format!("'{}'", clip(&bodies[c.2].joint.name))).collect();
+        names.dedup();
+        return Err(ModelError::Invalid(format!(
+            "the joints {} of body '{}' do not move it independently (two hinges about one axis, or a hinge and a \
+             ball joint at one point): the mass matrix is singular; remove the redundant joint or give it armature",
+            names.join(", "),
+            clip(&bodies[i].name)
+        )));
+    }
+    Ok(())
 }

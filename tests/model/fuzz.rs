@@ -139,40 +139,17 @@ fn fuzz_case(file: &str) -> String {
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
-/// A known bug: the model must be refused, or have finite dynamics.
-fn assert_fixed(file: &str) {
-    let xml = fuzz_case(file);
-    match ptsc::mjcf::load_str(&xml, FILE) {
-        Err(e) => check_model_error(&e).unwrap(),
-        Ok(model) => {
-            assert!(singular_mass_matrix(&model), "{file}: the classification of the known bug no longer applies");
-            check_neutral_dynamics(&model).unwrap_or_else(|e| panic!("{file}: {e}"));
-        }
-    }
-}
-
+/// The bug the harness found first: redundant joints (a hinge before a ball
+/// joint at one point, two hinges about one axis) were accepted with a
+/// singular mass matrix, and forward dynamics gave NaN. Now the loader refuses
+/// them, naming the joints; with armature the mass matrix is regular and they load.
 #[test]
-#[ignore = "bug: a hinge before a ball joint in one body is accepted; singular mass matrix, aba gives NaN"]
-fn bug_redundant_joints_hinge_then_ball() {
-    assert_fixed("bug-hinge-then-ball.xml");
-}
-
-#[test]
-#[ignore = "bug: two hinges about one axis in one body are accepted; singular mass matrix, aba not finite"]
-fn bug_redundant_joints_two_hinges_one_axis() {
-    assert_fixed("bug-two-hinges-one-axis.xml");
-}
-
-/// The bugs' reproducers do fail as described (so that the ignored tests test
-/// something), and the harness classifies them as the known bug, not as new.
-#[test]
-fn known_bugs_still_reproduce_and_are_classified() {
-    for file in ["bug-hinge-then-ball.xml", "bug-two-hinges-one-axis.xml"] {
+fn redundant_joints_are_refused_naming_them() {
+    for file in ["fixed-hinge-then-ball.xml", "fixed-two-hinges-one-axis.xml"] {
         let xml = fuzz_case(file);
-        let model = ptsc::mjcf::load_str(&xml, FILE).unwrap_or_else(|e| panic!("{file}: {e}"));
-        let e = check_neutral_dynamics(&model).expect_err(file);
-        println!("{file}: {e}");
-        assert_eq!(check_mjcf(&xml), Ok(Verdict::KnownBug(BUG_REDUNDANT_JOINTS)), "{file}");
+        let err = ptsc::mjcf::load_str(&xml, FILE).expect_err(file).to_string();
+        assert!(err.contains("mass matrix is singular") && err.contains('\''), "{file}: {err}");
+        check_model_error(&ptsc::mjcf::load_str(&xml, FILE).unwrap_err()).unwrap();
     }
 }
 

@@ -146,7 +146,7 @@ fn nested_defaults_keep_mujoco_semantics() {
     <geom size="0.7"/>
     <default class="late"><geom size="0.8 0.9"/></default>
   </default>
-  <worldbody><body name="x"><joint name="j"/><joint name="k" type="ball"/>
+  <worldbody><body name="x"><joint name="j" armature="0.1"/><joint name="k" type="ball" armature="0.1"/>
     <geom name="main"/><geom name="a" class="a"/><geom name="b" class="b"/>
     <geom name="late" class="late"/><geom name="own" class="b" size="0.05"/>
   </body></worldbody>
@@ -336,7 +336,7 @@ fn user_names_cannot_collide_with_generated_names() {
     let e = load_str(xml, "n.xml").unwrap_err().to_string();
     assert!(e.starts_with("n.xml:2: <joint> attribute 'name'") && e.contains("'#'"), "{e}");
     // Joint names may contain ':'; an unnamed joint's link does not collide with a joint named like it.
-    let xml = r#"<mujoco><worldbody><body><joint/><joint name="joint0"/><joint name="a:b"/><joint/><geom size="1"/></body></worldbody></mujoco>"#;
+    let xml = r#"<mujoco><worldbody><body><joint armature="0.1"/><joint name="joint0" armature="0.1"/><joint name="a:b" armature="0.1"/><joint armature="0.1"/><geom size="1"/></body></worldbody></mujoco>"#;
     let m = load_str(xml, "n.xml").unwrap();
     let names: Vec<&str> = m.bodies.iter().map(|b| b.name.as_str()).collect();
     assert_eq!(names, ["world", "body#1:#0", "body#1:joint0", "body#1:a:b", "body#1"]);
