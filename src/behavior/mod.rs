@@ -159,8 +159,7 @@ pub fn humanoid_gains(settings: &BehaviorSettings) -> HumanoidGains {
 pub fn nominal_pose(model: &Model, settings: &BehaviorSettings) -> Result<Vec<f64>, ControlError> {
     let mut q = presets::crouched_stance(model, settings.nominal_knee)?;
     for name in ["left_elbow", "right_elbow"] {
-        let b = model.joint_body(name)?;
-        q[model.bodies[b].joint.idx_q] = settings.nominal_elbow;
+        q[presets::joint_qpos(model, name, "hinge")?] = settings.nominal_elbow;
     }
     Ok(q)
 }

@@ -167,6 +167,28 @@ pub fn hold_current_pose(
 /// base lowered until the lowest contact corner touches z = 0. Straight legs
 /// make the two feet's support constraints (eq. 12) nearly dependent, which
 /// the QP baseline's equality rows do not tolerate well; a crouch avoids it.
+/// The qpos index of joint `name`, checked to be of the kind the humanoid
+/// presets write (`"ball"` or `"hinge"`): a model whose joints differ gets an
+/// error saying what was expected, not a write past or into other joints' qpos.
+pub fn joint_qpos(model: &Model, name: &str, kind: &'static str) -> Result<usize, ControlError> {
+    let joint = &model.bodies[model.joint_body(name)?].joint;
+    let ok = match kind {
+        "ball" => matches!(joint.kind, JointKind::Ball),
+        _ => matches!(joint.kind, JointKind::Hinge { .. }),
+    };
+    if !ok {
+        return Err(ControlError::Setting {
+            setting: "model",
+            message: format!(
+                "the humanoid presets expect joint '{name}' to be a {kind} joint (as in models/humanoid26.xml), \
+                 but it is {:?}",
+                joint.kind
+            ),
+        });
+    }
+    Ok(joint.idx_q)
+}
+
 pub fn crouched_stance(model: &Model, knee: f64) -> Result<Vec<f64>, ControlError> {
     if !(knee.is_finite() && (0.0..=2.5).contains(&knee)) {
         return Err(ControlError::Setting { setting: "knee", message: format!("must be in [0, 2.5] rad, got {knee}") });
@@ -175,12 +197,10 @@ pub fn crouched_stance(model: &Model, knee: f64) -> Result<Vec<f64>, ControlErro
     let half = 0.5 * knee;
     for side in ["left", "right"] {
         let set_hinge = |q: &mut Vec<f64>, name: &str, angle: f64| -> Result<(), ControlError> {
-            let b = model.joint_body(name)?;
-            q[model.bodies[b].joint.idx_q] = angle;
+            q[joint_qpos(model, name, "hinge")?] = angle;
             Ok(())
         };
-        let hip = model.joint_body(&format!("{side}_hip"))?;
-        let iq = model.bodies[hip].joint.idx_q;
+        let iq = joint_qpos(model, &format!("{side}_hip"), "ball")?;
         let (s, c) = (-half * 0.5).sin_cos();
         q[iq..iq + 4].copy_from_slice(&[c, 0.0, s, 0.0]);
         set_hinge(&mut q, &format!("{side}_knee"), knee)?;
@@ -232,19 +252,19 @@ pub fn reference_sequence(model: &Model, kind: SequenceKind, dt: f64) -> Result<
         return Err(ControlError::Setting { setting: "dt", message: format!("must be in (0, 0.1) s, got {dt}") });
     }
     let stance = crouched_stance(model, 0.6)?;
-    let hip_r = model.joint_body("right_hip")?;
-    let knee_r = model.joint_body("right_knee")?;
+    let hip_r = joint_qpos(model, "right_hip", "ball")?;
+    let knee_r = joint_qpos(model, "right_knee", "hinge")?;
     let config = |t: f64| -> Vec<f64> {
         let mut q = stance.clone();
         match kind {
             SequenceKind::Kick => {
                 let u = ((t - 0.25) / 0.7).clamp(0.0, 1.0);
                 let swing = (std::f64::consts::PI * u).sin();
-                let iq = model.bodies[hip_r].joint.idx_q;
+                let iq = hip_r;
                 let pitch = -0.15 - 0.7 * swing * (2.0 * u).min(1.0);
                 let (s, c) = (0.5 * pitch).sin_cos();
                 q[iq..iq + 4].copy_from_slice(&[c, 0.0, s, 0.0]);
-                q[model.bodies[knee_r].joint.idx_q] = 0.6 + 0.9 * swing * (1.0 - u);
+                q[knee_r] = 0.6 + 0.9 * swing * (1.0 - u);
             }
             SequenceKind::Balance => {
                 let mut dq = vec![0.0; model.nv];

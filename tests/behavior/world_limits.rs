@@ -44,3 +44,34 @@ fn the_controller_needs_a_floating_base() {
     // Passive, it is a model like any other.
     World::new(model, WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap().step(10).unwrap();
 }
+
+/// A humanoid26 variant whose joints differ from what the presets write (a
+/// hinge hip, a ball knee) is an error naming the joint and the expected kind,
+/// not a write past qpos or into the knee's entries.
+#[test]
+fn joints_of_another_kind_than_the_presets_expect_are_errors() {
+    let hinge_hip = ptsc::HUMANOID26_MJCF.replace(
+        r#"<joint name="left_hip" type="ball" armature="0.01" damping="0.5"/>"#,
+        r#"<joint name="left_hip" type="hinge" axis="0 1 0" armature="0.01" damping="0.5"/>"#,
+    );
+    let ball_knee = ptsc::HUMANOID26_MJCF.replace(
+        r#"<joint name="right_knee" type="hinge" axis="0 1 0" range="0 2.617994" armature="0.01" damping="0.5"/>"#,
+        r#"<joint name="right_knee" type="ball" armature="0.01" damping="0.5"/>"#,
+    );
+    for (xml, joint, kind) in [(hinge_hip, "left_hip", "ball"), (ball_knee, "right_knee", "hinge")] {
+        assert_ne!(xml, ptsc::HUMANOID26_MJCF, "the variant differs");
+        // Motors fit for the new joint kind: one hinge motor for the hip, none for the knee.
+        let xml = xml
+            .replace(r#"<motor name="left_hip_x" joint="left_hip" gear="1 0 0" ctrllimited="true" ctrlrange="-200 200"/>"#, if joint == "left_hip" { r#"<motor name="left_hip_x" joint="left_hip" gear="1" ctrllimited="true" ctrlrange="-200 200"/>"# } else { r#"<motor name="left_hip_x" joint="left_hip" gear="1 0 0" ctrllimited="true" ctrlrange="-200 200"/>"# })
+            .replace(r#"<motor name="right_knee" joint="right_knee" gear="1" ctrllimited="true" ctrlrange="-250 250"/>"#, if joint == "right_knee" { "" } else { r#"<motor name="right_knee" joint="right_knee" gear="1" ctrllimited="true" ctrlrange="-250 250"/>"# });
+        let xml = if joint == "left_hip" {
+            xml.replace(r#"<motor name="left_hip_y" joint="left_hip" gear="0 1 0" ctrllimited="true" ctrlrange="-250 250"/>"#, "")
+                .replace(r#"<motor name="left_hip_z" joint="left_hip" gear="0 0 1" ctrllimited="true" ctrlrange="-150 150"/>"#, "")
+        } else {
+            xml
+        };
+        let model = ptsc::mjcf::load_str(&xml, "variant.xml").expect("the variant loads");
+        let err = World::new(model, WorldSettings::default()).unwrap_err().to_string();
+        assert!(err.contains(joint) && err.contains(kind), "{err}");
+    }
+}

@@ -55,3 +55,18 @@ fn drop_test_values_must_be_physical() {
     refused(&["run", "--behavior", "passive", "--drop-height", "inf"], "--drop-height");
     refused(&["run", "--behavior", "passive", "--duration", "NaN"], "--duration");
 }
+
+#[test]
+fn dynamics_refuses_states_outside_the_physical_ranges_and_never_prints_null() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/cli-hostile");
+    std::fs::create_dir_all(&dir).unwrap();
+    let base: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/states/balance_000_both.json")).unwrap()).unwrap();
+    for (field, index, value) in [("qvel", 6, 1e308), ("qvel", 0, 2e4), ("qpos", 0, 1e300), ("qpos", 1, 1e16)] {
+        let mut s = base.clone();
+        s[field][index] = serde_json::json!(value);
+        let path = dir.join(format!("{field}_{index}.json"));
+        std::fs::write(&path, s.to_string()).unwrap();
+        refused(&["dynamics", "--state", path.to_str().unwrap()], field);
+    }
+}

@@ -46,8 +46,43 @@ pub fn run(model_path: &Path, state_path: &Path) -> Result<(), Box<dyn std::erro
     let text = std::fs::read_to_string(state_path).map_err(|e| format!("{}: {e}", state_path.display()))?;
     let state: State = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", state_path.display()))?;
     let report = evaluate(&model, &state)?;
+    // serde_json writes a non-finite number as null: refuse to print one as a result.
+    let value = serde_json::to_value(&report)?;
+    if let Some(field) = first_null(&value, "") {
+        return Err(format!(
+            "{}: the dynamics at this state are not finite ({field}); the state is outside the range the model can be evaluated in",
+            state_path.display()
+        )
+        .into());
+    }
     println!("{}", serde_json::to_string(&report)?);
     Ok(())
+}
+
+/// The path of the first null (a non-finite number) in `v`.
+fn first_null(v: &serde_json::Value, path: &str) -> Option<String> {
+    match v {
+        serde_json::Value::Null => Some(path.to_string()),
+        serde_json::Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| first_null(x, &format!("{path}[{i}]"))),
+        serde_json::Value::Object(o) => o.iter().find_map(|(k, x)| {
+            let p = if path.is_empty() { k.clone() } else { format!("{path}.{k}") };
+            first_null(x, &p)
+        }),
+        _ => None,
+    }
+}
+
+/// Largest |entry| of a state's position (m, rad; the loader's length bound),
+/// velocity (rad/s, m/s), acceleration and control: far beyond any robot, and
+/// far from overflow in the quantities computed from them.
+const STATE_LIMITS: [(&str, f64); 4] = [("qpos", 1e4), ("qvel", 1e4), ("qacc", 1e7), ("ctrl", 1e7)];
+
+fn check_range(what: &str, values: &[f64]) -> Result<(), String> {
+    let max = STATE_LIMITS.iter().find(|(n, _)| *n == what).map_or(f64::INFINITY, |l| l.1);
+    match values.iter().position(|x| x.abs() > max) {
+        Some(i) => Err(format!("{what}[{i}] = {:?} is outside ±{max:e} (docs/limits.md)", values[i])),
+        None => Ok(()),
+    }
 }
 
 /// Applies T(q) (ours to MuJoCo) to every column of `m` (nv rows).
@@ -74,6 +109,10 @@ fn evaluate(model: &Model, state: &State) -> Result<Report, Box<dyn std::error::
     check_vector("qacc", &qacc_mj, nv)?;
     let ctrl = state.ctrl.clone().unwrap_or_else(|| vec![0.0; nu]);
     check_vector("ctrl", &ctrl, nu)?;
+    check_range("qpos", &state.qpos)?;
+    check_range("qvel", &state.qvel)?;
+    check_range("qacc", &qacc_mj)?;
+    check_range("ctrl", &ctrl)?;
     let q = &state.qpos;
     let mut data = Data::new(model);
 
