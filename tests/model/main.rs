@@ -7,6 +7,8 @@ mod support;
 
 mod dynamics_identities;
 mod dynamics_no_alloc;
+// proptest is a native dev-dependency (wasm-pack builds every test target for wasm32).
+#[cfg(not(target_arch = "wasm32"))]
 mod fuzz;
 mod mjcf_hostile;
 mod mjcf_loader;
