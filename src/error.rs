@@ -14,6 +14,36 @@ pub enum ModelError {
     /// A structural problem found while building the model (no file position).
     #[error("invalid model: {0}")]
     Invalid(String),
+    /// Several problems in one file, each one of the other kinds, in file order;
+    /// `more` counts those beyond the cap ([`MAX_REPORTED_PROBLEMS`]) that are not listed.
+    #[error("{}", several(errors, *more))]
+    Several { errors: Vec<ModelError>, more: usize },
+}
+
+/// How many problems one load lists before it only counts them.
+pub const MAX_REPORTED_PROBLEMS: usize = 20;
+
+fn several(errors: &[ModelError], more: usize) -> String {
+    let total = errors.len() + more;
+    let mut s = format!("{total} problems:");
+    for e in errors {
+        s.push_str("\n  ");
+        s.push_str(&e.to_string());
+    }
+    if more > 0 {
+        s.push_str(&format!("\n  ... and {more} more (fix these first)"));
+    }
+    s
+}
+
+impl ModelError {
+    /// The problems one by one (a single problem is a list of one).
+    pub fn problems(&self) -> Vec<&ModelError> {
+        match self {
+            ModelError::Several { errors, .. } => errors.iter().collect(),
+            other => vec![other],
+        }
+    }
 }
 
 /// A problem with a state, command or option handed to an algorithm.

@@ -1,4 +1,4 @@
-//! `<actuator>`: motors on hinge and ball joints.
+//! `<actuator>`: motors on hinge and ball joints, position servos on hinges.
 
 use super::attrs::Elem;
 use super::compiler::Compiler;
@@ -9,54 +9,71 @@ use super::schema::{self, check_attributes, element_name};
 use super::source::Source;
 use super::stats;
 use crate::error::{clip, ModelError};
-use crate::model::{JointKind, ModelBuilder};
+use super::body::Names;
+use super::source::reported;
+use crate::model::{JointKind, ModelBuilder, ServoDamping};
 use roxmltree::Node;
 use std::collections::HashMap;
 
 /// Transmissions other than a joint.
 const OTHER_TRANSMISSIONS: [&str; 6] = ["jointinparent", "tendon", "site", "refsite", "cranksite", "slidersite"];
 
-/// Reads one `<actuator>` section. `joints` maps joint names to their kinds.
+/// Reads one `<actuator>` section; problems are reported to `src`, each
+/// actuator with a problem skipped.
 pub(super) fn read_actuators<'a, 'input: 'a>(
     src: &Source<'_, '_>,
     section: Node<'a, 'input>,
     defaults: &Defaults<'a>,
     compiler: &Compiler,
-    joints: &HashMap<&'a str, JointKind>,
+    joints: &Names<'a>,
     names: &mut HashMap<&'a str, usize>,
     builder: &mut ModelBuilder,
-) -> Result<(), ModelError> {
-    check_attributes(src, section, &schema::Rules { supported: &[], ignored: &[], not_in_default: &[] }, false)?;
+) {
+    src.collect(check_attributes(src, section, &schema::Rules { supported: &[], ignored: &[], not_in_default: &[] }, false));
     for node in section.children().filter(|n| n.is_element()) {
-        match element_name(src, node)? {
-            "motor" => read_motor(src, node, defaults, compiler, joints, names, builder)?,
-            _ => return Err(src.node_error(node, "actuators other than <motor> are not supported")),
-        }
+        let result = match src.collect(element_name(src, node)) {
+            None => continue,
+            Some("motor") => read_actuator(src, node, defaults, compiler, joints, names, builder, Type::Motor),
+            Some("position") => read_actuator(src, node, defaults, compiler, joints, names, builder, Type::Position),
+            Some(_) => Err(src.node_error(node, "actuators other than <motor> and <position> are not supported")),
+        };
+        src.collect(result);
     }
-    Ok(())
 }
 
-fn read_motor<'a, 'input: 'a>(
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Type {
+    Motor,
+    Position,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn read_actuator<'a, 'input: 'a>(
     src: &Source<'_, '_>,
     node: Node<'a, 'input>,
     defaults: &Defaults<'a>,
     compiler: &Compiler,
-    joints: &HashMap<&'a str, JointKind>,
+    joints: &Names<'a>,
     names: &mut HashMap<&'a str, usize>,
     builder: &mut ModelBuilder,
+    ty: Type,
 ) -> Result<(), ModelError> {
+    let (tag, rules, kind) = match ty {
+        Type::Motor => ("motor", &schema::MOTOR, Kind::Motor),
+        Type::Position => ("position", &schema::POSITION, Kind::Position),
+    };
     for name in OTHER_TRANSMISSIONS {
         if let Some(attr) = node.attribute_node(name) {
             return Err(src.error(
                 attr.range().start,
-                "motor",
+                tag,
                 format!("attribute '{name}': only joint transmissions are supported"),
             ));
         }
     }
-    check_attributes(src, node, &schema::MOTOR, false)?;
+    check_attributes(src, node, rules, false)?;
     let class = defaults.class_of(src, node, MAIN)?;
-    let e = Elem::new(node, defaults.inherited(class, Kind::Motor));
+    let e = Elem::new(node, defaults.inherited(class, kind));
     let name = e.text("name").unwrap_or("");
     if !name.is_empty() {
         stats::name_probes(1);
@@ -64,13 +81,18 @@ fn read_motor<'a, 'input: 'a>(
             return Err(e.attr_error_named(
                 src,
                 "name",
-                format!("duplicate actuator name '{}' (first on line {})", clip(name), src.line(first)),
+                format!("duplicate actuator name '{}' (first on {})", clip(name), src.where_is(first, e.pos)),
             ));
         }
     }
     let joint = e.text("joint").ok_or_else(|| e.error(src, "attribute 'joint' is required (the transmission)"))?;
     stats::name_probes(1);
+    if joints.joint_failed(joint) {
+        // Its joint (or body) had a problem, reported already.
+        return Err(reported());
+    }
     let kind = joints
+        .joint_kinds
         .get(joint)
         .copied()
         .ok_or_else(|| e.attr_error_named(src, "joint", format!("unknown joint '{}'", clip(joint))))?;
@@ -111,9 +133,40 @@ fn read_motor<'a, 'input: 'a>(
         "forcerange",
         e.bounded::<2>(src, "forcerange", &limits::FORCE)?,
     )?;
-    builder
-        .add_motor(name, joint, [gear[0], gear[1], gear[2]], ctrl_range, force_range)
-        .map_err(|err| src.locate(node, err))
+    match ty {
+        Type::Motor => builder.add_motor(name, joint, [gear[0], gear[1], gear[2]], ctrl_range, force_range),
+        Type::Position => {
+            let JointKind::Hinge { .. } = kind else {
+                return Err(e.attr_error_named(src, "joint", "position actuators are supported on hinge joints only"));
+            };
+            let kp = e.non_negative(src, "kp", 1.0, &limits::GAIN)?;
+            // kv and dampratio set the same MuJoCo parameter: the one written last
+            // along the class chain wins; both on the element itself is an error.
+            if e.own("kv").is_some() && e.own("dampratio").is_some() {
+                return Err(e.attr_error_named(src, "dampratio", "give either 'kv' or 'dampratio', not both"));
+            }
+            let damping = match e.last_of(&["kv", "dampratio"]).map(|a| a.name) {
+                Some("dampratio") => ServoDamping::DampRatio(e.non_negative(src, "dampratio", 0.0, &limits::GAIN)?),
+                _ => ServoDamping::Kv(e.non_negative(src, "kv", 0.0, &limits::GAIN)?),
+            };
+            let inherit = e.non_negative(src, "inheritrange", 0.0, &limits::GAIN)?;
+            let ctrl_range = if inherit > 0.0 {
+                if e.own("ctrlrange").is_some() {
+                    return Err(e.attr_error_named(src, "inheritrange", "give either 'ctrlrange' or 'inheritrange', not both"));
+                }
+                let range = builder.joint_range(joint).ok_or_else(|| {
+                    e.attr_error_named(src, "inheritrange", format!("joint '{}' has no range to inherit", clip(joint)))
+                })?;
+                // MuJoCo: the joint range scaled by inheritrange about its middle.
+                let (mid, half) = ((range.0 + range.1) / 2.0, (range.1 - range.0) / 2.0 * inherit);
+                Some((mid - half, mid + half))
+            } else {
+                ctrl_range
+            };
+            builder.add_position(name, joint, gear[0], kp, damping, ctrl_range, force_range)
+        }
+    }
+    .map_err(|err| src.locate(node, err))
 }
 
 fn kind_name(kind: JointKind) -> &'static str {

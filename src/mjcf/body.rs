@@ -3,6 +3,7 @@
 //! the [`ModelBuilder`] one body at a time.
 
 use super::attrs::Elem;
+use super::asset::Assets;
 use super::compiler::{Compiler, InertiaFromGeom};
 use super::defaults::{Defaults, MAIN};
 use super::geom::{read_geom, read_site, ParsedGeom};
@@ -10,13 +11,13 @@ use super::inertia::{check_principal, is_finite, principal_moments, read_inertia
 use super::joint::{read_freejoint, read_joint};
 use super::orientation;
 use super::schema::{self, check_attributes, element_name};
-use super::source::Source;
+use super::source::{reported, Source};
 use super::stats;
 use crate::error::{clip, ModelError};
 use crate::model::{BodySpec, JointKind, JointSpec, ModelBuilder, RESERVED_IN_BODY_NAMES, RESERVED_IN_JOINT_NAMES};
 use crate::spatial::{Inertia, Transform};
 use roxmltree::Node;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// MuJoCo's mjMINVAL: the least total mass from which a centre of mass is computed.
 const MIN_MASS: f64 = 1e-15;
@@ -36,6 +37,16 @@ pub(super) struct Names<'a> {
     sites: HashMap<&'a str, usize>,
     /// Joint kinds by name, for the actuators.
     pub joint_kinds: HashMap<&'a str, JointKind>,
+    /// Joints of elements that had a problem (already reported): later
+    /// references to them are not reported again as unknown.
+    pub failed_joints: HashSet<&'a str>,
+}
+
+impl Names<'_> {
+    /// True if `joint` is unknown only because its element had a reported problem.
+    pub fn joint_failed(&self, joint: &str) -> bool {
+        self.failed_joints.contains(joint)
+    }
 }
 
 /// Registers `name` (if not empty) in `map`, or reports where it was first used.
@@ -91,57 +102,142 @@ struct Walk<'s, 'a, 'input> {
     src: &'s Source<'a, 'input>,
     defaults: &'s Defaults<'a>,
     compiler: &'s Compiler,
+    assets: &'s Assets,
     names: Names<'a>,
+    /// Mesh geoms seen (not kept in the model).
+    mesh_geoms: usize,
 }
 
-/// Reads every `<worldbody>` into `builder`; returns the names seen (for the actuators).
+/// A body or geom/site/joint element to read, with the pose of the `<frame>`s
+/// around it (`None`: no frame) and the class its defaults come from.
+#[derive(Clone, Copy)]
+struct Item<'a, 'input> {
+    node: Node<'a, 'input>,
+    prefix: Option<Transform>,
+    class: usize,
+}
+
+/// `prefix · pose`, or `pose` itself without a frame (so that files without
+/// frames give the same bits as before frames were read).
+fn compose(prefix: Option<Transform>, pose: Transform) -> Transform {
+    match prefix {
+        Some(p) => p * pose,
+        None => pose,
+    }
+}
+
+/// The children of a body (or the world), with `<frame>`s flattened: each
+/// frame's children are listed in its place, with the frame's pose and
+/// childclass. Frame problems are reported and the frame skipped.
+fn flatten<'a, 'input: 'a>(
+    src: &Source<'_, '_>,
+    defaults: &Defaults<'a>,
+    compiler: &Compiler,
+    node: Node<'a, 'input>,
+    class: usize,
+) -> Vec<Item<'a, 'input>> {
+    let mut out = Vec::new();
+    let mut stack: Vec<Item<'a, 'input>> =
+        node.children().filter(|n| n.is_element()).rev().map(|n| Item { node: n, prefix: None, class }).collect();
+    while let Some(item) = stack.pop() {
+        if item.node.tag_name().name() != "frame" || item.node.tag_name().namespace().is_some() {
+            out.push(item);
+            continue;
+        }
+        let frame = item.node;
+        if src.collect(check_attributes(src, frame, &schema::FRAME, false)).is_none() {
+            continue;
+        }
+        let e = Elem::plain(frame);
+        let Some(pose) = src.collect(orientation::pose(&e, src, compiler)) else { continue };
+        let class = match e.get("childclass") {
+            None => item.class,
+            Some(attr) => match defaults.find(attr.value) {
+                Some(c) => c,
+                None => {
+                    src.report(e.attr_error(src, attr, format!("unknown default class '{}'", clip(attr.value))));
+                    continue;
+                }
+            },
+        };
+        let prefix = Some(compose(item.prefix, pose));
+        stack.extend(frame.children().filter(|n| n.is_element()).rev().map(|n| Item { node: n, prefix, class }));
+    }
+    out
+}
+
+/// Reads every `<worldbody>` into `builder`; returns the names seen (for the
+/// actuators). Problems are reported to `src`; a body with a problem is
+/// skipped with its subtree.
 pub(super) fn read_world<'a, 'input: 'a>(
     src: &Source<'a, 'input>,
     sections: &[Node<'a, 'input>],
     defaults: &Defaults<'a>,
     compiler: &Compiler,
+    assets: &Assets,
     builder: &mut ModelBuilder,
 ) -> Result<Names<'a>, ModelError> {
-    let mut walk = Walk { src, defaults, compiler, names: Names::default() };
+    let mut walk = Walk { src, defaults, compiler, assets, names: Names::default(), mesh_geoms: 0 };
     walk.names.bodies.insert("world", RESERVED);
     // The world's own geoms and sites first, as MuJoCo numbers them, then the bodies.
     let mut top = Vec::new();
     for &section in sections {
         if section.attributes().next().is_some() {
-            return Err(src.node_error(section, "the world body cannot have attributes"));
+            src.report(src.node_error(section, "the world body cannot have attributes"));
         }
-        for child in section.children().filter(|n| n.is_element()) {
-            match element_name(src, child)? {
-                "body" => top.push(child),
-                "geom" => walk.add_geom(builder, WORLD, child, MAIN)?,
-                "site" => walk.add_site(builder, WORLD, child, MAIN)?,
-                "joint" | "freejoint" | "inertial" => {
-                    return Err(src.node_error(child, "is not allowed in the world body"));
+        for item in flatten(src, defaults, compiler, section, MAIN) {
+            let child = item.node;
+            let Some(tag) = src.collect(element_name(src, child)) else { continue };
+            let result = match tag {
+                "body" => {
+                    top.push(item);
+                    Ok(())
                 }
-                tag if schema::IGNORED_BODY_CHILDREN.contains(&tag) => {}
-                _ => return Err(src.node_error(child, "is not supported inside <worldbody>")),
-            }
+                "geom" => walk.add_geom(builder, WORLD, item),
+                "site" => walk.add_site(builder, WORLD, item),
+                "joint" | "freejoint" | "inertial" => Err(src.node_error(child, "is not allowed in the world body")),
+                tag if schema::IGNORED_BODY_CHILDREN.contains(&tag) => Ok(()),
+                _ => Err(src.node_error(child, "is not supported inside <worldbody>")),
+            };
+            src.collect(result);
         }
     }
     // Depth-first in document order, with an explicit stack: the nesting depth comes from the file.
-    let mut stack: Vec<(Node<'a, 'input>, usize, usize)> = top.into_iter().rev().map(|n| (n, WORLD, MAIN)).collect();
-    while let Some((node, parent, class)) = stack.pop() {
-        let (handle, childclass, children) = walk.body(builder, node, parent, class)?;
-        stack.extend(children.into_iter().rev().map(|n| (n, handle, childclass)));
+    let mut stack: Vec<(Item<'a, 'input>, usize)> = top.into_iter().rev().map(|n| (n, WORLD)).collect();
+    while let Some((item, parent)) = stack.pop() {
+        match walk.body(builder, item, parent) {
+            Ok((handle, children)) => stack.extend(children.into_iter().rev().map(|n| (n, handle))),
+            Err(err) => {
+                src.report(err);
+                walk.fail_subtree(item.node);
+            }
+        }
+    }
+    if walk.mesh_geoms > 0 {
+        builder.add_warning(format!(
+            "{} mesh geom(s) are read but not kept: they are not drawn and give no contact points \
+             (mesh files are not read)",
+            walk.mesh_geoms
+        ));
     }
     Ok(walk.names)
 }
 
 impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
-    fn add_geom(
-        &mut self,
-        builder: &mut ModelBuilder,
-        handle: usize,
-        node: Node<'a, 'input>,
-        class: usize,
-    ) -> Result<(), ModelError> {
-        let g = read_geom(self.src, node, self.defaults, class, self.compiler)?;
-        self.add_parsed_geom(builder, handle, node, &g)
+    /// Marks every joint in the subtree of a body that was skipped, so that
+    /// actuators on them are not reported again.
+    fn fail_subtree(&mut self, node: Node<'a, 'input>) {
+        for joint in node.descendants().filter(|n| matches!(n.tag_name().name(), "joint" | "freejoint")) {
+            if let Some(name) = joint.attribute("name") {
+                self.names.failed_joints.insert(name);
+            }
+        }
+    }
+
+    fn add_geom(&mut self, builder: &mut ModelBuilder, handle: usize, item: Item<'a, 'input>) -> Result<(), ModelError> {
+        let g = read_geom(self.src, item.node, self.defaults, item.class, self.compiler, self.assets)?;
+        let g = if let Some(p) = &item.prefix { g.moved(p) } else { g };
+        self.add_parsed_geom(builder, handle, item.node, &g)
     }
 
     fn add_parsed_geom(
@@ -152,18 +248,21 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         g: &ParsedGeom<'a>,
     ) -> Result<(), ModelError> {
         register(self.src, &mut self.names.geoms, "geom", g.name, node)?;
-        builder.add_geom(handle, g.name, g.body_from_geom, g.shape, g.rgba).map_err(|e| self.src.locate(node, e))
+        match g.shape {
+            Some(shape) => {
+                builder.add_geom(handle, g.name, g.body_from_geom, shape, g.rgba).map_err(|e| self.src.locate(node, e))
+            }
+            // A mesh geom: its shape is in a file this loader does not read.
+            None => {
+                self.mesh_geoms += 1;
+                Ok(())
+            }
+        }
     }
 
-    fn add_site(
-        &mut self,
-        builder: &mut ModelBuilder,
-        handle: usize,
-        node: Node<'a, 'input>,
-        class: usize,
-    ) -> Result<(), ModelError> {
-        let (name, pose) = read_site(self.src, node, self.defaults, class, self.compiler)?;
-        self.add_parsed_site(builder, handle, node, name, pose)
+    fn add_site(&mut self, builder: &mut ModelBuilder, handle: usize, item: Item<'a, 'input>) -> Result<(), ModelError> {
+        let (name, pose) = read_site(self.src, item.node, self.defaults, item.class, self.compiler)?;
+        self.add_parsed_site(builder, handle, item.node, name, compose(item.prefix, pose))
     }
 
     fn add_parsed_site(
@@ -178,16 +277,19 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         builder.add_site(handle, name, pose).map_err(|e| self.src.locate(node, e))
     }
 
-    /// One `<body>` under builder handle `parent`; returns its handle, the class its
-    /// children inherit, and its child bodies.
+    /// One `<body>` under builder handle `parent`; returns its handle and its
+    /// child bodies (with the class they inherit). A problem in one of its
+    /// geoms, sites, joints or its inertial is reported and that element
+    /// skipped; the body itself is then not added (an error is returned), so
+    /// that its subtree is skipped too.
     fn body(
         &mut self,
         builder: &mut ModelBuilder,
-        node: Node<'a, 'input>,
+        item: Item<'a, 'input>,
         parent: usize,
-        inherited_class: usize,
-    ) -> Result<(usize, usize, Vec<Node<'a, 'input>>), ModelError> {
+    ) -> Result<(usize, Vec<Item<'a, 'input>>), ModelError> {
         let src = self.src;
+        let node = item.node;
         check_attributes(src, node, &schema::BODY, false)?;
         let e = Elem::plain(node);
         if e.boolean(src, "mocap")? == Some(true) {
@@ -195,7 +297,7 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         }
         e.require_zero(src, "gravcomp", "gravity compensation")?;
         let class = match e.get("childclass") {
-            None => inherited_class,
+            None => item.class,
             Some(attr) => self
                 .defaults
                 .find(attr.value)
@@ -205,47 +307,80 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         let name = e.text("name").unwrap_or("");
         register(src, &mut self.names.bodies, "body", name, node)?;
         let name = name.to_string();
-        let parent_from_body = orientation::pose(&e, src, self.compiler)?;
+        let parent_from_body = compose(item.prefix, orientation::pose(&e, src, self.compiler)?);
 
         let mut joints: Vec<JointSpec> = Vec::new();
         let mut inertial: Option<Inertia> = None;
+        let mut inertial_seen = false;
         let mut geoms = Vec::new();
         let mut sites = Vec::new();
         let mut children = Vec::new();
-        for child in node.children().filter(|n| n.is_element()) {
-            match element_name(src, child)? {
-                "body" => children.push(child),
-                "inertial" => {
-                    if inertial.is_some() {
-                        return Err(src.node_error(child, "a body may have only one <inertial>"));
+        let mut failed = false;
+        for child_item in flatten(src, self.defaults, self.compiler, node, class) {
+            let child = child_item.node;
+            let in_frame = child_item.prefix.is_some();
+            let result: Result<(), ModelError> = (|| {
+                match element_name(src, child)? {
+                    "body" => children.push(child_item),
+                    "inertial" => {
+                        if in_frame {
+                            return Err(src.node_error(child, "an <inertial> cannot be inside a <frame>"));
+                        }
+                        if std::mem::replace(&mut inertial_seen, true) {
+                            return Err(src.node_error(child, "a body may have only one <inertial>"));
+                        }
+                        inertial = Some(read_inertial(src, child, self.compiler)?);
                     }
-                    inertial = Some(read_inertial(src, child, self.compiler)?);
+                    tag @ ("joint" | "freejoint") => {
+                        if in_frame {
+                            return Err(src.node_error(child, "joints inside a <frame> are not supported"));
+                        }
+                        let spec = if tag == "joint" {
+                            read_joint(src, child, self.defaults, child_item.class, self.compiler)
+                        } else {
+                            read_freejoint(src, child)
+                        };
+                        let spec = spec.inspect_err(|_| {
+                            if let Some(n) = child.attribute("name") {
+                                self.names.failed_joints.insert(n);
+                            }
+                        })?;
+                        self.check_joint(child, &spec, &joints, parent)?;
+                        joints.push(spec);
+                    }
+                    "geom" => {
+                        let g = read_geom(src, child, self.defaults, child_item.class, self.compiler, self.assets)?;
+                        let g = if let Some(p) = &child_item.prefix { g.moved(p) } else { g };
+                        geoms.push((child, g));
+                    }
+                    "site" => {
+                        let (site_name, pose) = read_site(src, child, self.defaults, child_item.class, self.compiler)?;
+                        sites.push((child, (site_name, compose(child_item.prefix, pose))));
+                    }
+                    tag if schema::IGNORED_BODY_CHILDREN.contains(&tag) => {}
+                    _ => return Err(src.node_error(child, "is not supported inside <body>")),
                 }
-                tag @ ("joint" | "freejoint") => {
-                    let spec = if tag == "joint" {
-                        read_joint(src, child, self.defaults, class, self.compiler)?
-                    } else {
-                        read_freejoint(src, child)?
-                    };
-                    self.check_joint(child, &spec, &joints, parent)?;
-                    joints.push(spec);
-                }
-                "geom" => geoms.push((child, read_geom(src, child, self.defaults, class, self.compiler)?)),
-                "site" => sites.push((child, read_site(src, child, self.defaults, class, self.compiler)?)),
-                tag if schema::IGNORED_BODY_CHILDREN.contains(&tag) => {}
-                _ => return Err(src.node_error(child, "is not supported inside <body>")),
+                Ok(())
+            })();
+            if let Err(err) = result {
+                src.report(err);
+                failed = true;
             }
+        }
+        if failed {
+            // Its joints stay registered (no "unknown joint" later); the body and its subtree are skipped.
+            return Err(reported());
         }
         let inertia = self.body_inertia(&e, inertial, &geoms)?;
         let spec = BodySpec { name, parent_from_body, joints, inertia };
         let handle = builder.add_body(parent, spec).map_err(|err| src.locate(node, err))?;
         for (child, g) in &geoms {
-            self.add_parsed_geom(builder, handle, *child, g)?;
+            src.collect(self.add_parsed_geom(builder, handle, *child, g));
         }
         for (child, (site_name, pose)) in sites {
-            self.add_parsed_site(builder, handle, child, site_name, pose)?;
+            src.collect(self.add_parsed_site(builder, handle, child, site_name, pose));
         }
-        Ok((handle, class, children))
+        Ok((handle, children))
     }
 
     /// MuJoCo's per-body joint rules: unique names, a free joint alone in a
@@ -297,6 +432,33 @@ impl<'s, 'a, 'input: 'a> Walk<'s, 'a, 'input> {
         };
         if !use_geoms {
             return Ok(inertial.unwrap_or(Inertia::ZERO));
+        }
+        // A mesh geom would give mass properties computed from its mesh, which is not read.
+        let mut problems = Vec::new();
+        for (node, g) in geoms {
+            if let Some((mesh, file)) = &g.mesh_mass {
+                let found = match file {
+                    None => "given by vertices in the file".to_string(),
+                    Some(f) => {
+                        let path = self.assets.mesh_path(f);
+                        let state = if path.is_file() { "found" } else { "not found" };
+                        format!("file '{}', {state}", clip(&path.display().to_string()))
+                    }
+                };
+                problems.push(self.src.node_error(
+                    *node,
+                    format!(
+                        "the mass properties of mesh '{}' ({found}) would count for this body, but mesh volumes are \
+                         not read: give the body an <inertial>, the geom mass=\"0\" or density=\"0\", or a group \
+                         outside inertiagrouprange",
+                        clip(mesh)
+                    ),
+                ));
+            }
+        }
+        if !problems.is_empty() {
+            problems.into_iter().for_each(|p| self.src.report(p));
+            return Err(reported());
         }
         let counted: Vec<Inertia> = geoms.iter().filter_map(|(_, g)| g.inertia).collect();
         let total = counted.iter().fold(Inertia::ZERO, |acc, i| acc + *i);

@@ -29,6 +29,7 @@ pub(super) enum Kind {
     Geom,
     Site,
     Motor,
+    Position,
 }
 
 impl Kind {
@@ -38,6 +39,7 @@ impl Kind {
             "geom" => Some(Kind::Geom),
             "site" => Some(Kind::Site),
             "motor" => Some(Kind::Motor),
+            "position" => Some(Kind::Position),
             _ => None,
         }
     }
@@ -48,6 +50,7 @@ impl Kind {
             Kind::Geom => &schema::GEOM,
             Kind::Site => &schema::SITE,
             Kind::Motor => &schema::MOTOR,
+            Kind::Position => &schema::POSITION,
         }
     }
 
@@ -61,10 +64,13 @@ impl Kind {
         match self {
             Kind::Joint => None,
             Kind::Geom | Kind::Site => Some(("size", 3, &limits::LENGTH)),
-            Kind::Motor => Some(("gear", 6, &limits::GEAR)),
+            Kind::Motor | Kind::Position => Some(("gear", 6, &limits::GEAR)),
         }
     }
 }
+
+/// How many element kinds take defaults.
+const KINDS: usize = 5;
 
 /// The values one class gives to one element kind.
 #[derive(Clone, Default)]
@@ -88,7 +94,7 @@ pub(super) struct Defaults<'a> {
     /// Resolved tables; 0 is the empty one.
     tables: Vec<Table<'a>>,
     /// Per class, per [`Kind`], its table.
-    class_tables: Vec<[usize; 4]>,
+    class_tables: Vec<[usize; KINDS]>,
 }
 
 impl<'a> Defaults<'a> {
@@ -98,7 +104,7 @@ impl<'a> Defaults<'a> {
             by_name: HashMap::from([("main", MAIN)]),
             arena: Vec::new(),
             tables: vec![Table::default()],
-            class_tables: vec![[0; 4]],
+            class_tables: vec![[0; KINDS]],
         }
     }
 
@@ -137,24 +143,29 @@ impl<'a> Defaults<'a> {
         // Explicit stack: nesting depth comes from the file and must not overflow ours.
         let mut stack: Vec<(Node<'a, 'input>, Option<usize>)> = vec![(top, None)];
         while let Some((node, parent)) = stack.pop() {
-            check_attributes(src, node, &DEFAULT, false)?;
-            let class = self.open_class(src, node, parent)?;
-            let mut seen = [false; 4];
+            // A problem is reported and the rest read on; a bad class skips its subtree.
+            if src.collect(check_attributes(src, node, &DEFAULT, false)).is_none() {
+                continue;
+            }
+            let Some(class) = src.collect(self.open_class(src, node, parent)) else { continue };
+            let mut seen = [false; KINDS];
             let mut nested = Vec::new();
             for child in node.children().filter(|n| n.is_element()) {
-                let tag = element_name(src, child)?;
+                let Some(tag) = src.collect(element_name(src, child)) else { continue };
                 if tag == "default" {
                     nested.push(child);
                 } else if let Some(kind) = Kind::from_tag(tag) {
                     if std::mem::replace(&mut seen[kind.index()], true) {
-                        return Err(src.node_error(child, "a default class may hold only one element of each kind"));
+                        src.report(src.node_error(child, "a default class may hold only one element of each kind"));
+                        continue;
                     }
-                    check_attributes(src, child, kind.rules(), true)?;
-                    self.set(class, kind, child);
+                    if src.collect(check_attributes(src, child, kind.rules(), true)).is_some() {
+                        self.set(class, kind, child);
+                    }
                 } else if !schema::IGNORED_DEFAULT_CHILDREN.contains(&tag) {
-                    return Err(src.node_error(
+                    src.report(src.node_error(
                         child,
-                        "defaults are not supported for this element (only joint, geom, site and motor)",
+                        "defaults are not supported for this element (only joint, geom, site, motor and position)",
                     ));
                 }
             }
@@ -208,7 +219,7 @@ impl<'a> Defaults<'a> {
         if self.by_name.contains_key(name) {
             return Err(src.node_error(node, format!("default class '{}' is defined twice", clip(name))));
         }
-        let tables = self.class_tables.get(parent).copied().unwrap_or([0; 4]);
+        let tables = self.class_tables.get(parent).copied().unwrap_or([0; KINDS]);
         self.names.push(name);
         self.class_tables.push(tables);
         let class = self.names.len() - 1;

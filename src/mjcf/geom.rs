@@ -1,6 +1,7 @@
 //! `<geom>` and `<site>`: shape, pose (including `fromto`) and, for geoms,
 //! mass properties for MuJoCo's inertia-from-geoms.
 
+use super::asset::Assets;
 use super::attrs::Elem;
 use super::compiler::Compiler;
 use super::defaults::{Defaults, Kind};
@@ -52,10 +53,57 @@ const GEOM_TYPES: [(&str, Option<GeomKind>); 9] = [
 pub(super) struct ParsedGeom<'a> {
     pub name: &'a str,
     pub body_from_geom: Transform,
-    pub shape: GeomShape,
+    /// `None` for a mesh geom: it is not kept in the model.
+    pub shape: Option<GeomShape>,
     pub rgba: [f32; 4],
     /// Its mass properties in the body frame, if its group counts for body inertia.
     pub inertia: Option<Inertia>,
+    /// For a mesh geom whose group counts for body inertia and whose mass is
+    /// not zero: the mesh's name and file, since its mass properties would
+    /// come from the mesh, which is not read.
+    pub mesh_mass: Option<(String, Option<String>)>,
+}
+
+impl ParsedGeom<'_> {
+    /// The geom seen from a frame `prefix` further out (a `<frame>` around it).
+    pub fn moved(mut self, prefix: &Transform) -> Self {
+        self.body_from_geom = *prefix * self.body_from_geom;
+        self.inertia = self.inertia.map(|i| i.transformed(prefix));
+        self
+    }
+}
+
+/// A mesh geom: checked (mesh known, group, mass), not kept. MuJoCo's type is
+/// `mesh` if written, or implied by a `mesh` attribute without a type.
+fn read_mesh_geom<'a>(
+    e: &Elem<'a>,
+    src: &Source<'_, '_>,
+    compiler: &Compiler,
+    assets: &Assets,
+) -> Result<ParsedGeom<'a>, ModelError> {
+    let Some(attr) = e.get("mesh") else {
+        return Err(e.attr_error_named(src, "type", "a mesh geom needs a 'mesh' attribute naming an <asset> mesh"));
+    };
+    let mesh = assets
+        .mesh(attr.value)
+        .ok_or_else(|| e.attr_error(src, attr, format!("unknown mesh '{}' (not in <asset>)", clip(attr.value))))?;
+    let body_from_geom = orientation::pose(e, src, compiler)?;
+    let density = e.non_negative(src, "density", 1000.0, &limits::DENSITY)?;
+    let zero_mass = match e.number(src, "mass")? {
+        Some(_) => e.non_negative(src, "mass", 0.0, &limits::MASS)? == 0.0,
+        None => density == 0.0,
+    };
+    let group = e.integers::<1>(src, "group")?.map_or(0, |[g]| g);
+    let (lo, hi) = compiler.inertia_group_range;
+    let counts = lo <= group && group <= hi && !zero_mass;
+    Ok(ParsedGeom {
+        name: e.text("name").unwrap_or(""),
+        body_from_geom,
+        shape: None,
+        rgba: [0.5, 0.5, 0.5, 1.0],
+        inertia: None,
+        mesh_mass: counts.then(|| (attr.value.to_string(), mesh.file.clone())),
+    })
 }
 
 /// The geom's type, with a clear error for MuJoCo types this crate cannot represent.
@@ -127,11 +175,19 @@ pub(super) fn read_geom<'a, 'input: 'a>(
     defaults: &Defaults<'a>,
     class: usize,
     compiler: &Compiler,
+    assets: &Assets,
 ) -> Result<ParsedGeom<'a>, ModelError> {
     check_attributes(src, node, &schema::GEOM, false)?;
     let class = defaults.class_of(src, node, class)?;
     let e = Elem::new(node, defaults.inherited(class, Kind::Geom));
+    let ty = e.text("type").map(str::trim);
+    if ty == Some("mesh") || (ty.is_none() && e.get("mesh").is_some()) {
+        return read_mesh_geom(&e, src, compiler, assets);
+    }
     let kind = geom_kind(&e, src, "geom")?;
+    if let Some(attr) = e.get("mesh") {
+        return Err(e.attr_error(src, attr, "fitting a primitive geom to a mesh is not supported (mesh files are not read)"));
+    }
     let size = e.overlay::<3>(src, "size", [0.0; 3], &limits::LENGTH)?;
     let (body_from_geom, size) = pose_and_size(&e, src, compiler, Some(kind), size)?;
     check_size(&e, src, kind, size)?;
@@ -165,7 +221,7 @@ pub(super) fn read_geom<'a, 'input: 'a>(
     if inertia.as_ref().is_some_and(|i| !is_finite(i)) {
         return Err(e.error(src, "the mass properties overflow (sizes, density or position too large)"));
     }
-    Ok(ParsedGeom { name: e.text("name").unwrap_or(""), body_from_geom, shape, rgba, inertia })
+    Ok(ParsedGeom { name: e.text("name").unwrap_or(""), body_from_geom, shape: Some(shape), rgba, inertia, mesh_mass: None })
 }
 
 /// A site's name and pose (its type and size are checked, not kept: sites are frames here).

@@ -11,10 +11,6 @@ use crate::model::{JointKind, JointSpec};
 use crate::spatial::Vector3;
 use roxmltree::Node;
 
-/// How far a hinge axis norm may stray from 1 before it is an error rather than
-/// rounding (house rule; MuJoCo would normalize any nonzero axis silently).
-const AXIS_TOLERANCE: f64 = 1e-3;
-
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Type {
     Free,
@@ -59,38 +55,19 @@ pub(super) fn resolve_limited(
     Ok(Some((lo, hi)))
 }
 
-/// The hinge axis, normalized; zero or clearly non-unit axes are rejected with the fix.
+/// The hinge axis, normalized as MuJoCo does (any nonzero length); a zero axis is an error.
 fn hinge_axis(e: &Elem<'_>, src: &Source<'_, '_>) -> Result<Vector3<f64>, ModelError> {
     let axis = Vector3::from(e.numbers::<3>(src, "axis")?.unwrap_or([0.0, 0.0, 1.0]));
-    let norm = axis.norm();
-    if norm < 1e-12 {
-        return Err(e.attr_error_named(src, "axis", "the axis is zero"));
+    let n2 = axis.norm_squared();
+    if n2.is_finite() {
+        if n2 < 1e-14 {
+            return Err(e.attr_error_named(src, "axis", "the axis is zero"));
+        }
+        return Ok(axis / n2.sqrt());
     }
-    if (norm - 1.0).abs() > AXIS_TOLERANCE {
-        // Scaled by the largest component first, so that a huge axis still gives its direction.
-        let scaled = axis / axis.amax();
-        let u = scaled / scaled.norm();
-        return Err(e.attr_error_named(
-            src,
-            "axis",
-            format!(
-                "must be a unit vector, its norm is {norm}; did you mean axis=\"{} {} {}\"?",
-                round(u.x),
-                round(u.y),
-                round(u.z)
-            ),
-        ));
-    }
-    Ok(axis / norm)
-}
-
-/// Up to 6 significant digits, without trailing noise, for a suggestion the user can paste.
-fn round(x: f64) -> f64 {
-    if x == 0.0 {
-        return 0.0;
-    }
-    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
-    (x * scale).round() / scale
+    // |axis|² overflows: scale by the largest component first (only the direction counts).
+    let scaled = axis / axis.amax();
+    Ok(scaled / scaled.norm())
 }
 
 /// A `<joint>` in a body whose default class (childclass or main) is `class`.
@@ -111,11 +88,24 @@ pub(super) fn read_joint<'a, 'input: 'a>(
         Type::Ball => JointKind::Ball,
         Type::Hinge => JointKind::Hinge { axis: hinge_axis(&e, src)? },
     };
-    e.require_zero(src, "stiffness", "joint stiffness")?;
-    e.require_zero(src, "frictionloss", "joint friction loss")?;
+    if e.boolean(src, "actuatorgravcomp")? == Some(true) {
+        return Err(e.attr_error_named(src, "actuatorgravcomp", "gravity compensation is not supported"));
+    }
     let mut spec = JointSpec::new(e.text("name").unwrap_or(""), kind);
     spec.damping = e.non_negative(src, "damping", 0.0, &limits::DAMPING)?;
     spec.armature = e.non_negative(src, "armature", 0.0, &limits::ARMATURE)?;
+    spec.frictionloss = e.non_negative(src, "frictionloss", 0.0, &limits::FORCE)?;
+    spec.stiffness = e.non_negative(src, "stiffness", 0.0, &limits::STIFFNESS)?;
+    if spec.stiffness != 0.0 && ty != Type::Hinge {
+        return Err(e.attr_error_named(src, "stiffness", "joint springs are supported on hinge joints only"));
+    }
+    if ty != Type::Free {
+        let range = e.bounded::<2>(src, "actuatorfrcrange", &limits::FORCE)?;
+        spec.actuator_force_range =
+            resolve_limited(&e, src, compiler, "actuatorfrclimited", "actuatorfrcrange", range)?;
+    } else if let Some(attr) = e.own("actuatorfrcrange") {
+        return Err(e.attr_error(src, attr, "a free joint cannot be actuated"));
+    }
     let range = e.bounded::<2>(src, "range", compiler.angle_bound())?;
     match ty {
         Type::Free => {
@@ -138,6 +128,9 @@ pub(super) fn read_joint<'a, 'input: 'a>(
             let limits = resolve_limited(&e, src, compiler, "limited", "range", range)?;
             spec.range = limits.map(|(lo, hi)| (compiler.angle(lo), compiler.angle(hi)));
             spec.reference = compiler.angle(e.bounded_number(src, "ref", compiler.angle_bound())?.unwrap_or(0.0));
+            // MuJoCo's springref is a joint position, in the compiler's angle unit for hinges.
+            spec.springref =
+                compiler.angle(e.bounded_number(src, "springref", compiler.angle_bound())?.unwrap_or(0.0));
         }
         Type::Slide => {}
     }

@@ -46,8 +46,11 @@ pub(super) const INERTIA: Bound = Bound { quantity: "a moment of inertia", unit:
 pub(super) const GRAVITY: Bound = Bound { quantity: "gravity", unit: "m/s²", lo: -1e3, hi: 1e3 };
 pub(super) const TIMESTEP: Bound = Bound { quantity: "the time step", unit: "s", lo: 1e-6, hi: 1.0 };
 pub(super) const DAMPING: Bound = Bound { quantity: "joint damping", unit: "N·m·s/rad", lo: 0.0, hi: 1e6 };
+pub(super) const STIFFNESS: Bound = Bound { quantity: "joint stiffness", unit: "N·m/rad", lo: 0.0, hi: 1e6 };
 pub(super) const ARMATURE: Bound = Bound { quantity: "joint armature", unit: "kg·m²", lo: 0.0, hi: 1e6 };
 pub(super) const GEAR: Bound = Bound { quantity: "a gear ratio", unit: "", lo: -1e6, hi: 1e6 };
+/// Servo gains `kp` (N·m/rad) and `kv` (N·m·s/rad), and `dampratio`.
+pub(super) const GAIN: Bound = Bound { quantity: "a servo gain", unit: "", lo: 0.0, hi: 1e6 };
 pub(super) const CTRL: Bound = Bound { quantity: "a control limit", unit: "", lo: -1e6, hi: 1e6 };
 pub(super) const FORCE: Bound = Bound { quantity: "a force limit", unit: "N·m", lo: -1e6, hi: 1e6 };
 /// Angles (joint `range` and `ref`, `euler`, the angle of `axisangle`), in radians.

@@ -20,11 +20,14 @@
 //! ```
 
 mod actuator;
+mod asset;
 mod attrs;
 mod body;
 mod compiler;
 mod defaults;
+mod equality;
 mod geom;
+mod include;
 mod inertia;
 mod joint;
 mod limits;
@@ -40,65 +43,104 @@ use defaults::Defaults;
 use schema::{check_attributes, element_name};
 use source::Source;
 pub use stats::LoadStats;
+use std::path::Path;
 
 /// MuJoCo's name for a model without a `model` attribute.
 const DEFAULT_MODEL_NAME: &str = "MuJoCo Model";
 
 /// Top-level sections this loader reads.
-const SECTIONS: [&str; 5] = ["compiler", "option", "default", "worldbody", "actuator"];
+const SECTIONS: [&str; 8] = ["compiler", "option", "default", "asset", "worldbody", "actuator", "equality", "tendon"];
 
-/// Loads a model from MJCF text; `file_name` is used in error messages only.
+/// Loads a model from MJCF text; `file_name` is used in error messages, and
+/// its directory is where `<include file>` paths and mesh files are looked up.
+///
+/// Every problem found is reported: one is a [`ModelError::Mjcf`] (or `Xml`,
+/// `Invalid`), several a [`ModelError::Several`] listing up to
+/// [`crate::error::MAX_REPORTED_PROBLEMS`] of them.
 pub fn load_str(xml: &str, file_name: &str) -> Result<Model, ModelError> {
-    let doc = roxmltree::Document::parse(xml)
+    let dir = Path::new(file_name).parent().unwrap_or(Path::new(""));
+    let expanded = if include::has_include(xml) { Some(include::expand(xml, file_name, dir)?) } else { None };
+    let text = expanded.as_ref().map_or(xml, |e| e.text.as_str());
+    let doc = roxmltree::Document::parse(text)
         .map_err(|e| ModelError::Xml { file: file_name.to_string(), message: clip_long_runs(&e.to_string()) })?;
-    let src = Source { file: file_name, doc: &doc };
+    let (files, segments) = match &expanded {
+        Some(e) => (e.files.as_slice(), e.segments.as_slice()),
+        None => (&[][..], &[][..]),
+    };
+    let src = Source::new(file_name, &doc, files, segments);
+    let result = read_model(&src, dir);
+    if let (Ok(_), false) = (&result, src.has_errors()) {
+        return result;
+    }
+    if let Err(e) = result {
+        src.report(e);
+    }
+    match src.take_errors() {
+        None => Err(ModelError::Invalid(format!("{file_name}: the model could not be read"))),
+        Some(errors) => Err(errors),
+    }
+}
+
+/// Reads the document; problems go to `src` (the caller reports them), and
+/// the model is only built if there were none.
+fn read_model(src: &Source<'_, '_>, dir: &Path) -> Result<Model, ModelError> {
+    let doc = src.doc;
     let root = doc.root_element();
-    if element_name(&src, root)? != "mujoco" {
+    if element_name(src, root)? != "mujoco" {
         return Err(src.node_error(root, "the root element must be <mujoco>"));
     }
-    check_attributes(&src, root, &schema::MUJOCO, false)?;
+    src.collect(check_attributes(src, root, &schema::MUJOCO, false));
 
-    let sections: Vec<_> = root.children().filter(|n| n.is_element()).collect();
-    for &node in &sections {
-        let tag = element_name(&src, node)?;
+    let mut sections = Vec::new();
+    for node in root.children().filter(|n| n.is_element()) {
+        let Some(tag) = src.collect(element_name(src, node)) else { continue };
         if !SECTIONS.contains(&tag) && !schema::IGNORED_SECTIONS.contains(&tag) {
-            let hint = if tag == "include" { " (merge the included file into this one)" } else { "" };
-            return Err(src.node_error(node, format!("this section is not supported{hint}")));
+            src.report(src.node_error(node, "this section is not supported (see docs/mjcf-subset.md)"));
+            continue;
         }
+        sections.push(node);
     }
     let named = |tag: &'static str| sections.iter().copied().filter(move |n| n.tag_name().name() == tag);
 
-    // MuJoCo's reading order: compiler and option first, then defaults, then the tree.
+    // MuJoCo's reading order: compiler and option first, then defaults, assets, then the tree.
     let mut compiler = Compiler::default();
     for node in named("compiler") {
-        compiler.read(&src, node)?;
+        src.collect(compiler.read(src, node));
     }
     let mut options = Options::default();
     for node in named("option") {
-        options.read(&src, node)?;
+        src.collect(options.read(src, node));
     }
     let mut defaults = Defaults::new();
     for node in named("default") {
-        defaults.read(&src, node)?;
+        src.collect(defaults.read(src, node));
+    }
+    // MuJoCo: meshdir, else assetdir, relative to the model's directory.
+    let compiler_attr = |name: &str| named("compiler").filter_map(|n| n.attribute(name)).last();
+    let mut assets = asset::Assets::new(dir, compiler_attr("meshdir").or(compiler_attr("assetdir")));
+    for node in named("asset") {
+        assets.read(src, node);
     }
 
     let mut builder = ModelBuilder::new(root.attribute("model").unwrap_or(DEFAULT_MODEL_NAME));
     builder.set_gravity(options.gravity);
     builder.set_timestep(options.timestep);
     let worldbodies: Vec<_> = named("worldbody").collect();
-    let names = body::read_world(&src, &worldbodies, &defaults, &compiler, &mut builder)?;
+    let names = body::read_world(src, &worldbodies, &defaults, &compiler, &assets, &mut builder)?;
     let mut actuator_names = std::collections::HashMap::new();
     for node in named("actuator") {
-        actuator::read_actuators(
-            &src,
-            node,
-            &defaults,
-            &compiler,
-            &names.joint_kinds,
-            &mut actuator_names,
-            &mut builder,
-        )?;
+        actuator::read_actuators(src, node, &defaults, &compiler, &names, &mut actuator_names, &mut builder);
     }
+    for node in named("equality") {
+        equality::read_equalities(src, node, &names, &mut builder);
+    }
+    for node in named("tendon") {
+        equality::read_tendons(src, node, &compiler, &names, &mut builder);
+    }
+    if src.has_errors() {
+        return Err(source::reported());
+    }
+    let file_name = src.file;
     builder.build().map_err(|e| match e {
         ModelError::Invalid(message) => ModelError::Invalid(format!("{file_name}: {message}")),
         other => other,

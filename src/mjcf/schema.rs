@@ -126,7 +126,7 @@ pub(super) const INERTIAL: Rules = Rules {
 };
 
 pub(super) const JOINT: Rules = Rules {
-    // stiffness and frictionloss are accepted only when zero.
+    // actuatorgravcomp is accepted only when false.
     supported: &[
         "name",
         "class",
@@ -139,19 +139,13 @@ pub(super) const JOINT: Rules = Rules {
         "armature",
         "damping",
         "stiffness",
-        "frictionloss",
-    ],
-    // springref only matters with a stiffness, which must be zero.
-    ignored: &[
-        "group",
-        "solreflimit",
-        "solimplimit",
-        "solreffriction",
-        "solimpfriction",
-        "margin",
         "springref",
-        "user",
+        "frictionloss",
+        "actuatorfrcrange",
+        "actuatorfrclimited",
+        "actuatorgravcomp",
     ],
+    ignored: &["group", "solreflimit", "solimplimit", "solreffriction", "solimpfriction", "margin", "user"],
     not_in_default: &["name", "class"],
 };
 
@@ -176,6 +170,7 @@ pub(super) const GEOM: Rules = Rules {
         "euler",
         "rgba",
         "group",
+        "mesh",
     ],
     // Contact and rendering parameters of MuJoCo's own collision pipeline; fluid
     // shape is inert because option density and viscosity must be zero.
@@ -196,6 +191,7 @@ pub(super) const GEOM: Rules = Rules {
         "fluidshape",
         "fluidcoef",
         "user",
+        "fitscale",
     ],
     not_in_default: &["name", "class"],
 };
@@ -213,10 +209,34 @@ pub(super) const MOTOR: Rules = Rules {
     not_in_default: &["name", "class", "joint", "lengthrange"],
 };
 
+pub(super) const POSITION: Rules = Rules {
+    supported: &[
+        "name",
+        "class",
+        "joint",
+        "gear",
+        "ctrlrange",
+        "forcerange",
+        "ctrllimited",
+        "forcelimited",
+        "kp",
+        "kv",
+        "dampratio",
+        "inheritrange",
+    ],
+    ignored: &["group", "user", "lengthrange"],
+    not_in_default: &["name", "class", "joint", "lengthrange"],
+};
+
+pub(super) const FRAME: Rules = Rules {
+    supported: &["name", "childclass", "pos", "quat", "axisangle", "xyaxes", "zaxis", "euler"],
+    ignored: &[],
+    not_in_default: &[],
+};
+
 /// Top-level sections skipped as a whole: rendering, memory sizing, contact
 /// pairs (this crate has its own contact model), sensors and keyframes.
-pub(super) const IGNORED_SECTIONS: [&str; 8] =
-    ["size", "visual", "statistic", "asset", "custom", "contact", "sensor", "keyframe"];
+pub(super) const IGNORED_SECTIONS: [&str; 7] = ["size", "visual", "statistic", "custom", "contact", "sensor", "keyframe"];
 
 /// Children of `<body>` and `<worldbody>` skipped on purpose.
 pub(super) const IGNORED_BODY_CHILDREN: [&str; 2] = ["camera", "light"];

@@ -6,7 +6,7 @@
 //! its K-th joint if unnamed), and given body names may not contain `:` or
 //! `#`, nor joint names `#`.
 
-use super::{Actuator, Body, Frame, Geom, GeomShape, Joint, JointKind, Model};
+use super::{Actuator, ActuatorKind, Body, Equality, EqualityKind, FixedTendon, Frame, Geom, GeomShape, Joint, JointKind, Model};
 use crate::error::{clip, ModelError};
 use crate::mjcf::stats;
 use crate::spatial::{Inertia, Transform, Vector3};
@@ -29,6 +29,13 @@ pub struct JointSpec {
     pub armature: f64,
     /// Hinge reference angle (MJCF `ref`, rad).
     pub reference: f64,
+    /// Hinge spring stiffness (N·m/rad) and rest angle (rad).
+    pub stiffness: f64,
+    pub springref: f64,
+    /// Dry friction per degree of freedom (N·m).
+    pub frictionloss: f64,
+    /// Bounds on the total actuator force per degree of freedom.
+    pub actuator_force_range: Option<(f64, f64)>,
 }
 
 impl JointSpec {
@@ -41,8 +48,21 @@ impl JointSpec {
             damping: 0.0,
             armature: 0.0,
             reference: 0.0,
+            stiffness: 0.0,
+            springref: 0.0,
+            frictionloss: 0.0,
+            actuator_force_range: None,
         }
     }
+}
+
+/// The damping of a position servo: a gain, or MuJoCo's `dampratio`, turned
+/// into kv = dampratio · 2 · √(kp · m) when the model is built, with m the
+/// reflected inertia Σ dof_M0 / gear² of the joint at qpos0 (MuJoCo's rule).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ServoDamping {
+    Kv(f64),
+    DampRatio(f64),
 }
 
 /// An MJCF body: its pose in the parent body, its joints in order, its inertia in its own frame.
@@ -82,6 +102,11 @@ pub struct ModelBuilder {
     /// Joint name to the model body that carries it.
     joint_bodies: HashMap<String, usize>,
     site_names: HashSet<String>,
+    /// Position actuators whose kv comes from a damping ratio (actuator index, ratio).
+    damp_ratios: Vec<(usize, f64)>,
+    equalities: Vec<Equality>,
+    tendons: Vec<FixedTendon>,
+    warnings: Vec<String>,
 }
 
 const WORLD: usize = 0;
@@ -101,6 +126,10 @@ impl ModelBuilder {
                 damping: 0.0,
                 armature: 0.0,
                 reference: 0.0,
+                stiffness: 0.0,
+                springref: 0.0,
+                frictionloss: 0.0,
+                actuator_force_range: None,
             },
             inertia: Inertia::ZERO,
         };
@@ -126,7 +155,103 @@ impl ModelBuilder {
             body_names: HashSet::from(["world".to_string()]),
             joint_bodies: HashMap::new(),
             site_names: HashSet::new(),
+            damp_ratios: Vec::new(),
+            equalities: Vec::new(),
+            tendons: Vec::new(),
+            warnings: Vec::new(),
         }
+    }
+
+    /// The range of the named joint, if it is limited.
+    pub fn joint_range(&self, joint: &str) -> Option<(f64, f64)> {
+        self.joint_bodies.get(joint).and_then(|&b| self.bodies[b].joint.range)
+    }
+
+    /// Records something read but not simulated (shown by `ptsc info`).
+    pub fn add_warning(&mut self, warning: impl Into<String>) {
+        self.warnings.push(warning.into());
+    }
+
+    /// The model body that carries the named joint.
+    fn joint_body(&self, what: &str, joint: &str) -> Result<usize, ModelError> {
+        stats::name_probes(1);
+        self.joint_bodies
+            .get(joint)
+            .copied()
+            .ok_or_else(|| ModelError::Invalid(format!("{what}: unknown joint '{}'", clip(joint))))
+    }
+
+    /// Adds a joint coupling `q1 − q1⁰ = poly(q2 − q2⁰)` (MuJoCo's `<equality><joint>`), hinges only.
+    pub fn add_joint_equality(
+        &mut self,
+        name: impl Into<String>,
+        joint1: &str,
+        joint2: Option<&str>,
+        polycoef: [f64; 5],
+        active: bool,
+        solref: (f64, f64),
+    ) -> Result<(), ModelError> {
+        let name = name.into();
+        let what = format!("equality '{}'", clip(&name));
+        let j1 = self.joint_body(&what, joint1)?;
+        let j2 = joint2.map(|j| self.joint_body(&what, j)).transpose()?;
+        for b in std::iter::once(j1).chain(j2) {
+            if !matches!(self.bodies[b].joint.kind, JointKind::Hinge { .. }) {
+                return Err(ModelError::Invalid(format!("{what}: joint couplings are supported between hinges only")));
+            }
+        }
+        if j2 == Some(j1) {
+            return Err(ModelError::Invalid(format!("{what}: joint1 and joint2 are the same joint")));
+        }
+        if !polycoef.iter().all(|c| c.is_finite()) || !(solref.0 > 0.0 && solref.0.is_finite() && solref.1 > 0.0 && solref.1.is_finite()) {
+            return Err(ModelError::Invalid(format!("{what}: polycoef must be finite and solref positive")));
+        }
+        self.equalities.push(Equality { name, kind: EqualityKind::Joint { joint1: j1, joint2: j2, polycoef }, active, solref });
+        Ok(())
+    }
+
+    /// Keeps an equality constraint that is not simulated (listed by `ptsc info`, with a warning).
+    pub fn add_other_equality(&mut self, name: impl Into<String>, element: &str, description: impl Into<String>, active: bool) {
+        let name = name.into();
+        let description = description.into();
+        self.warnings.push(format!(
+            "equality <{element}> '{name}' ({description}) is read but not simulated: the bodies move independently"
+        ));
+        self.equalities.push(Equality {
+            name,
+            kind: EqualityKind::NotSimulated { element: element.to_string(), description },
+            active,
+            solref: (0.02, 1.0),
+        });
+    }
+
+    /// Adds a fixed tendon over named hinge joints: length Σ coef·q, with optional limits.
+    pub fn add_fixed_tendon(
+        &mut self,
+        name: impl Into<String>,
+        joints: &[(&str, f64)],
+        range: Option<(f64, f64)>,
+    ) -> Result<(), ModelError> {
+        let name = name.into();
+        let what = format!("tendon '{}'", clip(&name));
+        let mut out = Vec::with_capacity(joints.len());
+        for (joint, coef) in joints {
+            let b = self.joint_body(&what, joint)?;
+            if !matches!(self.bodies[b].joint.kind, JointKind::Hinge { .. }) {
+                return Err(ModelError::Invalid(format!("{what}: fixed tendons are supported over hinges only")));
+            }
+            if !coef.is_finite() {
+                return Err(ModelError::Invalid(format!("{what}: coef must be finite")));
+            }
+            out.push((b, *coef));
+        }
+        if let Some((lo, hi)) = range {
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(ModelError::Invalid(format!("{what}: range must be finite with lower < upper")));
+            }
+        }
+        self.tendons.push(FixedTendon { name, joints: out, range });
+        Ok(())
     }
 
     pub fn set_gravity(&mut self, gravity: Vector3<f64>) {
@@ -231,6 +356,10 @@ impl ModelBuilder {
                     damping: js.damping,
                     armature: js.armature,
                     reference: js.reference,
+                    stiffness: js.stiffness,
+                    springref: js.springref,
+                    frictionloss: js.frictionloss,
+                    actuator_force_range: js.actuator_force_range,
                 },
                 inertia: Inertia::ZERO,
             });
@@ -280,6 +409,21 @@ impl ModelBuilder {
         if !(js.damping >= 0.0 && js.armature >= 0.0 && js.damping.is_finite() && js.armature.is_finite()) {
             return Err(at("damping and armature must be finite and non-negative".into()));
         }
+        let finite_non_negative = |x: f64| x.is_finite() && x >= 0.0;
+        if !(finite_non_negative(js.stiffness) && finite_non_negative(js.frictionloss) && js.springref.is_finite()) {
+            return Err(at("stiffness and frictionloss must be finite and non-negative, springref finite".into()));
+        }
+        if js.stiffness != 0.0 && !matches!(js.kind, JointKind::Hinge { .. }) {
+            return Err(at("joint stiffness is only supported on hinge joints".into()));
+        }
+        if let Some((lo, hi)) = js.actuator_force_range {
+            if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+                return Err(at(format!("actuator force range must be finite with lower <= upper, got [{lo}, {hi}]")));
+            }
+            if js.kind == JointKind::Free {
+                return Err(at("a free joint has no actuators, so no actuator force range".into()));
+            }
+        }
         Ok(())
     }
 
@@ -327,7 +471,54 @@ impl ModelBuilder {
         ctrl_range: Option<(f64, f64)>,
         force_range: Option<(f64, f64)>,
     ) -> Result<(), ModelError> {
+        self.add_actuator(name.into(), ActuatorKind::Motor, joint, gear, ctrl_range, force_range)
+    }
+
+    /// Adds a position servo on the named hinge: force = kp·(ctrl − gear·q) − kv·gear·q̇.
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_position(
+        &mut self,
+        name: impl Into<String>,
+        joint: &str,
+        gear: f64,
+        kp: f64,
+        damping: ServoDamping,
+        ctrl_range: Option<(f64, f64)>,
+        force_range: Option<(f64, f64)>,
+    ) -> Result<(), ModelError> {
         let name = name.into();
+        let (kv, ratio) = match damping {
+            ServoDamping::Kv(kv) => (kv, None),
+            ServoDamping::DampRatio(r) => (0.0, Some(r)),
+        };
+        if !(kp.is_finite() && kp >= 0.0 && kv.is_finite() && kv >= 0.0 && ratio.map_or(true, |r| r.is_finite() && r >= 0.0)) {
+            return Err(ModelError::Invalid(format!(
+                "position actuator '{}': kp, kv and dampratio must be finite and non-negative",
+                clip(&name)
+            )));
+        }
+        let body = self.joint_body(&format!("position actuator '{}'", clip(&name)), joint)?;
+        if !matches!(self.bodies[body].joint.kind, JointKind::Hinge { .. }) {
+            return Err(ModelError::Invalid(format!(
+                "position actuator '{}': only hinge joints are supported",
+                clip(&name)
+            )));
+        }
+        if let Some(r) = ratio {
+            self.damp_ratios.push((self.actuators.len(), r));
+        }
+        self.add_actuator(name, ActuatorKind::Position { kp, kv }, joint, [gear, 0.0, 0.0], ctrl_range, force_range)
+    }
+
+    fn add_actuator(
+        &mut self,
+        name: String,
+        kind: ActuatorKind,
+        joint: &str,
+        gear: [f64; 3],
+        ctrl_range: Option<(f64, f64)>,
+        force_range: Option<(f64, f64)>,
+    ) -> Result<(), ModelError> {
         stats::name_probes(1);
         let body = self.joint_bodies.get(joint).copied().ok_or_else(|| {
             ModelError::Invalid(format!("motor '{}': unknown joint '{}'", clip(&name), clip(joint)))
@@ -348,12 +539,12 @@ impl ModelBuilder {
         if !gear.iter().all(|g| g.is_finite()) {
             return Err(ModelError::Invalid(format!("motor '{}': gear must be finite", clip(&name))));
         }
-        self.actuators.push(Actuator { name, body, gear, ctrl_range, force_range });
+        self.actuators.push(Actuator { name, kind, body, gear, ctrl_range, force_range });
         Ok(())
     }
 
     /// Finishes the model: derived indices, and a check that every degree of freedom moves some mass.
-    pub fn build(self) -> Result<Model, ModelError> {
+    pub fn build(mut self) -> Result<Model, ModelError> {
         let n = self.bodies.len();
         let nv = self.nv;
         let mut dof_body = vec![0; nv];
@@ -392,11 +583,14 @@ impl ModelBuilder {
             let q = &self.qpos0[b.joint.idx_q..b.joint.idx_q + b.joint.kind.nq()];
             parent_from_body[i] = b.parent_from_joint * b.joint.kind.transform(q, b.joint.reference);
         }
+        let mut dof_m0 = vec![0.0; nv];
         for i in (1..n).rev() {
             let b = &self.bodies[i];
             for k in 0..b.joint.kind.nv() {
                 let s = b.joint.kind.motion_subspace_column(k);
-                if s.dot(&composite[i].mul_motion(&s)) <= 1e-12 {
+                let m = s.dot(&composite[i].mul_motion(&s));
+                dof_m0[b.joint.idx_v + k] = m + b.joint.armature;
+                if m <= 1e-12 {
                     return Err(ModelError::Invalid(format!(
                         "joint '{}' of body '{}' moves no mass or inertia (add mass to the body or its children)",
                         clip(&b.joint.name),
@@ -407,6 +601,24 @@ impl ModelBuilder {
             let p = b.parent;
             let c = composite[i].transformed(&parent_from_body[i]);
             composite[p] += c;
+        }
+        // MuJoCo's dampratio: kv = ratio · 2 · √(kp · m), m = Σ dof_M0 / gear² (reflected inertia).
+        for &(a, ratio) in &self.damp_ratios {
+            let act = &mut self.actuators[a];
+            let j = &self.bodies[act.body].joint;
+            let mass: f64 = (0..j.kind.nv().min(3))
+                .filter(|&k| act.gear[k] != 0.0)
+                .map(|k| dof_m0[j.idx_v + k] / (act.gear[k] * act.gear[k]))
+                .sum();
+            if let ActuatorKind::Position { kp, kv } = &mut act.kind {
+                *kv = ratio * 2.0 * (*kp * mass).sqrt();
+                if !kv.is_finite() {
+                    return Err(ModelError::Invalid(format!(
+                        "position actuator '{}': the damping from dampratio is not finite",
+                        clip(&act.name)
+                    )));
+                }
+            }
         }
         let total_mass = self.bodies.iter().map(|b| b.inertia.mass).sum::<f64>() - self.bodies[0].inertia.mass;
         for (i, b) in self.bodies.iter().enumerate() {
@@ -453,6 +665,10 @@ impl ModelBuilder {
             dof_damping,
             subtree_end,
             total_mass,
+            dof_m0,
+            equalities: self.equalities,
+            tendons: self.tendons,
+            warnings: self.warnings,
         })
     }
 }

@@ -113,6 +113,15 @@ pub struct Joint {
     pub armature: f64,
     /// Hinge reference angle: the angle at which the body has its MJCF pose (MuJoCo's `ref`).
     pub reference: f64,
+    /// Joint spring (hinge only, N·m/rad): τ = stiffness · (springref − q). 0 = none.
+    pub stiffness: f64,
+    /// The spring's rest angle (rad, MuJoCo's `springref`).
+    pub springref: f64,
+    /// Dry friction (N·m) per degree of freedom (MuJoCo's `frictionloss`). 0 = none.
+    pub frictionloss: f64,
+    /// Bounds on the total actuator force on each of its degrees of freedom
+    /// (MuJoCo's `actuatorfrcrange`), `None` if unbounded.
+    pub actuator_force_range: Option<(f64, f64)>,
 }
 
 impl JointKind {

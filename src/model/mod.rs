@@ -14,7 +14,7 @@ mod config;
 mod data;
 mod joint;
 
-pub use builder::{BodySpec, JointSpec, ModelBuilder, RESERVED_IN_BODY_NAMES, RESERVED_IN_JOINT_NAMES};
+pub use builder::{BodySpec, JointSpec, ModelBuilder, ServoDamping, RESERVED_IN_BODY_NAMES, RESERVED_IN_JOINT_NAMES};
 pub use config::MujocoConversion;
 pub use data::Data;
 pub(crate) use data::{BallSolve, FreeSolve, HingeSolve};
@@ -67,10 +67,21 @@ pub struct Geom {
     pub rgba: [f32; 4],
 }
 
-/// A motor acting on one joint: generalized force `gear · ctrl` on its degrees of freedom.
+/// How an actuator turns its (clamped) control into a force (MuJoCo's gain and bias).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ActuatorKind {
+    /// `<motor>`: force = ctrl.
+    Motor,
+    /// `<position>`, a servo: force = kp·(ctrl − gear·q) − kv·gear·q̇ (hinge joints).
+    Position { kp: f64, kv: f64 },
+}
+
+/// An actuator acting on one joint: generalized force `gear · force` on its degrees of freedom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Actuator {
     pub name: String,
+    /// Motor (force = ctrl) or position servo.
+    pub kind: ActuatorKind,
     /// Index of the body whose joint is driven.
     pub body: usize,
     /// Gear per degree of freedom of the joint (1 for hinges, 3 for ball joints).
@@ -80,6 +91,36 @@ pub struct Actuator {
     /// Limits on the actuator force before the gear (MuJoCo's `forcerange`; for a
     /// motor that is the clamped control itself), `None` if unlimited.
     pub force_range: Option<(f64, f64)>,
+}
+
+/// What an equality constraint ties together.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EqualityKind {
+    /// MuJoCo's joint coupling: q₁ − q₁⁰ = Σₖ cₖ (q₂ − q₂⁰)ᵏ (k = 0..4), or
+    /// q₁ = q₁⁰ + c₀ without a second joint. Joints are given as the bodies that carry them (hinges).
+    Joint { joint1: usize, joint2: Option<usize>, polycoef: [f64; 5] },
+    /// Read but not simulated (weld, connect, tendon, flex, ...): its MJCF element and what it names.
+    NotSimulated { element: String, description: String },
+}
+
+/// An `<equality>` constraint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equality {
+    pub name: String,
+    pub kind: EqualityKind,
+    /// MuJoCo's `active`: an inactive constraint has no effect.
+    pub active: bool,
+    /// MuJoCo's `solref` (time constant s, damping ratio): the simulator's coupling spring uses them.
+    pub solref: (f64, f64),
+}
+
+/// A fixed tendon: length L = Σ coef·q over hinge joints (given as the bodies that carry them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FixedTendon {
+    pub name: String,
+    pub joints: Vec<(usize, f64)>,
+    /// Length limits, `None` if unlimited.
+    pub range: Option<(f64, f64)>,
 }
 
 /// The immutable model. Build it with [`ModelBuilder`] or [`crate::mjcf::load_str`].
@@ -113,6 +154,14 @@ pub struct Model {
     pub subtree_end: Vec<usize>,
     /// Sum of all body masses (kg).
     pub total_mass: f64,
+    /// Per-dof diagonal of the mass matrix at qpos0, armature included (MuJoCo's `dof_M0`).
+    pub dof_m0: Vec<f64>,
+    /// Equality constraints (joint couplings are simulated, the others only kept).
+    pub equalities: Vec<Equality>,
+    /// Fixed tendons (their length limits are simulated).
+    pub tendons: Vec<FixedTendon>,
+    /// What the file asked for that is read but not simulated, one sentence each.
+    pub warnings: Vec<String>,
 }
 
 impl Model {

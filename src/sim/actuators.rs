@@ -1,4 +1,4 @@
-//! Motor torques: zero-order hold of the controller's command, saturated at the actuator limits.
+//! Actuator forces: zero-order hold of the command, saturated at the actuator limits.
 //!
 //! The command is one value per actuator (MuJoCo's `ctrl`), in the order of
 //! `model.actuators`. As MuJoCo's `motor`: the command is clamped to
@@ -7,23 +7,46 @@
 //! freedom. For `models/humanoid26.xml` (gear 1, actuator i on dof 6 + i, no
 //! force ranges) the command is the joint torque τ[6 + i] in N·m, and it
 //! saturates at the `ctrlrange`.
+//!
+//! A position servo (MuJoCo's `<position>`, hinges only) turns the clamped
+//! command u, a target angle times the gear, into the actuator force
+//! f = kp·(u − gear·q) − kv·gear·q̇ (MuJoCo's gain kp and bias [0, −kp, −kv]),
+//! then clamped to `force_range`, applied as gear·f. Its stability with the
+//! explicit force evaluation needs ω·Δt < 2 with ω = gear·√(kp/M), M the
+//! joint's inertia; G1's kp = 500 on its lightest joint (the wrist, M ≈ 0.01
+//! kg·m² with armature) gives ω·Δt ≈ 0.1 at Δt = 0.5 ms.
+//!
+//! After every actuator has added its force, the generalized force of each
+//! degree of freedom whose joint has an `actuatorfrcrange` is clamped to it
+//! (MuJoCo's `qfrc_actuator` clamp).
 
 use crate::error::{InputError, SimError};
-use crate::model::Model;
+use crate::model::{ActuatorKind, Model};
 
 #[derive(Clone, Copy, Debug)]
 struct Slot {
     dof: usize,
+    /// Index of the joint's (first) coordinate in q.
+    coord: usize,
     ndof: usize,
     gear: [f64; 3],
     ctrl: (f64, f64),
     force: (f64, f64),
+    kind: ActuatorKind,
+}
+
+/// A degree of freedom whose total actuator force is bounded.
+#[derive(Clone, Copy, Debug)]
+struct Clamp {
+    dof: usize,
+    range: (f64, f64),
 }
 
 /// The actuators of a model, flattened for the step loop.
 #[derive(Clone, Debug)]
 pub(crate) struct Actuators {
     slots: Vec<Slot>,
+    clamps: Vec<Clamp>,
 }
 
 impl Actuators {
@@ -36,14 +59,21 @@ impl Actuators {
                 let j = &model.bodies[a.body].joint;
                 Slot {
                     dof: j.idx_v,
+                    coord: j.idx_q,
                     ndof: j.kind.nv().min(3),
                     gear: a.gear,
                     ctrl: a.ctrl_range.unwrap_or(unbounded),
                     force: a.force_range.unwrap_or(unbounded),
+                    kind: a.kind,
                 }
             })
             .collect();
-        Actuators { slots }
+        let clamps = model.bodies[1..]
+            .iter()
+            .filter_map(|b| b.joint.actuator_force_range.map(|r| (b, r)))
+            .flat_map(|(b, range)| (0..b.joint.kind.nv()).map(move |k| Clamp { dof: b.joint.idx_v + k, range }))
+            .collect();
+        Actuators { slots, clamps }
     }
 
     pub fn len(&self) -> usize {
@@ -61,20 +91,38 @@ impl Actuators {
         })
     }
 
-    /// Adds the saturated generalized forces into `tau` (nv) and writes each actuator's
-    /// applied force into `applied`. Returns how many actuators saturated.
-    pub fn apply(&self, ctrl: &[f64], tau: &mut [f64], applied: &mut [f64]) -> usize {
+    /// Adds the saturated generalized forces into `tau` (nv; zero on entry
+    /// for the joint force clamps to see the actuators' sum alone) and writes
+    /// each actuator's applied force into `applied`. `q`, `v` are the state
+    /// (for the servos). Returns how many actuators saturated.
+    pub fn apply(&self, ctrl: &[f64], q: &[f64], v: &[f64], tau: &mut [f64], applied: &mut [f64]) -> usize {
         let mut saturated = 0;
         for (k, s) in self.slots.iter().enumerate() {
             let u = ctrl[k].clamp(s.ctrl.0, s.ctrl.1);
-            let f = u.clamp(s.force.0, s.force.1);
-            if f != ctrl[k] {
-                saturated += 1;
-            }
+            let f = match s.kind {
+                ActuatorKind::Motor => {
+                    let f = u.clamp(s.force.0, s.force.1);
+                    if f != ctrl[k] {
+                        saturated += 1;
+                    }
+                    f
+                }
+                ActuatorKind::Position { kp, kv } => {
+                    let raw = kp * (u - s.gear[0] * q[s.coord]) - kv * s.gear[0] * v[s.dof];
+                    let f = raw.clamp(s.force.0, s.force.1);
+                    if f != raw || u != ctrl[k] {
+                        saturated += 1;
+                    }
+                    f
+                }
+            };
             applied[k] = f;
             for d in 0..s.ndof {
                 tau[s.dof + d] += s.gear[d] * f;
             }
+        }
+        for c in &self.clamps {
+            tau[c.dof] = tau[c.dof].clamp(c.range.0, c.range.1);
         }
         saturated
     }

@@ -8,7 +8,7 @@
 //! `spatial` only; the controller never sees the terrain or the contact forces.
 //!
 //! ```text
-//! ctrl (nu, held) ─► saturate ─► τ = Bᵀ·f_act − D·v + τ_limits
+//! ctrl (nu, held) ─► saturate ─► τ = Bᵀ·f_act − D·v + τ_limits + τ_passive
 //! (q, v) ─► kinematics ─► contact points vs terrain ─► body wrenches (+ pushes)
 //!        ─► ABA ─► v̇ ─► v⁺ = v + Δt·v̇ ─► q⁺ = q ⊕ Δt·v⁺
 //! ```
@@ -22,6 +22,12 @@
 //! drives dof 6 + i with gear 1, so `ctrl = τ[6..26]`, the joint torques in N·m,
 //! saturating at the `ctrlrange`. A NaN or infinite entry, or a wrong length,
 //! is an error and the state is left unchanged.
+//!
+//! Position servos, per-joint actuator force bounds (`sim/actuators.rs`),
+//! joint springs, friction loss, joint couplings and fixed-tendon limits
+//! (`sim/passive.rs`, each with its law and stability bound) come from the
+//! model when the file has them; welds, connects and tendon forces other
+//! than limits are not simulated (the model's `warnings` say so).
 //!
 //! # Integrator
 //!
@@ -116,6 +122,7 @@ mod actuators;
 mod contact;
 mod limits;
 mod output;
+mod passive;
 mod push;
 mod settings;
 mod simulator;

@@ -3,6 +3,7 @@
 use super::actuators::Actuators;
 use super::contact::{build_points, cap_damping, Anchor, BodyGroup, ContactKind, ContactPass, ContactPoint};
 use super::limits::JointLimits;
+use super::passive::Passive;
 use super::output::{SimStatus, StepOutput};
 use super::push::{Push, MAX_PUSHES};
 use super::settings::SimSettings;
@@ -42,6 +43,7 @@ pub struct Simulator {
     anchors: Vec<Anchor>,
     actuators: Actuators,
     limits: JointLimits,
+    passive: Passive,
     pushes: Vec<Push>,
     fallen_latch: bool,
     // Step buffers.
@@ -100,6 +102,7 @@ impl Simulator {
         let v = vec![0.0; model.nv];
         let actuators = Actuators::new(&model);
         let limits = JointLimits::new(&model, &settings.joint_limits);
+        let passive = Passive::new(&model, settings.timestep, &settings.joint_limits);
         Ok(Simulator {
             bound: terrain.height_bound(),
             data: Data::new(&model),
@@ -115,6 +118,7 @@ impl Simulator {
             groups,
             actuators,
             limits,
+            passive,
             pushes: Vec::with_capacity(MAX_PUSHES),
             fallen_latch: false,
             tau: vec![0.0; model.nv],
@@ -297,11 +301,15 @@ impl Simulator {
         self.tau.iter_mut().for_each(|x| *x = 0.0);
         self.output.saturated_actuators = self
             .actuators
-            .apply(ctrl, &mut self.tau, &mut self.output.actuator_force);
+            .apply(ctrl, &self.q, &self.v, &mut self.tau, &mut self.output.actuator_force);
         for (t, (b, v)) in self.tau.iter_mut().zip(model.dof_damping.iter().zip(&self.v)) {
             *t -= b * v;
         }
         self.output.joints_at_limit = self.limits.apply(&self.q, &self.v, &mut self.tau);
+        if !self.passive.is_empty() {
+            // Springs, friction loss, joint couplings, tendon limits (src/sim/passive.rs).
+            self.output.joints_at_limit += self.passive.apply(&self.q, &self.v, &mut self.tau);
+        }
 
         // Kinematics at (q, v), then contacts and pushes as body wrenches.
         aba_kinematics(model, &mut self.data, &self.q, &self.v);

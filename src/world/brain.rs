@@ -255,6 +255,13 @@ pub(super) fn make_brain(model: &Model, settings: &WorldSettings, q: &[f64], t: 
             model.nu()
         )));
     }
+    if let Some(a) = model.actuators.iter().find(|a| a.kind != crate::model::ActuatorKind::Motor) {
+        return Err(invalid(format!(
+            "the controller commands joint torques, but actuator '{}' of model '{}' is a position servo \
+             (its command is a target angle); use a model with <motor> actuators, or run with the controller off",
+            a.name, model.name
+        )));
+    }
     let mut b = PtscBrain::new(model, settings)?;
     let v = vec![0.0; model.nv];
     b.start(model, Behavior::Balance, q, &v, t)?;

@@ -9,3 +9,4 @@ mod dynamics_identities;
 mod dynamics_no_alloc;
 mod mjcf_hostile;
 mod mjcf_loader;
+mod mjcf_robots;

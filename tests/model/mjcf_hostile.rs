@@ -312,9 +312,9 @@ fn huge_orientation_components_are_normalized_without_overflow() {
     // Tiny ones are still "zero", as MuJoCo's mjEPS has it.
     let e = load_str(&body_with(r#"<joint/><geom size="0.1" quat="1e-8 0 0 0"/>"#), "q.xml").unwrap_err();
     assert!(e.to_string().contains("the quaternion is zero"), "{e}");
-    // A huge hinge axis is not a unit vector, and the suggestion is its direction.
-    let e = load_str(&body_with(r#"<joint axis="0 1e300 0"/><geom size="0.1"/>"#), "q.xml").unwrap_err();
-    assert!(e.to_string().contains("did you mean axis=\"0 1 0\""), "{e}");
+    // A huge hinge axis is normalized to its direction (as MuJoCo does), without overflow.
+    let m = load_str(&body_with(r#"<joint axis="0 1e300 0"/><geom size="0.1"/>"#), "q.xml").unwrap();
+    assert_eq!(m.bodies[1].joint.kind, ptsc::model::JointKind::Hinge { axis: nalgebra::Vector3::new(0.0, 1.0, 0.0) });
 }
 
 // ---------------------------------------------------------------- generated names

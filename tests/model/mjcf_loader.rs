@@ -323,8 +323,8 @@ fn default_errors_name_the_class() {
     assert_mjcf_error(xml, "<default class=\"a\"/></default>", "default", &["'a'", "twice"]);
     let xml = "<mujoco><default>\n<joint damping=\"-1\"/></default><worldbody><body>\n<joint/><geom size=\"1\"/></body></worldbody></mujoco>";
     assert_mjcf_error(xml, "damping=", "joint", &["'damping'", "main", "negative"]);
-    let xml = "<mujoco><default>\n<position kp=\"1\"/></default></mujoco>";
-    assert_mjcf_error(xml, "<position", "position", &["not supported"]);
+    let xml = "<mujoco><default>\n<velocity kv=\"1\"/></default></mujoco>";
+    assert_mjcf_error(xml, "<velocity", "velocity", &["not supported"]);
     let xml = "<mujoco><worldbody><body name=\"b\" \n childclass=\"x\"><geom size=\"1\"/></body></worldbody></mujoco>";
     assert_mjcf_error(xml, "childclass", "body", &["'childclass'", "'x'"]);
 }
@@ -579,8 +579,8 @@ fn motor_errors() {
     assert_mjcf_error(&xml, "gear=", "motor", &["'gear'", "hinge"]);
     let xml = format!("<mujoco>{body}<actuator>\n<motor joint=\"j\" ctrlrange=\"1 -1\"/></actuator></mujoco>");
     assert_mjcf_error(&xml, "ctrlrange=", "motor", &["'ctrlrange'"]);
-    let xml = format!("<mujoco>{body}<actuator>\n<position joint=\"j\"/></actuator></mujoco>");
-    assert_mjcf_error(&xml, "<position", "position", &["not supported"]);
+    let xml = format!("<mujoco>{body}<actuator>\n<velocity joint=\"j\"/></actuator></mujoco>");
+    assert_mjcf_error(&xml, "<velocity", "velocity", &["not supported"]);
     let xml = format!("<mujoco>{body}<actuator>\n<motor tendon=\"t\"/></actuator></mujoco>");
     assert_mjcf_error(&xml, "tendon=", "motor", &["'tendon'"]);
     let xml = format!(
@@ -605,10 +605,10 @@ fn malformed_xml_is_an_xml_error() {
 
 #[test]
 fn unknown_element_is_named_with_its_line() {
-    let xml = "<mujoco>\n<worldbody>\n<body name=\"b\">\n  <frame/>\n</body></worldbody></mujoco>";
-    assert_mjcf_error(xml, "<frame", "frame", &["not supported"]);
-    let xml = "<mujoco>\n<tendon/></mujoco>";
-    assert_mjcf_error(xml, "<tendon", "tendon", &["not supported"]);
+    let xml = "<mujoco>\n<worldbody>\n<body name=\"b\">\n  <replicate/>\n</body></worldbody></mujoco>";
+    assert_mjcf_error(xml, "<replicate", "replicate", &["not supported"]);
+    let xml = "<mujoco>\n<deformable/></mujoco>";
+    assert_mjcf_error(xml, "<deformable", "deformable", &["not supported"]);
     let xml = "<robot/>";
     assert_mjcf_error(xml, "<robot", "robot", &["<mujoco>"]);
 }
@@ -617,8 +617,8 @@ fn unknown_element_is_named_with_its_line() {
 fn unknown_attribute_is_named_with_its_line() {
     let xml = "<mujoco><worldbody><body name=\"b\">\n<joint name=\"j\"\n   springiness=\"1\"/><geom size=\"1\"/></body></worldbody></mujoco>";
     assert_mjcf_error(xml, "springiness", "joint", &["'springiness'"]);
-    let xml = "<mujoco><worldbody><body name=\"b\">\n<joint name=\"j\" stiffness=\"10\"/><geom size=\"1\"/></body></worldbody></mujoco>";
-    assert_mjcf_error(xml, "stiffness", "joint", &["'stiffness'", "not supported"]);
+    let xml = "<mujoco><worldbody><body name=\"b\">\n<joint name=\"j\" type=\"ball\" stiffness=\"10\"/><geom size=\"1\"/></body></worldbody></mujoco>";
+    assert_mjcf_error(xml, "stiffness", "joint", &["'stiffness'", "hinge joints only"]);
 }
 
 #[test]
@@ -644,12 +644,15 @@ fn ignored_attributes_and_sections_are_accepted() {
 }
 
 #[test]
-fn non_unit_axis_is_rejected_with_the_normalized_axis() {
+fn non_unit_axis_is_normalized_as_mujoco_does() {
+    // MuJoCo normalizes any nonzero hinge axis silently (dm_control's humanoid has axis="2 1 1").
     let xml = "<mujoco><worldbody><body name=\"b\"><geom size=\"1\"/>\n<joint name=\"j\" axis=\"0 0 2\"/></body></worldbody></mujoco>";
-    assert_mjcf_error(xml, "axis=", "joint", &["'axis'", "axis=\"0 0 1\""]);
+    assert_eq!(hinge_axis(&load(xml), "j"), nalgebra::Vector3::new(0.0, 0.0, 1.0));
+    let xml = "<mujoco><worldbody><body name=\"b\"><geom size=\"1\"/>\n<joint name=\"j\" axis=\"2 1 1\"/></body></worldbody></mujoco>";
+    let a = hinge_axis(&load(xml), "j");
+    assert!((a - nalgebra::Vector3::new(2.0, 1.0, 1.0) / 6f64.sqrt()).amax() < 1e-15, "{a}");
     let xml = "<mujoco><worldbody><body name=\"b\"><geom size=\"1\"/>\n<joint name=\"j\" axis=\"0 0 0\"/></body></worldbody></mujoco>";
     assert_mjcf_error(xml, "axis=", "joint", &["'axis'", "zero"]);
-    // Within the tolerance the axis is normalized.
     let xml = r#"<mujoco><worldbody><body name="b"><geom size="1"/><joint name="j" axis="0 0.6 0.8001"/></body></worldbody></mujoco>"#;
     let m = load(xml);
     assert!((hinge_axis(&m, "j").norm() - 1.0).abs() < 1e-15);

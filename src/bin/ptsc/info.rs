@@ -1,4 +1,4 @@
-use ptsc::model::{JointKind, Model};
+use ptsc::model::{ActuatorKind, EqualityKind, JointKind, Model};
 use std::path::Path;
 
 pub fn run(path: &Path) -> Result<(), Box<dyn std::error::Error>> {
@@ -7,12 +7,25 @@ pub fn run(path: &Path) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+fn range_text(range: Option<(f64, f64)>, unit: &str) -> String {
+    range.map(|(lo, hi)| format!("[{lo:.4}, {hi:.4}]{unit}")).unwrap_or_else(|| "unlimited".into())
+}
+
+fn joint_name(model: &Model, body: usize) -> &str {
+    let j = &model.bodies[body].joint;
+    if j.name.is_empty() {
+        &model.bodies[body].name
+    } else {
+        &j.name
+    }
+}
+
 fn describe(model: &Model) -> String {
     use std::fmt::Write;
     let mut s = String::new();
     let _ = writeln!(s, "model '{}': nq = {}, nv = {}, nu = {}, bodies = {} (plus world)", model.name, model.nq, model.nv, model.nu(), model.nbodies() - 1);
     let _ = writeln!(s, "total mass {:.3} kg, gravity {:?} m/s², timestep {} s", model.total_mass, model.gravity.as_slice(), model.timestep);
-    let _ = writeln!(s, "\ntree (body  joint[kind, dofs]  mass):");
+    let _ = writeln!(s, "\ntree (body  joint[kind, dofs]  range  passive  mass):");
     for i in 1..model.nbodies() {
         let mut depth = 0;
         let mut p = model.bodies[i].parent;
@@ -21,36 +34,107 @@ fn describe(model: &Model) -> String {
             p = model.bodies[p].parent;
         }
         let b = &model.bodies[i];
-        let kind = match b.joint.kind {
+        let j = &b.joint;
+        let kind = match j.kind {
             JointKind::Free => "free".to_string(),
             JointKind::Ball => "ball".to_string(),
             JointKind::Hinge { axis } => format!("hinge {:.3} {:.3} {:.3}", axis.x, axis.y, axis.z),
         };
-        let range = b.joint.range.map(|(lo, hi)| format!(" range [{:.1}°, {:.1}°]", lo.to_degrees(), hi.to_degrees())).unwrap_or_default();
+        let range = j.range.map(|(lo, hi)| format!(" range [{:.1}°, {:.1}°]", lo.to_degrees(), hi.to_degrees())).unwrap_or_default();
+        let mut passive = String::new();
+        if j.damping != 0.0 {
+            let _ = write!(passive, " damping {}", j.damping);
+        }
+        if j.armature != 0.0 {
+            let _ = write!(passive, " armature {}", j.armature);
+        }
+        if j.stiffness != 0.0 {
+            let _ = write!(passive, " stiffness {} (springref {:.1}°)", j.stiffness, j.springref.to_degrees());
+        }
+        if j.frictionloss != 0.0 {
+            let _ = write!(passive, " frictionloss {}", j.frictionloss);
+        }
+        if let Some(r) = j.actuator_force_range {
+            let _ = write!(passive, " actuator force {}", range_text(Some(r), " N·m"));
+        }
         let _ = writeln!(
             s,
-            "{:indent$}{}  {}[{}, v{}..{}]{}  {:.3} kg",
+            "{:indent$}{}  {}[{}, v{}..{}]{}{}  {:.3} kg",
             "",
             b.name,
-            b.joint.name,
+            j.name,
             kind,
-            b.joint.idx_v,
-            b.joint.idx_v + b.joint.kind.nv(),
+            j.idx_v,
+            j.idx_v + j.kind.nv(),
             range,
+            passive,
             b.inertia.mass,
             indent = 2 * depth + 2
         );
     }
-    let _ = writeln!(s, "\nactuators (name  joint  gear  limit):");
+    let _ = writeln!(s, "\nactuators (name  type  joint  gear  ctrl range  force limit):");
     for a in &model.actuators {
-        let b = &model.bodies[a.body];
-        let limit = a
-            .force_range
-            .or(a.ctrl_range.map(|(lo, hi)| (lo * a.gear[0].abs().max(a.gear[1].abs()).max(a.gear[2].abs()), hi * a.gear[0].abs().max(a.gear[1].abs()).max(a.gear[2].abs()))))
-            .map(|(lo, hi)| format!("[{lo:.0}, {hi:.0}] N·m"))
-            .unwrap_or_else(|| "unlimited".into());
-        let _ = writeln!(s, "  {}  {}  {:?}  {}", a.name, b.joint.name, a.gear, limit);
+        let gear = a.gear[0].abs().max(a.gear[1].abs()).max(a.gear[2].abs());
+        let (kind, limit) = match a.kind {
+            ActuatorKind::Motor => (
+                "motor".to_string(),
+                a.force_range
+                    .or(a.ctrl_range.map(|(lo, hi)| (lo * gear, hi * gear)))
+                    .map(|(lo, hi)| format!("[{lo:.0}, {hi:.0}] N·m"))
+                    .unwrap_or_else(|| "unlimited".into()),
+            ),
+            ActuatorKind::Position { kp, kv } => (
+                format!("position kp {kp} kv {kv:.4}"),
+                a.force_range.map(|(lo, hi)| format!("[{lo:.0}, {hi:.0}] N·m")).unwrap_or_else(|| "unlimited".into()),
+            ),
+        };
+        let _ = writeln!(
+            s,
+            "  {}  {}  {}  {:?}  {}  {}",
+            a.name,
+            kind,
+            joint_name(model, a.body),
+            a.gear,
+            range_text(a.ctrl_range, ""),
+            limit
+        );
+    }
+    if !model.equalities.is_empty() {
+        let _ = writeln!(s, "\nequality constraints:");
+        for e in &model.equalities {
+            let active = if e.active { "" } else { " (inactive)" };
+            match &e.kind {
+                EqualityKind::Joint { joint1, joint2, polycoef } => {
+                    let second = joint2.map(|b| joint_name(model, b).to_string()).unwrap_or_else(|| "-".into());
+                    let _ = writeln!(
+                        s,
+                        "  '{}' joint coupling {} = poly({}), polycoef {:?}, solref {:?}{active}  simulated",
+                        e.name,
+                        joint_name(model, *joint1),
+                        second,
+                        polycoef,
+                        e.solref
+                    );
+                }
+                EqualityKind::NotSimulated { element, description } => {
+                    let _ = writeln!(s, "  '{}' {element} {description}{active}  NOT simulated", e.name);
+                }
+            }
+        }
+    }
+    if !model.tendons.is_empty() {
+        let _ = writeln!(s, "\nfixed tendons (name  joints  length range):");
+        for t in &model.tendons {
+            let joints: Vec<String> = t.joints.iter().map(|(b, c)| format!("{c}·{}", joint_name(model, *b))).collect();
+            let _ = writeln!(s, "  {}  {}  {}", t.name, joints.join(" + "), range_text(t.range, ""));
+        }
     }
     let _ = writeln!(s, "\nsites: {}", model.sites.iter().map(|x| x.name.as_str()).collect::<Vec<_>>().join(", "));
+    if !model.warnings.is_empty() {
+        let _ = writeln!(s, "\nwarnings (read but not simulated):");
+        for w in &model.warnings {
+            let _ = writeln!(s, "  - {w}");
+        }
+    }
     s
 }

@@ -1,0 +1,450 @@
+//! The MJCF features of published robot files (Menagerie's G1, H1, OP3,
+//! Talos; dm_control's humanoid): each alone, together, their simulated
+//! effects, every problem of a file reported at once, and the published
+//! files themselves (models/third_party/) loaded unchanged.
+
+use nalgebra::Vector3;
+use ptsc::error::{ModelError, MAX_REPORTED_PROBLEMS};
+use ptsc::mjcf::{load_file, load_str};
+use ptsc::model::{ActuatorKind, EqualityKind, JointKind, Model};
+use ptsc::sim::{SimSettings, Simulator, Terrain};
+use std::path::PathBuf;
+
+fn load(xml: &str) -> Model {
+    load_str(xml, "robot.xml").unwrap_or_else(|e| panic!("{e}\n{xml}"))
+}
+
+fn err(xml: &str) -> ModelError {
+    match load_str(xml, "robot.xml") {
+        Ok(_) => panic!("expected an error for\n{xml}"),
+        Err(e) => e,
+    }
+}
+
+fn fixture(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+fn joint<'m>(m: &'m Model, name: &str) -> &'m ptsc::model::Joint {
+    &m.bodies[m.joint_body(name).unwrap()].joint
+}
+
+/// A body hanging from the world on one hinge, 5 m up (no ground contact).
+fn pendulum(joint_attrs: &str, extra: &str) -> String {
+    format!(
+        r#"<mujoco><compiler angle="radian"/><worldbody><body name="b" pos="0 0 5">
+        <joint name="j" axis="0 1 0" {joint_attrs}/>
+        <inertial pos="0 0 -0.5" mass="1" diaginertia="0.01 0.01 0.01"/></body></worldbody>{extra}</mujoco>"#
+    )
+}
+
+fn simulator(m: Model) -> Simulator {
+    Simulator::new(m, SimSettings::default(), Terrain::flat()).unwrap()
+}
+
+/// Runs `seconds` with a constant command; returns q and v.
+fn run(sim: &mut Simulator, ctrl: &[f64], seconds: f64) -> (Vec<f64>, Vec<f64>) {
+    let steps = (seconds / sim.timestep()).round() as usize;
+    for _ in 0..steps {
+        sim.step(ctrl).unwrap();
+    }
+    (sim.q().to_vec(), sim.v().to_vec())
+}
+
+// ---------------------------------------------------------------- meshes and assets
+
+const MESH_ASSETS: &str = r#"<compiler meshdir="assets"/>
+  <asset><mesh file="torso.stl"/><mesh name="hull" file="sub/hull.obj"/><material name="m" rgba="1 0 0 1"/>
+  <texture name="t" type="2d" builtin="checker" width="8" height="8"/></asset>"#;
+
+#[test]
+fn mesh_geoms_are_accepted_when_an_inertial_gives_the_mass() {
+    let xml = format!(
+        r#"<mujoco>{MESH_ASSETS}<default><default class="visual"><geom type="mesh" group="2" density="0"/></default></default>
+        <worldbody><body name="b"><freejoint/>
+        <inertial pos="0 0 0" mass="2" diaginertia="0.1 0.1 0.1"/>
+        <geom class="visual" mesh="torso"/><geom type="mesh" mesh="hull" material="m"/><geom size="0.1"/>
+        </body></worldbody></mujoco>"#
+    );
+    let m = load(&xml);
+    assert_eq!(m.total_mass, 2.0);
+    // Mesh geoms are not kept (no shape to draw, no contact points); the sphere is.
+    assert_eq!(m.geoms.len(), 1);
+    assert!(m.warnings.iter().any(|w| w.contains("2 mesh geom")), "{:?}", m.warnings);
+}
+
+#[test]
+fn a_mesh_geom_that_would_define_mass_is_an_error_naming_its_file() {
+    // No <inertial>: under inertiafromgeom="auto" the geoms give the mass, and a mesh's needs its file.
+    let xml = format!(
+        r#"<mujoco>{MESH_ASSETS}<worldbody><body name="b"><joint/>
+        <geom type="mesh" mesh="torso"/></body></worldbody></mujoco>"#
+    );
+    let e = err(&xml).to_string();
+    assert!(e.contains("robot.xml:4: <geom>"), "{e}");
+    assert!(e.contains("mesh 'torso'") && e.contains("assets/torso.stl") && e.contains("not found"), "{e}");
+    assert!(e.contains("<inertial>"), "the fix is named: {e}");
+    // Zero mass, a group outside inertiagrouprange, or inertiafromgeom="false": nothing to compute.
+    for (geom, compiler) in [
+        (r#"<geom type="mesh" mesh="torso" density="0"/><geom size="0.1"/>"#, ""),
+        (r#"<geom mesh="torso" mass="0"/><geom size="0.1"/>"#, ""),
+        (r#"<geom type="mesh" mesh="torso" group="4"/><geom size="0.1"/>"#, r#"<compiler inertiagrouprange="0 3"/>"#),
+    ] {
+        let xml = format!(r#"<mujoco>{MESH_ASSETS}{compiler}<worldbody><body name="b"><joint/>{geom}</body></worldbody></mujoco>"#);
+        let m = load(&xml);
+        assert!((m.total_mass - 1000.0 * 4.0 / 3.0 * std::f64::consts::PI * 1e-3).abs() < 1e-9, "{geom}");
+    }
+    // inertiafromgeom="true" overrides an <inertial>: the mesh counts again.
+    let xml = format!(
+        r#"<mujoco>{MESH_ASSETS}<compiler inertiafromgeom="true"/><worldbody><body name="b"><joint/>
+        <inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/><geom type="mesh" mesh="hull"/></body></worldbody></mujoco>"#
+    );
+    assert!(err(&xml).to_string().contains("sub/hull.obj"));
+}
+
+#[test]
+fn mesh_errors() {
+    let body = |geom: &str| {
+        format!(
+            r#"<mujoco>{MESH_ASSETS}<worldbody><body name="b"><joint/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
+            {geom}</body></worldbody></mujoco>"#
+        )
+    };
+    assert!(err(&body(r#"<geom type="mesh" mesh="nope"/>"#)).to_string().contains("unknown mesh 'nope'"));
+    assert!(err(&body(r#"<geom type="mesh"/>"#)).to_string().contains("needs a 'mesh'"));
+    assert!(err(&body(r#"<geom type="box" size="1 1 1" mesh="torso"/>"#)).to_string().contains("fitting"));
+    let xml = r#"<mujoco><asset><mesh file="a.stl"/><mesh file="b/a.obj"/></asset></mujoco>"#;
+    assert!(err(xml).to_string().contains("duplicate mesh name 'a'"));
+    let xml = r#"<mujoco><asset><model name="x" file="x.xml"/></asset></mujoco>"#;
+    assert!(err(xml).to_string().contains("not supported inside <asset>"));
+}
+
+// ---------------------------------------------------------------- joints
+
+#[test]
+fn joint_friction_springs_and_actuator_force_ranges_are_stored() {
+    let xml = r#"<mujoco><default><joint frictionloss="0.3" armature="0.01"/></default>
+      <worldbody><body name="b"><freejoint/><geom size="0.1"/>
+        <body name="c"><joint name="j" axis="0 1 0" stiffness="10" springref="30" range="-90 90"
+          actuatorfrcrange="-88 88"/><geom size="0.1"/>
+          <body name="d"><joint name="k" actuatorfrcrange="-5 5" actuatorfrclimited="false"/><geom size="0.1"/></body>
+        </body></body></worldbody></mujoco>"#;
+    let m = load(xml);
+    let j = joint(&m, "j");
+    assert_eq!((j.frictionloss, j.stiffness, j.armature), (0.3, 10.0, 0.01));
+    assert!((j.springref - 30f64.to_radians()).abs() < 1e-15, "springref is an angle in the compiler's unit");
+    assert_eq!(j.actuator_force_range, Some((-88.0, 88.0)));
+    assert_eq!(joint(&m, "k").actuator_force_range, None);
+    // A <freejoint> takes no defaults (MuJoCo): no friction on the floating base.
+    assert_eq!(m.bodies[1].joint.frictionloss, 0.0);
+    // dof_M0: the diagonal of the mass matrix at qpos0, armature included.
+    assert!(m.dof_m0.iter().all(|x| *x > 0.0) && m.dof_m0.len() == m.nv);
+    for (attrs, words) in [
+        (r#"frictionloss="-1""#, &["'frictionloss'", "negative"][..]),
+        (r#"stiffness="-1""#, &["'stiffness'", "negative"]),
+        (r#"type="ball" stiffness="1""#, &["'stiffness'", "hinge joints only"]),
+        (r#"actuatorfrcrange="5 -5""#, &["'actuatorfrcrange'", "lower limit"]),
+        (r#"actuatorgravcomp="true""#, &["'actuatorgravcomp'"]),
+    ] {
+        let e = err(&pendulum(attrs, "")).to_string();
+        assert!(words.iter().all(|w| e.contains(w)), "{attrs}: {e}");
+    }
+}
+
+#[test]
+fn joint_spring_oscillates_about_springref_and_friction_loss_stops_a_joint() {
+    // No gravity: a free pendulum with a spring, period 2π·√(I/k).
+    let spring = pendulum(r#"stiffness="2.6" springref="0.5""#, r#"<option gravity="0 0 0"/>"#);
+    let mut sim = simulator(load(&spring));
+    let inertia = 0.01 + 0.25; // about the hinge
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for _ in 0..8000 {
+        sim.step(&[]).unwrap();
+        lo = lo.min(sim.q()[0]);
+        hi = hi.max(sim.q()[0]);
+    }
+    assert!((lo - 0.0).abs() < 1e-3 && (hi - 1.0).abs() < 1e-3, "swings 0 ↔ 1 about 0.5: [{lo}, {hi}]");
+    let _ = inertia;
+    // Friction loss: a spinning joint stops within F·t ≈ I·ω, and stays (gravity off).
+    let xml = pendulum(r#"frictionloss="0.5""#, r#"<option gravity="0 0 0"/>"#);
+    let mut sim = simulator(load(&xml));
+    sim.set_state(&[0.0], &[2.0]).unwrap();
+    let (_, v) = run(&mut sim, &[], 1.5);
+    assert!(v[0].abs() < 0.02, "stopped: {}", v[0]);
+    let (_, v) = run(&mut sim, &[], 1.0);
+    assert!(v[0].abs() < 0.02, "stays stopped: {}", v[0]);
+    // Below the friction, a torque moves the joint only as slowly as the regularization allows.
+    let xml = pendulum(r#"frictionloss="0.5""#, r#"<option gravity="0 0 0"/><actuator><motor joint="j"/></actuator>"#);
+    let mut sim = simulator(load(&xml));
+    let (_, v) = run(&mut sim, &[0.3], 1.0);
+    assert!(v[0].abs() < 0.02, "held by dry friction: {}", v[0]);
+    let (_, v) = run(&mut sim, &[1.0], 0.5);
+    assert!(v[0] > 0.5, "a torque above the friction moves it: {}", v[0]);
+}
+
+// ---------------------------------------------------------------- actuators
+
+#[test]
+fn position_actuators_read_kp_kv_dampratio_and_inheritrange() {
+    let xml = r#"<mujoco><compiler angle="radian"/>
+      <default><position kp="500" dampratio="1" inheritrange="1"/>
+        <default class="soft"><position kp="20" kv="2" ctrlrange="-1 1" forcerange="-5 5" inheritrange="0"/></default>
+      </default>
+      <worldbody><body name="b"><joint name="j" range="-1 2" armature="0.01"/>
+        <inertial pos="0 0 -0.5" mass="1" diaginertia="0.01 0.01 0.01"/>
+        <body name="c"><joint name="k"/><geom size="0.1"/></body></body></worldbody>
+      <actuator><position name="a" joint="j"/><position name="s" class="soft" joint="k"/>
+        <position name="g" joint="k" kp="3" kv="0.5" gear="2" inheritrange="0"/></actuator></mujoco>"#;
+    let m = load(xml);
+    let a = &m.actuators[0];
+    let ActuatorKind::Position { kp, kv } = a.kind else { panic!("{:?}", a.kind) };
+    let m0 = m.dof_m0[0];
+    assert_eq!(kp, 500.0);
+    assert!((kv - 2.0 * (500.0 * m0).sqrt()).abs() < 1e-12, "dampratio 1: kv = 2√(kp·M0) = {kv}");
+    assert_eq!(a.ctrl_range, Some((-1.0, 2.0)), "inheritrange 1 takes the joint's range");
+    let s = &m.actuators[1];
+    assert_eq!(s.kind, ActuatorKind::Position { kp: 20.0, kv: 2.0 });
+    assert_eq!((s.ctrl_range, s.force_range), (Some((-1.0, 1.0)), Some((-5.0, 5.0))));
+    assert_eq!(m.actuators[2].gear[0], 2.0);
+    for (extra, words) in [
+        (r#"<position joint="j" kv="1" dampratio="1"/>"#, &["not both"][..]),
+        (r#"<position joint="j" inheritrange="1"/>"#, &["no range to inherit"]),
+        (r#"<position joint="j" kp="-1"/>"#, &["'kp'", "negative"]),
+        (r#"<position joint="nope"/>"#, &["unknown joint 'nope'"]),
+    ] {
+        let e = err(&pendulum("", &format!("<actuator>{extra}</actuator>"))).to_string();
+        assert!(words.iter().all(|w| e.contains(w)), "{extra}: {e}");
+    }
+    let xml = r#"<mujoco><worldbody><body><joint name="b" type="ball"/><geom size="1"/></body></worldbody>
+      <actuator><position joint="b"/></actuator></mujoco>"#;
+    assert!(err(xml).to_string().contains("hinge joints only"));
+}
+
+#[test]
+fn a_position_servo_holds_its_target_and_force_limits_clamp() {
+    // kp = 50, critically damped; gravity pulls the 1 kg at 0.5 m: the steady error is m·g·l·sin(q)/kp.
+    let xml = pendulum("", r#"<actuator><position joint="j" kp="50" dampratio="1"/></actuator>"#);
+    let mut sim = simulator(load(&xml));
+    let (q, v) = run(&mut sim, &[0.5], 3.0);
+    let sag = 9.81 * 0.5 * q[0].sin() / 50.0;
+    assert!((q[0] - (0.5 - sag)).abs() < 2e-3 && v[0].abs() < 1e-3, "q {} v {}", q[0], v[0]);
+    // A force range saturates it: 1 N·m cannot hold 1 kg out at 0.5 m (4.9 N·m at 90°).
+    let xml = pendulum("", r#"<actuator><position joint="j" kp="50" kv="5" forcerange="-1 1"/></actuator>"#);
+    let mut sim = simulator(load(&xml));
+    let (q, _) = run(&mut sim, &[1.5], 3.0);
+    assert!(q[0] < 0.3 && sim.output().actuator_force[0] == 1.0, "q {} f {}", q[0], sim.output().actuator_force[0]);
+    assert_eq!(sim.output().saturated_actuators, 1);
+    // A joint's actuatorfrcrange clamps the sum of its actuators' forces (MuJoCo's qfrc_actuator clamp).
+    let xml = pendulum(r#"actuatorfrcrange="-1 1""#, r#"<option gravity="0 0 0"/><actuator><motor joint="j"/><motor joint="j"/></actuator>"#);
+    let mut sim = simulator(load(&xml));
+    let (_, v) = run(&mut sim, &[2.0, 2.0], 0.1);
+    assert!((v[0] - 1.0 * 0.1 / 0.26).abs() < 1e-6, "accelerates at 1 N·m / 0.26 kg·m²: {}", v[0]);
+}
+
+// ---------------------------------------------------------------- include, frame
+
+#[test]
+fn include_splices_files_relative_to_the_including_file() {
+    let m = load_file(&fixture("tests/model/fixtures/include/main.xml")).unwrap();
+    assert_eq!(m.name, "included arm");
+    assert_eq!(m.nq, 2, "arm.xml includes hand.xml from its own directory");
+    assert_eq!(joint(&m, "wrist").damping, 0.5, "the defaults of defaults.xml apply");
+    // A problem in an included file names that file and its line.
+    let e = load_file(&fixture("tests/model/fixtures/include/bad_main.xml")).unwrap_err();
+    match &e {
+        ModelError::Mjcf { file, line, element, message } => {
+            assert!(file.ends_with("bad_part.xml") && *line == 3 && element == "joint", "{e}");
+            assert!(message.contains("damping"), "{e}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let e = load_file(&fixture("tests/model/fixtures/include/cycle_a.xml")).unwrap_err().to_string();
+    assert!(e.contains("include cycle") && e.contains("cycle_b.xml"), "{e}");
+    let e = load_file(&fixture("tests/model/fixtures/include/missing.xml")).unwrap_err().to_string();
+    assert!(e.contains("missing.xml:2: <include>") && e.contains("no_such_file.xml"), "{e}");
+    // Not a regular file (a device would never end): refused before reading.
+    let e = err(r#"<mujoco><include file="/dev/zero"/></mujoco>"#).to_string();
+    assert!(e.contains("not a regular file"), "{e}");
+    let e = err(r#"<mujoco><include/></mujoco>"#).to_string();
+    assert!(e.contains("'file' is required"), "{e}");
+}
+
+#[test]
+fn frames_compose_their_pose_with_their_children() {
+    let xml = r#"<mujoco><default><default class="big"><geom size="0.2"/></default></default>
+      <worldbody><frame pos="1 0 0" euler="0 0 90">
+        <body name="b" pos="1 0 0"><joint/><geom size="0.1"/>
+          <frame pos="0 0 1" childclass="big"><geom name="g" pos="0 1 0"/><site name="s"/></frame>
+        </body></frame></worldbody></mujoco>"#;
+    let m = load(xml);
+    let f = m.frame("b").unwrap();
+    let world_from_b = m.bodies[f.body].parent_from_joint * f.body_from_frame;
+    assert!((world_from_b.translation - Vector3::new(1.0, 1.0, 0.0)).amax() < 1e-12, "{}", world_from_b.translation);
+    let g = m.geoms.iter().find(|g| g.name == "g").unwrap();
+    assert!((g.body_from_geom.translation - Vector3::new(0.0, 1.0, 1.0)).amax() < 1e-12);
+    assert_eq!(g.shape, ptsc::model::GeomShape::Sphere { radius: 0.2 }, "the frame's childclass");
+    let s = m.site_id("s").unwrap();
+    assert!((m.sites[s].body_from_frame.translation - Vector3::new(0.0, 0.0, 1.0)).amax() < 1e-12);
+    // The mass of the framed geom counts at its composed position.
+    let c = m.bodies[1].inertia.com();
+    assert!(c.y > 0.0 && c.z > 0.0, "{c}");
+    let e = err(r#"<mujoco><worldbody><body><frame><joint/></frame><geom size="1"/></body></worldbody></mujoco>"#);
+    assert!(e.to_string().contains("joints inside a <frame>"), "{e}");
+}
+
+// ---------------------------------------------------------------- equality, tendon
+
+#[test]
+fn joint_couplings_are_stored_and_simulated_welds_are_warned() {
+    let xml = r#"<mujoco><option gravity="0 0 0"/><worldbody><body name="a" pos="0 0 5"><joint name="j1"/>
+        <geom size="0.1" pos="0.3 0 0"/><body name="b"><joint name="j2" axis="0 1 0"/><geom size="0.1" pos="0 0 0.3"/></body>
+      </body><body name="w"><freejoint/><geom size="0.1"/></body></worldbody>
+      <equality><joint name="c" joint1="j1" joint2="j2" polycoef="0 -2 0 0 0" solref="0.01 1"/>
+        <weld name="glue" body1="w"/><connect body1="w" body2="a" anchor="0 0 0" active="false"/></equality>
+      <actuator><motor joint="j2"/></actuator></mujoco>"#;
+    let m = load(xml);
+    assert_eq!(m.equalities.len(), 3);
+    assert!(matches!(m.equalities[0].kind, EqualityKind::Joint { joint2: Some(_), polycoef, .. } if polycoef[1] == -2.0));
+    assert!(m.warnings.iter().any(|w| w.contains("weld") && w.contains("not simulated")), "{:?}", m.warnings);
+    let mut sim = simulator(m);
+    sim.step(&[0.0]).unwrap();
+    let (q, _) = run(&mut sim, &[0.05], 0.5);
+    assert!(q[1].abs() > 1e-3 && (q[0] + 2.0 * q[1]).abs() < 0.02 * q[1].abs(), "q1 = −2·q2: {q:?}");
+    for (eq, words) in [
+        (r#"<joint joint1="j1" joint2="j1"/>"#, &["same joint"][..]),
+        (r#"<joint joint1="nope"/>"#, &["unknown joint 'nope'"]),
+        (r#"<joint joint1="j1" solref="-100 -1"/>"#, &["'solref'", "positive"]),
+        (r#"<joint/>"#, &["'joint1' is required"]),
+        (r#"<glue/>"#, &["equality"]),
+    ] {
+        let xml = pendulum("", &format!("<equality>{}</equality>", eq.replace("j1", "j")));
+        let e = err(&xml).to_string();
+        assert!(words.iter().all(|w| e.contains(w)), "{eq}: {e}");
+    }
+}
+
+#[test]
+fn fixed_tendon_limits_are_stored_and_simulated() {
+    let xml = r#"<mujoco><compiler angle="radian"/><option gravity="0 0 0"/><worldbody><body name="a" pos="0 0 5">
+        <joint name="h" axis="0 1 0"/><geom size="0.1" pos="0 0 -0.3"/>
+        <body name="b" pos="0 0 -0.5"><joint name="k" axis="0 1 0"/><geom size="0.1" pos="0 0 -0.3"/></body></body></worldbody>
+      <tendon><fixed name="t" limited="true" range="-0.3 0.2" stiffness="1"><joint joint="h" coef=".5"/><joint joint="k" coef="-.5"/></fixed>
+        <spatial name="s"/></tendon>
+      <actuator><motor joint="h"/></actuator></mujoco>"#;
+    let m = load(xml);
+    assert_eq!(m.tendons[0].range, Some((-0.3, 0.2)));
+    assert_eq!(m.tendons[0].joints.len(), 2);
+    assert!(m.warnings.iter().any(|w| w.contains("fixed tendon 't'") && w.contains("stiffness")), "{:?}", m.warnings);
+    assert!(m.warnings.iter().any(|w| w.contains("spatial tendon 's'")), "{:?}", m.warnings);
+    let mut sim = simulator(m);
+    let (q, _) = run(&mut sim, &[2.0], 1.0);
+    let length = 0.5 * q[0] - 0.5 * q[1];
+    assert!(length < 0.2 + 0.01, "the tendon stops at its upper limit: {length}");
+    let e = err(r#"<mujoco><tendon><fixed range="0 1"/></tendon></mujoco>"#).to_string();
+    assert!(e.contains("at least one <joint>"), "{e}");
+}
+
+// ---------------------------------------------------------------- every problem at once
+
+#[test]
+fn every_problem_of_a_file_is_reported_at_once() {
+    let xml = r#"<mujoco>
+  <default><joint springiness="1"/></default>
+  <worldbody>
+    <body name="a"><joint name="j" damping="-1"/><geom size="0.1"/></body>
+    <body name="b"><joint name="k"/><geom type="ellipsoid" size="1 1 1"/>
+      <body name="c"><joint name="l"/><geom size="0.1"/></body></body>
+    <body name="d"><joint name="m"/><geom size="0.1" rgba="2 0 0 1"/></body>
+  </worldbody>
+  <actuator><motor joint="j"/><motor joint="l"/><motor joint="nope"/><velocity joint="m"/></actuator>
+</mujoco>"#;
+    let e = err(xml);
+    let lines: Vec<u32> = e
+        .problems()
+        .iter()
+        .map(|p| match p {
+            ModelError::Mjcf { line, .. } => *line,
+            other => panic!("{other:?}"),
+        })
+        .collect();
+    // The motors on j and l are not reported again: their joints' problems are.
+    assert_eq!(lines, vec![2, 4, 5, 7, 9, 9], "{e}");
+    let text = e.to_string();
+    assert!(text.starts_with("6 problems:"), "{text}");
+    for word in ["'springiness'", "'damping'", "ellipsoid", "'rgba'", "unknown joint 'nope'", "<velocity>"] {
+        assert!(text.contains(word), "{word}: {text}");
+    }
+    // Up to a cap, then counted.
+    let bodies: String = (0..30).map(|i| format!(r#"<body name="b{i}"><joint/><geom size="-1"/></body>"#)).collect();
+    let e = err(&format!("<mujoco><worldbody>{bodies}</worldbody></mujoco>"));
+    match &e {
+        ModelError::Several { errors, more } => assert_eq!((errors.len(), *more), (MAX_REPORTED_PROBLEMS, 30 - MAX_REPORTED_PROBLEMS)),
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().contains("and 10 more"), "{e}");
+}
+
+// ---------------------------------------------------------------- all together, and published files
+
+#[test]
+fn the_features_work_together() {
+    let xml = r#"<mujoco model="all"><compiler angle="radian" meshdir="meshes"/>
+      <asset><mesh file="torso.stl"/></asset>
+      <default><default class="r"><joint armature="0.01" frictionloss="0.1" damping="0.5"/>
+        <position kp="100" dampratio="1" inheritrange="1"/>
+        <default class="visual"><geom type="mesh" group="2" density="0"/></default></default></default>
+      <worldbody><body name="torso" pos="0 0 1" childclass="r"><freejoint/>
+        <inertial pos="0 0 0" mass="10" diaginertia="0.1 0.1 0.1"/><geom class="visual" mesh="torso"/>
+        <frame pos="0 0.1 0"><body name="l"><joint name="lh" axis="2 1 1" range="-1 1" stiffness="5" actuatorfrcrange="-20 20"/>
+          <geom type="capsule" fromto="0 0 0 0 0 -0.4" size="0.03"/></body></frame>
+        <frame pos="0 -0.1 0"><body name="r"><joint name="rh" axis="0 1 0" range="-1 1"/>
+          <geom type="capsule" fromto="0 0 0 0 0 -0.4" size="0.03"/></body></frame>
+      </body></worldbody>
+      <equality><joint joint1="rh" joint2="lh"/></equality>
+      <tendon><fixed range="-1 1"><joint joint="lh" coef="1"/><joint joint="rh" coef="1"/></fixed></tendon>
+      <actuator><position class="r" joint="lh"/></actuator></mujoco>"#;
+    let m = load(xml);
+    assert_eq!((m.nq, m.nv, m.nu()), (9, 8, 1));
+    assert!(matches!(joint(&m, "lh").kind, JointKind::Hinge { axis } if (axis.norm() - 1.0).abs() < 1e-15));
+    let mut sim = simulator(m);
+    let (q, _) = run(&mut sim, &[0.5], 0.2);
+    assert!(q.iter().all(|x| x.is_finite()));
+}
+
+/// The published files, shipped unchanged under models/third_party/ (XML
+/// only; their meshes are not shipped and not needed).
+const PUBLISHED: [(&str, usize, usize, usize); 4] = [
+    // (file, nq, nv, nu)
+    ("models/third_party/unitree_g1/g1.xml", 36, 35, 29),
+    ("models/third_party/unitree_h1/h1.xml", 26, 25, 19),
+    ("models/third_party/robotis_op3/op3.xml", 27, 26, 20),
+    ("models/third_party/dm_control_humanoid/humanoid.xml", 28, 27, 21),
+];
+
+#[test]
+fn published_humanoids_load_unchanged() {
+    for (file, nq, nv, nu) in PUBLISHED {
+        let m = load_file(&fixture(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!((m.nq, m.nv, m.nu()), (nq, nv, nu), "{file}");
+        assert!(m.total_mass > 1.0 && m.total_mass.is_finite(), "{file}: {}", m.total_mass);
+        // A short passive drop in the air stays finite (servos held at qpos0).
+        let ctrl: Vec<f64> = m
+            .actuators
+            .iter()
+            .map(|a| match a.kind {
+                ActuatorKind::Motor => 0.0,
+                ActuatorKind::Position { .. } => m.qpos0[m.bodies[a.body].joint.idx_q],
+            })
+            .collect();
+        let mut sim = simulator(m);
+        let (q, _) = run(&mut sim, &ctrl, 0.05);
+        assert!(q.iter().all(|x| x.is_finite()), "{file}");
+    }
+    // Menagerie's scene.xml includes the robot file.
+    let m = load_file(&fixture("models/third_party/unitree_g1/scene.xml")).unwrap();
+    assert_eq!(m.nu(), 29);
+    // What each reads but does not simulate is said.
+    let humanoid = load_file(&fixture("models/third_party/dm_control_humanoid/humanoid.xml")).unwrap();
+    assert_eq!(humanoid.tendons.len(), 2);
+    assert!(joint(&humanoid, "abdomen_z").stiffness == 20.0);
+}
