@@ -7,17 +7,18 @@
 //! * **Friction loss** (MuJoCo's `frictionloss` F, a dry friction that MuJoCo
 //!   solves as a constraint): regularized as τ = −F·tanh(q̇/v₀). Near rest it
 //!   is a damper of slope F/v₀, so v₀ = max([`FRICTION_VELOCITY`], F·Δt /
-//!   ([`FRICTION_SLOPE_LIMIT`]·M)) with M the dof's diagonal of the mass matrix
-//!   at qpos0 (`Model::dof_m0`): the slope keeps (F/v₀)·Δt/M ≤ 0.25, well inside
+//!   ([`FRICTION_SLOPE_LIMIT`]·M)) with M the dof's effective inertia at qpos0
+//!   ([`effective_inertia`]): the slope keeps (F/v₀)·Δt/M ≤ 0.25, well inside
 //!   the explicit damper's bound of 2. For G1 (F = 0.3 N·m, M ≥ 0.01 kg·m²
 //!   with armature) at Δt = 0.5 ms, v₀ = 0.06 rad/s on the wrists, 0.01 elsewhere:
 //!   a joint driven below v₀ feels less than the full friction.
 //! * **Joint coupling** q₁ − q₁⁰ = p(q₂ − q₂⁰), p(x) = Σ cₖxᵏ: the error
 //!   e = q₁ − q₁⁰ − p(x) is pulled to zero by a spring-damper, τ₁ = −(k·e + b·ė),
 //!   τ₂ = −p′(x)·τ₁ (the same potential on both joints). Its natural frequency
-//!   ω = 1/max(timeconst, 2·Δt) and damping ratio ζ follow the constraint's
-//!   `solref` (MuJoCo's default 0.02 s, 1; the lower bound on the time
-//!   constant is MuJoCo's `refsafe`), with k = m·ω², b = 2ζ·m·ω and
+//!   ω = 1/max(timeconst, Δt/[`COUPLING_OMEGA_DT`]) and damping ratio ζ follow
+//!   the constraint's `solref` (MuJoCo's default 0.02 s, 1; the lower bound on
+//!   the time constant plays the role of MuJoCo's `refsafe`, tighter here since
+//!   the spring is explicit: b·Δt/m ≤ 2ζ·0.2), with k = m·ω², b = 2ζ·m·ω and
 //!   m = 1/(1/M₁ + c₁²/M₂) the coupling's inertia at qpos0. Without a second
 //!   joint q₁ is held at q₁⁰ + c₀ the same way. Inactive constraints do nothing.
 //! * **Fixed-tendon limit** (length L = Σ cᵢqᵢ outside its range): the joint
@@ -30,6 +31,37 @@ use crate::model::{EqualityKind, JointKind, Model};
 pub const FRICTION_VELOCITY: f64 = 0.01;
 /// The largest (F/v₀)·Δt/M of friction loss near rest.
 pub const FRICTION_SLOPE_LIMIT: f64 = 0.25;
+/// The largest ω·Δt of a joint coupling's spring.
+pub const COUPLING_OMEGA_DT: f64 = 0.2;
+/// The largest b·Δt/M of a joint's own damping (MJCF `damping`), see [`capped_damping`].
+pub const JOINT_DAMPING_DT: f64 = 0.5;
+
+/// The joints' viscous damping per dof, each capped at
+/// [`JOINT_DAMPING_DT`]·M/Δt (M = `Model::dof_m0`): the explicit damper's
+/// bound is b·Δt/M < 2, and the joint's other dampers (friction loss,
+/// couplings, limits) need room too. Light joints with much damping (Talos's
+/// gripper: b = 1 N·m·s/rad on 3·10⁻⁴ kg·m²) are damped less than the file
+/// says; every joint of humanoid26 keeps its value exactly.
+pub(crate) fn capped_damping(model: &Model, inertia: &[f64], timestep: f64) -> Vec<f64> {
+    model.dof_damping.iter().zip(inertia).map(|(&b, &m)| b.min(JOINT_DAMPING_DT * m / timestep)).collect()
+}
+
+/// Each dof's effective inertia at qpos0, 1/(H⁻¹)ᵢᵢ (armature included): the
+/// inertia a force on that dof alone meets when every other dof is free, the
+/// one that bounds an explicit spring or damper on it. At most `dof_m0` (the
+/// diagonal of H, every other dof locked); for a light link whose child
+/// turns about a parallel axis it is much smaller.
+pub(crate) fn effective_inertia(model: &Model) -> Vec<f64> {
+    let mut data = crate::model::Data::new(model);
+    let h = crate::dynamics::crba(model, &mut data, &model.qpos0).clone();
+    match h.cholesky() {
+        Some(c) => {
+            let inv = c.inverse();
+            (0..model.nv).map(|i| 1.0 / inv[(i, i)]).map(|m| if m.is_finite() && m > 0.0 { m } else { 0.0 }).collect()
+        }
+        None => model.dof_m0.clone(),
+    }
+}
 
 #[derive(Clone, Copy, Debug)]
 struct Spring {
@@ -84,7 +116,8 @@ fn poly(c: &[f64; 5], x: f64) -> (f64, f64) {
 }
 
 impl Passive {
-    pub fn new(model: &Model, timestep: f64, limits: &JointLimitSettings) -> Passive {
+    /// `inertia`: per dof, [`effective_inertia`].
+    pub fn new(model: &Model, inertia: &[f64], timestep: f64, limits: &JointLimitSettings) -> Passive {
         let mut springs = Vec::new();
         let mut friction = Vec::new();
         for b in &model.bodies[1..] {
@@ -97,13 +130,13 @@ impl Passive {
             if j.frictionloss > 0.0 {
                 for k in 0..j.kind.nv() {
                     let dof = j.idx_v + k;
-                    let m = model.dof_m0.get(dof).copied().unwrap_or(0.0).max(1e-12);
+                    let m = inertia.get(dof).copied().unwrap_or(0.0).max(1e-12);
                     let velocity = FRICTION_VELOCITY.max(j.frictionloss * timestep / (FRICTION_SLOPE_LIMIT * m));
                     friction.push(Friction { dof, force: j.frictionloss, velocity });
                 }
             }
         }
-        let omega_max = 1.0 / (2.0 * timestep);
+        let omega_max = COUPLING_OMEGA_DT / timestep;
         let couplings = model
             .equalities
             .iter()
@@ -111,14 +144,14 @@ impl Passive {
             .filter_map(|e| match &e.kind {
                 EqualityKind::Joint { joint1, joint2, polycoef } => {
                     let j1 = &model.bodies[*joint1].joint;
-                    let m1 = model.dof_m0[j1.idx_v].max(1e-12);
+                    let m1 = inertia[j1.idx_v].max(1e-12);
                     let second = joint2.map(|b| {
                         let j2 = &model.bodies[b].joint;
                         (j2.idx_q, j2.idx_v, model.qpos0[j2.idx_q])
                     });
                     let inv_m = match joint2 {
                         Some(b) => {
-                            let m2 = model.dof_m0[model.bodies[*b].joint.idx_v].max(1e-12);
+                            let m2 = inertia[model.bodies[*b].joint.idx_v].max(1e-12);
                             1.0 / m1 + polycoef[1] * polycoef[1] / m2
                         }
                         None => 1.0 / m1,

@@ -44,6 +44,8 @@ pub struct Simulator {
     actuators: Actuators,
     limits: JointLimits,
     passive: Passive,
+    /// Per-dof joint damping, capped for stability (`passive::capped_damping`).
+    damping: Vec<f64>,
     pushes: Vec<Push>,
     fallen_latch: bool,
     // Step buffers.
@@ -101,8 +103,10 @@ impl Simulator {
         let q = model.neutral();
         let v = vec![0.0; model.nv];
         let actuators = Actuators::new(&model);
-        let limits = JointLimits::new(&model, &settings.joint_limits);
-        let passive = Passive::new(&model, settings.timestep, &settings.joint_limits);
+        let inertia = super::passive::effective_inertia(&model);
+        let limits = JointLimits::new(&model, &settings.joint_limits, &inertia, settings.timestep);
+        let passive = Passive::new(&model, &inertia, settings.timestep, &settings.joint_limits);
+        let damping = super::passive::capped_damping(&model, &inertia, settings.timestep);
         Ok(Simulator {
             bound: terrain.height_bound(),
             data: Data::new(&model),
@@ -119,6 +123,7 @@ impl Simulator {
             actuators,
             limits,
             passive,
+            damping,
             pushes: Vec::with_capacity(MAX_PUSHES),
             fallen_latch: false,
             tau: vec![0.0; model.nv],
@@ -302,7 +307,7 @@ impl Simulator {
         self.output.saturated_actuators = self
             .actuators
             .apply(ctrl, &self.q, &self.v, &mut self.tau, &mut self.output.actuator_force);
-        for (t, (b, v)) in self.tau.iter_mut().zip(model.dof_damping.iter().zip(&self.v)) {
+        for (t, (b, v)) in self.tau.iter_mut().zip(self.damping.iter().zip(&self.v)) {
             *t -= b * v;
         }
         self.output.joints_at_limit = self.limits.apply(&self.q, &self.v, &mut self.tau);

@@ -413,11 +413,12 @@ fn the_features_work_together() {
 
 /// The published files, shipped unchanged under models/third_party/ (XML
 /// only; their meshes are not shipped and not needed).
-const PUBLISHED: [(&str, usize, usize, usize); 4] = [
+const PUBLISHED: [(&str, usize, usize, usize); 5] = [
     // (file, nq, nv, nu)
     ("models/third_party/unitree_g1/g1.xml", 36, 35, 29),
     ("models/third_party/unitree_h1/h1.xml", 26, 25, 19),
     ("models/third_party/robotis_op3/op3.xml", 27, 26, 20),
+    ("models/third_party/pal_talos/talos.xml", 51, 50, 0),
     ("models/third_party/dm_control_humanoid/humanoid.xml", 28, 27, 21),
 ];
 
@@ -427,7 +428,7 @@ fn published_humanoids_load_unchanged() {
         let m = load_file(&fixture(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert_eq!((m.nq, m.nv, m.nu()), (nq, nv, nu), "{file}");
         assert!(m.total_mass > 1.0 && m.total_mass.is_finite(), "{file}: {}", m.total_mass);
-        // A short passive drop in the air stays finite (servos held at qpos0).
+        // A short fall in the air stays finite (servos held at qpos0): 1000 steps, 0.5 s.
         let ctrl: Vec<f64> = m
             .actuators
             .iter()
@@ -437,14 +438,53 @@ fn published_humanoids_load_unchanged() {
             })
             .collect();
         let mut sim = simulator(m);
-        let (q, _) = run(&mut sim, &ctrl, 0.05);
-        assert!(q.iter().all(|x| x.is_finite()), "{file}");
+        // 2 m up, clear of the ground (Talos's base starts at 0.1 m, its feet below the floor).
+        let mut q = sim.q().to_vec();
+        q[2] += 2.0;
+        let v = vec![0.0; sim.model().nv];
+        sim.set_state(&q, &v).unwrap();
+        for k in 0..1000 {
+            if let Err(e) = sim.step(&ctrl) {
+                panic!("{file}: step {k}: {e}");
+            }
+        }
     }
     // Menagerie's scene.xml includes the robot file.
     let m = load_file(&fixture("models/third_party/unitree_g1/scene.xml")).unwrap();
     assert_eq!(m.nu(), 29);
     // What each reads but does not simulate is said.
+    let talos = load_file(&fixture("models/third_party/pal_talos/talos.xml")).unwrap();
+    assert_eq!(talos.equalities.len(), 6);
+    assert!(talos.equalities.iter().all(|e| matches!(e.kind, EqualityKind::Joint { .. }) && e.solref == (0.01, 1.0)));
+    assert_eq!(joint(&talos, "torso_1_joint").frictionloss, 2.0);
     let humanoid = load_file(&fixture("models/third_party/dm_control_humanoid/humanoid.xml")).unwrap();
     assert_eq!(humanoid.tendons.len(), 2);
     assert!(joint(&humanoid, "abdomen_z").stiffness == 20.0);
+}
+
+/// The simulator caps joint damping, limit springs and limit dampers of light
+/// joints for stability (`sim/passive.rs`, `sim/limits.rs`); humanoid26 must
+/// keep every value exactly (the golden runs depend on it): no cap binds.
+#[test]
+fn humanoid26_is_below_every_stability_cap() {
+    let m = load_str(ptsc::HUMANOID26_MJCF, "humanoid26.xml").unwrap();
+    let mut data = ptsc::model::Data::new(&m);
+    let h = ptsc::dynamics::crba(&m, &mut data, &m.qpos0).clone();
+    let inv = h.cholesky().unwrap().inverse();
+    let s = SimSettings::default();
+    let dt = s.timestep;
+    let mut tightest = f64::INFINITY;
+    for i in 0..m.nv {
+        let eff = 1.0 / inv[(i, i)];
+        assert!(m.dof_damping[i] <= 0.5 * eff / dt, "dof {i}: damping {} vs cap {}", m.dof_damping[i], 0.5 * eff / dt);
+        let b = &m.bodies[m.dof_body[i]];
+        if b.joint.range.is_some() {
+            assert!(s.joint_limits.stiffness <= eff / (dt * dt) && s.joint_limits.damping <= eff / dt, "dof {i}: {eff}");
+            tightest = tightest.min(eff / dt / s.joint_limits.damping);
+        }
+    }
+    assert!(tightest > 1.0, "{tightest}");
+    // No friction loss, springs, couplings or tendons: nothing else is added.
+    assert!(m.bodies.iter().all(|b| b.joint.frictionloss == 0.0 && b.joint.stiffness == 0.0));
+    assert!(m.equalities.is_empty() && m.tendons.is_empty() && m.warnings.is_empty());
 }
