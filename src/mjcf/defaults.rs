@@ -144,9 +144,8 @@ impl<'a> Defaults<'a> {
         let mut stack: Vec<(Node<'a, 'input>, Option<usize>)> = vec![(top, None)];
         while let Some((node, parent)) = stack.pop() {
             // A problem is reported and the rest read on; a bad class skips its subtree.
-            if src.collect(check_attributes(src, node, &DEFAULT, false)).is_none() {
-                continue;
-            }
+            // A bad attribute is reported, the class still opened (so that its users are not reported too).
+            src.collect(check_attributes(src, node, &DEFAULT, false));
             let Some(class) = src.collect(self.open_class(src, node, parent)) else { continue };
             let mut seen = [false; KINDS];
             let mut nested = Vec::new();

@@ -488,3 +488,22 @@ fn humanoid26_is_below_every_stability_cap() {
     assert!(m.bodies.iter().all(|b| b.joint.frictionloss == 0.0 && b.joint.stiffness == 0.0));
     assert!(m.equalities.is_empty() && m.tendons.is_empty() && m.warnings.is_empty());
 }
+
+/// The controller commands torques: a model with position servos is refused
+/// with the reason, and runs passive (servos and all) with the controller off.
+#[test]
+fn the_controller_refuses_position_servos_the_passive_world_runs_them() {
+    use ptsc::world::{World, WorldSettings};
+    // The knees (hinges) get servos; the ball-jointed hips keep their motors.
+    let servos: String = ptsc::HUMANOID26_MJCF
+        .lines()
+        .map(|l| if l.contains("<motor") && l.contains("knee") { l.replace("<motor ", "<position kp=\"100\" ") } else { l.to_string() })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let m = load_str(&servos, "humanoid26_servos.xml").unwrap();
+    assert_eq!(m.actuators.iter().filter(|a| matches!(a.kind, ActuatorKind::Position { kp, .. } if kp == 100.0)).count(), 2);
+    let err = World::new(m.clone(), WorldSettings::default()).unwrap_err().to_string();
+    assert!(err.contains("position servo"), "{err}");
+    let mut world = World::new(m, WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
+    world.step(20).unwrap();
+}
