@@ -507,3 +507,17 @@ fn the_controller_refuses_position_servos_the_passive_world_runs_them() {
     let mut world = World::new(m, WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
     world.step(20).unwrap();
 }
+
+/// Past the cap, problems are only counted: no line lookups (each a scan of
+/// the file), so a file with 10 000 bad elements costs no more than with 20.
+#[test]
+fn problems_past_the_cap_cost_no_line_lookups() {
+    let geoms = r#"<geom size="-1"/>"#.repeat(10_000);
+    let xml = format!(r#"<mujoco><worldbody><body><joint/>{geoms}</body></worldbody></mujoco>"#);
+    let (result, stats) = ptsc::mjcf::load_str_with_stats(&xml, "many.xml");
+    match result {
+        Err(ModelError::Several { errors, more }) => assert_eq!((errors.len(), more), (MAX_REPORTED_PROBLEMS, 10_000 - MAX_REPORTED_PROBLEMS)),
+        other => panic!("{other:?}"),
+    }
+    assert!(stats.line_lookups <= MAX_REPORTED_PROBLEMS as u64 + 2, "{stats:?}");
+}
