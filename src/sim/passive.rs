@@ -10,7 +10,7 @@
 //!   ([`FRICTION_SLOPE_LIMIT`]·M)) with M the dof's effective inertia at qpos0
 //!   ([`effective_inertia`]): the slope keeps (F/v₀)·Δt/M ≤ 0.25, well inside
 //!   the explicit damper's bound of 2. For G1 (F = 0.3 N·m, M ≥ 0.01 kg·m²
-//!   with armature) at Δt = 0.5 ms, v₀ = 0.06 rad/s on the wrists, 0.01 elsewhere:
+//!   with armature) at Δt = 0.5 ms, v₀ ≈ 0.06 rad/s on the wrists, 0.01 elsewhere:
 //!   a joint driven below v₀ feels less than the full friction.
 //! * **Joint coupling** q₁ − q₁⁰ = p(q₂ − q₂⁰), p(x) = Σ cₖxᵏ: the error
 //!   e = q₁ − q₁⁰ − p(x) is pulled to zero by a spring-damper, τ₁ = −(k·e + b·ė),
@@ -37,7 +37,7 @@ pub const COUPLING_OMEGA_DT: f64 = 0.2;
 pub const JOINT_DAMPING_DT: f64 = 0.5;
 
 /// The joints' viscous damping per dof, each capped at
-/// [`JOINT_DAMPING_DT`]·M/Δt (M = `Model::dof_m0`): the explicit damper's
+/// [`JOINT_DAMPING_DT`]·M/Δt (M the effective inertia, [`effective_inertia`]): the explicit damper's
 /// bound is b·Δt/M < 2, and the joint's other dampers (friction loss,
 /// couplings, limits) need room too. Light joints with much damping (Talos's
 /// gripper: b = 1 N·m·s/rad on 3·10⁻⁴ kg·m²) are damped less than the file
