@@ -3,6 +3,7 @@
 use super::actuators::Actuators;
 use super::contact::{build_points, cap_damping, Anchor, BodyGroup, ContactKind, ContactPass, ContactPoint};
 use super::limits::JointLimits;
+use super::passive::Passive;
 use super::output::{SimStatus, StepOutput};
 use super::push::{Push, MAX_PUSHES};
 use super::settings::SimSettings;
@@ -42,6 +43,9 @@ pub struct Simulator {
     anchors: Vec<Anchor>,
     actuators: Actuators,
     limits: JointLimits,
+    passive: Passive,
+    /// Per-dof joint damping, capped for stability (`passive::capped_damping`).
+    damping: Vec<f64>,
     pushes: Vec<Push>,
     fallen_latch: bool,
     // Step buffers.
@@ -99,7 +103,10 @@ impl Simulator {
         let q = model.neutral();
         let v = vec![0.0; model.nv];
         let actuators = Actuators::new(&model);
-        let limits = JointLimits::new(&model, &settings.joint_limits);
+        let inertia = super::passive::effective_inertia(&model);
+        let limits = JointLimits::new(&model, &settings.joint_limits, &inertia, settings.timestep);
+        let passive = Passive::new(&model, &inertia, settings.timestep, &settings.joint_limits);
+        let damping = super::passive::capped_damping(&model, &inertia, settings.timestep);
         Ok(Simulator {
             bound: terrain.height_bound(),
             data: Data::new(&model),
@@ -115,6 +122,8 @@ impl Simulator {
             groups,
             actuators,
             limits,
+            passive,
+            damping,
             pushes: Vec::with_capacity(MAX_PUSHES),
             fallen_latch: false,
             tau: vec![0.0; model.nv],
@@ -297,11 +306,15 @@ impl Simulator {
         self.tau.iter_mut().for_each(|x| *x = 0.0);
         self.output.saturated_actuators = self
             .actuators
-            .apply(ctrl, &mut self.tau, &mut self.output.actuator_force);
-        for (t, (b, v)) in self.tau.iter_mut().zip(model.dof_damping.iter().zip(&self.v)) {
+            .apply(ctrl, &self.q, &self.v, &mut self.tau, &mut self.output.actuator_force);
+        for (t, (b, v)) in self.tau.iter_mut().zip(self.damping.iter().zip(&self.v)) {
             *t -= b * v;
         }
         self.output.joints_at_limit = self.limits.apply(&self.q, &self.v, &mut self.tau);
+        if !self.passive.is_empty() {
+            // Springs, friction loss, joint couplings, tendon limits (src/sim/passive.rs).
+            self.output.joints_at_limit += self.passive.apply(&self.q, &self.v, &mut self.tau);
+        }
 
         // Kinematics at (q, v), then contacts and pushes as body wrenches.
         aba_kinematics(model, &mut self.data, &self.q, &self.v);

@@ -112,7 +112,7 @@ fn fuzz_generators_reach_both_sides() {
                 multi += (m.nbodies() > 1 + xml.matches("<body").count()) as usize;
             }
             Err(e) => {
-                located += matches!(e, ptsc::error::ModelError::Mjcf { .. }) as usize;
+                located += matches!(e, ptsc::error::ModelError::Mjcf { .. } | ptsc::error::ModelError::Several { .. }) as usize;
                 if located < 40 {
                     println!("  {e}");
                 }

@@ -12,3 +12,4 @@ mod dynamics_no_alloc;
 mod fuzz;
 mod mjcf_hostile;
 mod mjcf_loader;
+mod mjcf_robots;

@@ -1067,6 +1067,13 @@ pub fn check_mjcf(xml: &str) -> Result<Verdict, String> {
 /// An error that names where: Mjcf with the file, a line > 0 and the element;
 /// Xml with the file; Invalid with the file and a message. Bounded length.
 pub fn check_model_error(e: &ModelError) -> Result<(), String> {
+    // Several problems at once: each names where, and their number is capped.
+    if let ModelError::Several { errors, .. } = e {
+        if errors.is_empty() || errors.len() > ptsc::error::MAX_REPORTED_PROBLEMS {
+            return Err(format!("{} problems listed: {e:?}", errors.len()));
+        }
+        return errors.iter().try_for_each(check_model_error);
+    }
     let text = e.to_string();
     if text.len() > 2000 {
         return Err(format!("an error message of {} bytes: {}…", text.len(), &text[..floor_boundary(&text, 300)]));
@@ -1075,6 +1082,7 @@ pub fn check_model_error(e: &ModelError) -> Result<(), String> {
         ModelError::Xml { file, message } => file == FILE && !message.is_empty(),
         ModelError::Mjcf { file, line, element, message } => file == FILE && *line > 0 && !element.is_empty() && !message.is_empty(),
         ModelError::Invalid(message) => message.starts_with(FILE) && message.len() > FILE.len() + 2,
+        ModelError::Several { .. } => unreachable!("handled above"),
     };
     if ok {
         Ok(())
