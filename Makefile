@@ -73,6 +73,7 @@ test-mujoco: setup
 test-browser: setup
 	$(STEP) "wasm package for the page" scripts/build-wasm.sh
 	$(STEP) "Browser end-to-end test (headless Chromium)" node tests/browser/e2e.mjs
+	$(STEP) "Every robot the page offers (headless Chromium)" node tests/browser/robots.mjs
 
 # --- Benchmarks (not part of `make test`) -----------------------------------
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the wasm package for the demo page into www/pkg (wasm-pack --target web).
+# Builds the wasm package for the demo page into www/pkg (wasm-pack --target web),
+# and copies the robots the page offers into www/models (scripts/copy-models.mjs).
 #
 #   scripts/build-wasm.sh            release build (the page's normal package)
 #   scripts/build-wasm.sh --dev      unoptimized build with debug info (slow to run)
@@ -27,5 +28,7 @@ say "Building the wasm package into www/pkg (wasm-pack build --target web $profi
 # --no-pack: no package.json/README in www/pkg (the page imports ptsc.js directly).
 timed wasm-pack build "$profile" --target web --out-dir www/pkg --out-name ptsc --no-pack
 rm -f www/pkg/.gitignore
+# The robots the page offers (models/robots.json) into www/models/.
+node scripts/copy-models.mjs
 size=$(wc -c <www/pkg/ptsc_bg.wasm)
 ok "www/pkg/ptsc_bg.wasm: $((size / 1024)) KiB"

@@ -83,6 +83,8 @@ pub(super) struct Info<'a> {
     sim_dt: f64,
     control_dt: f64,
     push_body: &'a str,
+    /// The robot has arms (shoulder angles, arm lock); without them those are NaN / refused.
+    has_arms: bool,
     limits: Limits,
     version: &'static str,
 }
@@ -166,6 +168,7 @@ pub(super) fn describe(w: &World) -> Info<'_> {
             sim_dt: w.sim_timestep(),
             control_dt: w.control_period(),
             push_body: w.trunk_name(),
+            has_arms: w.description().arms.is_some(),
             limits: Limits { max_friction: crate::world::MAX_FRICTION, pyramid_sides: w.settings().controller.pyramid_sides },
             version: env!("CARGO_PKG_VERSION"),
         };

@@ -28,9 +28,11 @@ use js::{count_param, describe, js_err, json_kind, number_param, option_entries,
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
-/// The options of `new Demo(options)`: the settings over the defaults, the MJCF text and the behavior to start.
+/// The options of `new Demo(options)`: the robot (MJCF text and side file), the
+/// behavior to start, and the settings, applied over the robot's defaults (its
+/// side file's `[behavior]`, as `ptsc run --model` applies them).
 struct DemoOptions {
-    settings: WorldSettings,
+    settings: Vec<(String, serde_json::Value)>,
     mjcf: Option<String>,
     /// The side file's TOML text (`<model>.robot.toml`) for `mjcf`.
     robot_toml: Option<String>,
@@ -39,7 +41,7 @@ struct DemoOptions {
 
 impl DemoOptions {
     fn parse(value: &JsValue) -> Result<DemoOptions, JsError> {
-        let mut out = DemoOptions { settings: WorldSettings::default(), mjcf: None, robot_toml: None, behavior: None };
+        let mut out = DemoOptions { settings: Vec::new(), mjcf: None, robot_toml: None, behavior: None };
         if value.is_undefined() || value.is_null() {
             return Ok(out);
         }
@@ -59,10 +61,18 @@ impl DemoOptions {
                     }
                 },
                 "behavior" => out.behavior = Some(options::behavior(v).map_err(|e| js_err(format!("Demo options: {e}")))?),
-                _ => options::set(&mut out.settings, &name, v).map_err(|e| js_err(format!("Demo options: {e}")))?,
+                _ => out.settings.push((name, v)),
             }
         }
         Ok(out)
+    }
+
+    /// The settings: `base` (the robot's defaults) with the options over them.
+    fn settings(&self, mut base: WorldSettings) -> Result<WorldSettings, JsError> {
+        for (name, v) in &self.settings {
+            options::set(&mut base, name, v.clone()).map_err(|e| js_err(format!("Demo options: {e}")))?;
+        }
+        Ok(base)
     }
 }
 
@@ -78,17 +88,21 @@ impl Demo {
     #[wasm_bindgen(constructor)]
     pub fn new(#[wasm_bindgen(unchecked_param_type = "DemoOptions | undefined")] options: JsValue) -> Result<Demo, JsError> {
         let opts = DemoOptions::parse(&options)?;
-        let settings = opts.settings;
         if opts.robot_toml.is_some() && opts.mjcf.is_none() {
             return Err(JsError::new("Demo options: 'robotToml' describes the robot of 'mjcf'; give both"));
         }
         let world = match &opts.mjcf {
-            None => World::humanoid(settings),
-            Some(xml) => (|| -> Result<World, Error> {
-                let model = crate::mjcf::load_str(xml, "options.mjcf")?;
-                let side = opts.robot_toml.as_deref().map(|t| crate::robot::SideFile::parse(t, "options.robotToml")).transpose()?;
-                World::for_robot(crate::robot::Robot::new(model, side.as_ref())?, settings)
-            })(),
+            None => World::humanoid(opts.settings(WorldSettings::default())?),
+            Some(xml) => {
+                let robot = (|| -> Result<crate::robot::Robot, Error> {
+                    let model = crate::mjcf::load_str(xml, "options.mjcf")?;
+                    let side = opts.robot_toml.as_deref().map(|t| crate::robot::SideFile::parse(t, "options.robotToml")).transpose()?;
+                    Ok(crate::robot::Robot::new(model, side.as_ref())?)
+                })()
+                .map_err(js_err)?;
+                let base = WorldSettings { behavior: robot.behavior_defaults().map_err(|e| js_err(Error::from(e)))?, ..WorldSettings::default() };
+                World::for_robot(robot, opts.settings(base)?)
+            }
         }
         .map_err(js_err)?;
         let mut demo = Demo { world };

@@ -42,6 +42,8 @@ export interface DemoInfo {
   controlDt: number;
   /** The body the page's "push torso" button pushes. */
   pushBody: string;
+  /** Whether the robot has arms: without them the shoulder angles are NaN and there is nothing to lock. */
+  hasArms: boolean;
   /** Option bounds defined by the library: the largest friction coefficient (muSlippery, muController), the QP pyramid's sides. */
   limits: { maxFriction: number; pyramidSides: number };
   version: string;

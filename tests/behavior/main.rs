@@ -10,6 +10,7 @@ mod arms;
 mod balance;
 mod jump;
 mod kick;
+mod manifest;
 mod names;
 mod robots;
 mod world_limits;

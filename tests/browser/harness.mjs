@@ -28,11 +28,12 @@ export async function waitFor(page, fn, arg, { timeout = 10000, interval = 100 }
 }
 
 /**
- * Serves www/, launches Chromium, opens the page and waits for it to boot.
+ * Serves www/, launches Chromium, opens the page (with the URL `query`, e.g.
+ * '?robot=unitree_g1') and waits for it to boot.
  * Resolves to { page, cdp, server, consoleErrors, foreign, close() }; throws
  * with the page's banner text if it does not start.
  */
-export async function openPage({ verbose = false, viewport = { width: 1440, height: 900 } } = {}) {
+export async function openPage({ verbose = false, viewport = { width: 1440, height: 900 }, query = '' } = {}) {
   if (!fs.existsSync(path.join(ROOT, 'www', 'pkg', 'ptsc.js'))) {
     throw new Error('www/pkg/ptsc.js is missing: build the wasm package first (scripts/build-wasm.sh)');
   }
@@ -68,7 +69,7 @@ export async function openPage({ verbose = false, viewport = { width: 1440, heig
       }
       return route.continue();
     });
-    await page.goto(server.url, { waitUntil: 'load' });
+    await page.goto(server.url + query, { waitUntil: 'load' });
     await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
     if (!(await page.evaluate(() => !!window.ptsc?.ready))) {
       const banner = await page.textContent('#error-banner').catch(() => '');

@@ -15,6 +15,16 @@ export class OrbitCamera {
     this.follow = true;
     this.width = 1;
     this.height = 1;
+    // The robot's size relative to humanoid26's (`frameRobot`): distances, zoom and follow band scale with it.
+    this.scale = 1;
+    this.update();
+  }
+
+  /** Frames a robot `scale` times humanoid26's height (the view humanoid26 gets, scaled). */
+  frameRobot(scale) {
+    this.scale = scale;
+    this.target = [0.1 * scale, 0, 0.8 * scale];
+    this.distance = 3.0 * scale;
     this.update();
   }
 
@@ -31,7 +41,7 @@ export class OrbitCamera {
   }
 
   zoom(factor) {
-    this.distance = Math.min(25, Math.max(0.6, this.distance * factor));
+    this.distance = Math.min(25, Math.max(0.6 * this.scale, this.distance * factor));
     this.update();
   }
 
@@ -48,7 +58,7 @@ export class OrbitCamera {
     const a = 1 - Math.exp(-dt * 3.0);
     this.target[0] += (point[0] - this.target[0]) * a;
     this.target[1] += (point[1] - this.target[1]) * a;
-    const z = Math.min(1.4, Math.max(0.4, point[2]));
+    const z = Math.min(1.4 * this.scale, Math.max(0.4 * this.scale, point[2]));
     this.target[2] += (z - this.target[2]) * a * 0.5;
     this.update();
   }

@@ -32,7 +32,7 @@ export function bindPointer(app) {
     const hit = e.button === 0 && !e.shiftKey ? app.renderer.pick(x, y) : null;
     if (hit) {
       mode = 'push';
-      startDrag(app, hit.geom, x, y);
+      startDrag(app, hit, x, y);
     } else {
       mode = e.button === 2 || e.shiftKey ? 'pan' : 'orbit';
     }
@@ -94,26 +94,36 @@ export function local(app, e) {
   return { x: e.clientX - r.left, y: e.clientY - r.top };
 }
 
-export function startDrag(app, geom, x, y) {
-  const poses = app.demo.geomPoses();
-  const o = geom * 12;
-  const R = poses.slice(o, o + 9), p = poses.slice(o + 9, o + 12);
-  const world = app.camera.pointOnViewPlane(x, y, p);
-  // Remember the grab point in the geom's frame, so it moves with the body.
-  const d = [world[0] - p[0], world[1] - p[1], world[2] - p[2]];
-  const local = [0, 1, 2].map((k) => R[3 * k] * d[0] + R[3 * k + 1] * d[1] + R[3 * k + 2] * d[2]);
-  app.drag = { geom, body: app.geomBody[geom], local, mx: x, my: y, from: world, to: world, force: [0, 0, 0] };
+/** The poses a drag follows and its index there: a geom's, or for a skeleton bone its body's. */
+function dragFrame(app, hit) {
+  return hit.geom !== undefined ? { poses: app.demo.geomPoses(), index: hit.geom } : { poses: app.demo.bodyPoses(), index: hit.body };
 }
 
-export function updateDrag(app, poses) {
+/** Starts pulling the geom or bone `hit` (from `renderer.pick`) at pixel (x, y). */
+export function startDrag(app, hit, x, y) {
+  const { poses, index } = dragFrame(app, hit);
+  const o = index * 12;
+  const R = poses.slice(o, o + 9), p = poses.slice(o + 9, o + 12);
+  const world = app.camera.pointOnViewPlane(x, y, p);
+  // Remember the grab point in the geom's (body's) frame, so it moves with the body.
+  const d = [world[0] - p[0], world[1] - p[1], world[2] - p[2]];
+  const local = [0, 1, 2].map((k) => R[3 * k] * d[0] + R[3 * k + 1] * d[1] + R[3 * k + 2] * d[2]);
+  const body = hit.geom !== undefined ? app.geomBody[hit.geom] : app.info.model.bodies[hit.body].name;
+  app.drag = { hit, body, local, mx: x, my: y, from: world, to: world, force: [0, 0, 0] };
+}
+
+export function updateDrag(app) {
   const d = app.drag;
-  const o = d.geom * 12;
+  const { poses, index } = dragFrame(app, d.hit);
+  const o = index * 12;
   const R = poses.subarray(o, o + 9);
   const p = [poses[o + 9], poses[o + 10], poses[o + 11]];
   const l = d.local;
   d.from = [0, 1, 2].map((k) => p[k] + R[k] * l[0] + R[3 + k] * l[1] + R[6 + k] * l[2]);
   d.to = app.camera.pointOnViewPlane(d.mx, d.my, d.from);
-  const K = 600, FMAX = 800; // N/m, N
+  // N/m and N for humanoid26's 75 kg, in proportion to the robot's mass.
+  const m = app.info.model.totalMass / 75;
+  const K = 600 * m, FMAX = 800 * m;
   let f = [0, 1, 2].map((k) => K * (d.to[k] - d.from[k]));
   const n = Math.hypot(...f);
   if (n > FMAX) f = f.map((v) => (v * FMAX) / n);

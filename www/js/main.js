@@ -18,6 +18,7 @@ import { bindControls, readOptions } from './controls.js';
 import { bindPointer, updateDrag } from './drag.js';
 import { updateHud, updateExplainer, updatePlotSummaries } from './hud.js';
 import { fallReason, solverNames } from './explain.js';
+import { loadRobotList, requestedRobot, robotOptions, withRobotDefaults, bindRobotPicker, robotSize } from './robots.js';
 
 
 // --- boot ------------------------------------------------------------------
@@ -33,27 +34,49 @@ async function boot() {
     );
   }
   const wasm = await mod.default();
-  const options = readOptions();
+  const list = await loadRobotList();
+  let { robot, problem } = requestedRobot(list.robots);
+  const options = withRobotDefaults(readOptions(), robot);
+  const problems = [list.problem, problem].filter(Boolean);
   let demo;
   try {
-    demo = new mod.Demo(options);
+    demo = new mod.Demo({ ...options, ...(await robotOptions(robot)) });
   } catch (e) {
-    throw new Error(`the simulation could not start: ${e.message ?? e}`);
+    if (robot.builtin) throw new Error(`the simulation could not start: ${e.message ?? e}`);
+    // A robot the library cannot drive (its file or description refused): say why, and show the built-in one.
+    problems.push(`${robot.name} could not be loaded: ${e.message ?? e}`);
+    robot = list.robots.find((r) => r.builtin) ?? { id: 'humanoid26', name: 'humanoid26', builtin: true };
+    demo = new mod.Demo(readOptions());
   }
-  return { mod, wasm, demo };
+  bindRobotPicker($('opt-robot'), list.robots, robot);
+  return { mod, wasm, demo, robot, problems };
 }
 
 // --- the app ---------------------------------------------------------------
 
 class App {
-  constructor(demo, wasm) {
+  constructor(demo, wasm, robot) {
     this.demo = demo;
     this.wasm = wasm;
+    this.robot = robot;
     this.info = demo.info();
     this.simDt = this.info.simDt;
     this.canvas = $('scene');
     this.camera = new OrbitCamera();
     this.renderer = new Renderer(this.canvas, this.info);
+    // The camera and the overlays sized for this robot (a 0.5 m OP3 and a 1.75 m humanoid26 alike).
+    this.size = robotSize(demo.bodyPoses(), demo.status().com);
+    this.renderer.setRobotSize(this.size, this.info.model.totalMass);
+    this.camera.frameRobot(this.renderer.scale);
+    $('robot-title').textContent = `${robot.builtin ? 'a' : robot.name + ', a'} ${this.info.model.nv - 6}-DoF humanoid`;
+    $('robot-note').textContent = `${this.info.model.totalMass.toFixed(1)} kg, nq ${this.info.model.nq}, nv ${this.info.model.nv}, nu ${this.info.model.nu}${this.info.hasArms ? '' : ', no arms'}`;
+    // The push button's default in proportion to the robot's mass (250 N for humanoid26's 75 kg).
+    $('opt-push-force').value = String(Math.max(1, Math.round((250 * this.info.model.totalMass) / 75 / 5) * 5));
+    if (!this.info.hasArms) {
+      const arms = $('opt-arms-locked');
+      arms.dataset.noArms = '1';
+      arms.title = 'This robot has no arms: nothing to lock';
+    }
     this.tf = Object.fromEntries(this.info.telemetryFields.map((n, i) => [n, i]));
     this.tstride = this.info.telemetryFields.length;
     this.geomBody = this.info.model.geoms.map((g) => this.info.model.bodies[g.body].name);
@@ -105,11 +128,12 @@ class App {
     window.ptsc.demo = demo;
     window.ptsc.app = this;
     window.ptsc.info = this.info;
+    window.ptsc.robot = robot;
     window.ptsc.status = () => demo.status();
     // The module's linear memory (bytes); tests/browser/memory.mjs watches it for growth.
     window.ptsc.wasmMemoryBytes = () => wasm.memory.buffer.byteLength;
     // The controls stay disabled until the module has loaded (index.html).
-    for (const el of document.querySelectorAll('[data-needs-module]')) el.disabled = false;
+    for (const el of document.querySelectorAll('[data-needs-module]')) el.disabled = !!el.dataset.noArms;
     window.ptsc.ready = true;
     requestAnimationFrame((t) => this.frame(t));
   }
@@ -117,10 +141,12 @@ class App {
   makePlots() {
     const mass = this.info.model.totalMass;
     const weight = mass * 9.81;
+    // A robot without arms has no shoulder angles (NaN, not drawn): the legend says so.
+    const noArms = this.info.hasArms ? '' : ' (no arms)';
     this.anglePlot = new TimePlot($('plot-angles'), {
       series: [
-        { name: 'left shoulder', color: '#5fb3ff' },
-        { name: 'right shoulder', color: '#ff8a5c' },
+        { name: `left shoulder${noArms}`, color: '#5fb3ff' },
+        { name: `right shoulder${noArms}`, color: '#ff8a5c' },
         { name: 'torso', color: '#e8e8e8', width: 2 },
       ],
       minSpan: 10,
@@ -144,8 +170,9 @@ class App {
         { name: 'other', color: '#ff5db1' },
       ],
       yMin: 0,
-      minSpan: 100,
-      format: (v) => v.toFixed(0),
+      // The force axis spans at least 1.5 m g (100 N for humanoid26's 75 kg): a 3 kg OP3 too.
+      minSpan: Math.max(1, 0.136 * weight),
+      format: (v) => (weight < 100 ? v.toFixed(1) : v.toFixed(0)),
       hlines: [{ y: weight, label: 'm g', color: '#6d7b8b' }],
     });
     this.plots = [this.anglePlot, this.solvePlot, this.forcePlot];
@@ -157,7 +184,7 @@ class App {
     // A tall, narrow view (a phone): step back once, so that the head stays clear of the HUD.
     if (width > 0 && width / height < 0.9 && !this.portraitFit) {
       this.portraitFit = true;
-      this.camera.distance = Math.max(this.camera.distance, 4.4);
+      this.camera.distance = Math.max(this.camera.distance, 4.4 * this.camera.scale);
       this.camera.update();
     }
   }
@@ -351,7 +378,7 @@ class App {
       } else this.acc -= steps * this.simDt;
       if (steps > 0) {
         if (this.drag) {
-          updateDrag(this, demo.geomPoses());
+          updateDrag(this);
           demo.push(this.drag.body, this.drag.force, steps * this.simDt + 1e-9, this.drag.from);
           this.lastPushTime = demo.time + steps * this.simDt;
         }
@@ -370,10 +397,11 @@ class App {
     const contacts = demo.contacts();
     const support = demo.supportPolygon();
     const s = this.status;
-    if (this.drag && this.paused) updateDrag(this, poses);
+    if (this.drag && this.paused) updateDrag(this);
     if (this.camera.follow) this.camera.followPoint(s.com, wallDt);
     this.renderer.draw(this.camera, {
       geomPoses: poses,
+      bodyPoses: demo.bodyPoses(),
       contacts,
       contactCount: contacts.length / this.info.layout.contactStride,
       support,
@@ -510,9 +538,10 @@ function explainStop(msg, o, s) {
 }
 
 boot()
-  .then(({ demo, wasm }) => {
+  .then(({ demo, wasm, robot, problems }) => {
     $('loading').hidden = true;
-    new App(demo, wasm);
+    new App(demo, wasm, robot);
+    if (problems.length) showError('Robot', problems.join('\n'), 'warn');
   })
   .catch((e) => {
     $('loading').textContent = 'The demo could not start (see the message above).';

@@ -1,5 +1,7 @@
 // Canvas-2D renderer of the scene: floor and terrain, the humanoid from the
-// model's geoms (capsules, spheres, boxes), and the overlays that show what
+// model's geoms (capsules, spheres, boxes) and, where a body has none (a
+// published robot whose links are meshes, which the page does not ship), a
+// skeleton of bones between body origins; and the overlays that show what
 // the simulator and controller are doing (contact forces, friction cones,
 // CoM and its ground projection, support polygon, centre of pressure).
 //
@@ -7,9 +9,14 @@
 // drawn last, on top, because they are annotations.
 
 const LIGHT = normalize([-0.35, -0.55, 0.76]);
+// Sizes for humanoid26; `setRobotSize` scales them to the robot shown.
 const FORCE_SCALE = 0.001; // metres of arrow per newton (standing: ~9 cm per sole corner)
 const FORCE_MAX_LEN = 0.45; // longer arrows (impacts) are capped and drawn dashed
 const CONE_HEIGHT = 0.09; // metres
+const BONE_RADIUS = 0.025; // metres, the skeleton's bones
+// humanoid26's size as `robotSize` (robots.js) measures it (its body origins span
+// 1.43 m of its 1.75 m), and its mass: the scale is exactly 1 for it.
+export const REFERENCE = { height: 1.4315, mass: 75 };
 const GRID_EXTENT = 7; // metres around the camera target
 const TMP = [0, 0, 0];
 
@@ -65,13 +72,30 @@ export class Renderer {
       color: [g.rgba[0], g.rgba[1], g.rgba[2]],
       alpha: g.rgba[3],
     }));
-    // Per-frame screen-space records of the geoms, for picking.
-    this.screen = this.geoms.map(() => ({ visible: false, kind: 'none', ax: 0, ay: 0, bx: 0, by: 0, r: 0, depth: 0 }));
+    // The skeleton: a bone from a body's parent to it wherever one of the two has no geom to draw.
+    const drawn = new Set(info.model.geoms.map((g) => g.body));
+    this.bones = [];
+    info.model.bodies.forEach((b, i) => {
+      if (i > 0 && b.parent > 0 && (!drawn.has(i) || !drawn.has(b.parent))) this.bones.push({ body: i, parent: b.parent });
+    });
+    // Per-frame screen-space records of the geoms, then of the bones, for picking.
+    this.screen = [...this.geoms, ...this.bones].map(() => ({ visible: false, kind: 'none', ax: 0, ay: 0, bx: 0, by: 0, r: 0, depth: 0 }));
+    this.setRobotSize(REFERENCE, REFERENCE.mass);
     const f = info.layout.contactFields;
     this.cf = Object.fromEntries(f.map((name, i) => [name, i]));
     this.contactStride = info.layout.contactStride;
     this.terrainQuads = [];
     this.terrainBase = { mu: 1, color: [0.78, 0.82, 0.86] };
+  }
+
+  /** Scales the overlays to the robot: lengths with its height, force arrows with its weight. */
+  setRobotSize(size, mass) {
+    const s = size.height / REFERENCE.height;
+    this.scale = s;
+    this.forceScale = (FORCE_SCALE * s * REFERENCE.mass) / Math.max(mass, 1e-3);
+    this.forceMaxLen = FORCE_MAX_LEN * s;
+    this.coneHeight = CONE_HEIGHT * s;
+    this.boneRadius = BONE_RADIUS * s;
   }
 
   /** The controller's friction model, for the cones: μ_ctrl, and the QP pyramid's sides (0 = the cone). */
@@ -168,6 +192,7 @@ export class Renderer {
     const prims = [];
     this.collectTerrain(cam, prims);
     this.collectGeoms(cam, f.geomPoses, prims);
+    this.collectBones(cam, f.bodyPoses, prims);
     prims.sort((a, b) => b.depth - a.depth);
     for (const p of prims) p.draw(ctx);
 
@@ -353,6 +378,30 @@ export class Renderer {
     }
   }
 
+  /** The skeleton's bones (capsules between body origins) and joints. */
+  collectBones(cam, poses, prims) {
+    if (!poses || this.bones.length === 0) return;
+    const base = this.geoms.length;
+    const bone = { color: [0.62, 0.68, 0.76], alpha: 1 };
+    const joint = { color: [0.85, 0.78, 0.55], alpha: 1 };
+    for (let k = 0; k < this.bones.length; k++) {
+      const { body, parent } = this.bones[k];
+      const scr = this.screen[base + k];
+      scr.visible = false;
+      const pa = poses.subarray(12 * parent + 9, 12 * parent + 12), pb = poses.subarray(12 * body + 9, 12 * body + 12);
+      const a = cam.toCamera(pa[0], pa[1], pa[2], [0, 0, 0]);
+      const b = cam.toCamera(pb[0], pb[1], pb[2], [0, 0, 0]);
+      if (a[2] <= cam.near || b[2] <= cam.near) continue;
+      const sa = cam.projectCamera(a, [0, 0, 0]), sb = cam.projectCamera(b, [0, 0, 0]);
+      const depth = (a[2] + b[2]) / 2;
+      const rs = this.boneRadius * cam.scaleAt(depth);
+      Object.assign(scr, { visible: true, kind: 'segment', ax: sa[0], ay: sa[1], bx: sb[0], by: sb[1], r: rs, depth });
+      prims.push({ depth, draw: (ctx) => this.drawCapsule(ctx, sa, sb, rs, bone, 0.9) });
+      const rj = 1.3 * this.boneRadius * cam.scaleAt(b[2]);
+      prims.push({ depth: b[2] - 1e-4, draw: (ctx) => this.drawSphere(ctx, sb, rj, joint) });
+    }
+  }
+
   drawCapsule(ctx, pa, pb, rs, geom, shade) {
     let nx = -(pb[1] - pa[1]), ny = pb[0] - pa[0];
     const len = Math.hypot(nx, ny);
@@ -434,11 +483,11 @@ export class Renderer {
       if (this.show.cones) this.drawCone(cam, p, ctrl ? [0, 0, 1] : n, mu, slipping, ctrl ? this.coneSides : 0);
       if (this.show.forces) {
         const fn = Math.hypot(force[0], force[1], force[2]);
-        const len = Math.min(fn * FORCE_SCALE, FORCE_MAX_LEN);
+        const len = Math.min(fn * this.forceScale, this.forceMaxLen);
         if (fn > 1e-6) {
           const s = len / fn;
           const tip = [p[0] + force[0] * s, p[1] + force[1] * s, p[2] + force[2] * s];
-          if (len >= FORCE_MAX_LEN) ctx.setLineDash([5, 3]);
+          if (len >= this.forceMaxLen) ctx.setLineDash([5, 3]);
           this.drawArrow(cam, p, tip, slipping ? '#ff6b6b' : '#ffb347', 2);
           ctx.setLineDash([]);
         }
@@ -470,7 +519,7 @@ export class Renderer {
       u = normalize([n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]]);
       v = [n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]];
     }
-    const hgt = CONE_HEIGHT, rad = mu * CONE_HEIGHT;
+    const hgt = this.coneHeight, rad = mu * this.coneHeight;
     const rim = [];
     const N = sides > 0 ? sides : 18;
     const phase = sides > 0 ? Math.PI / sides : 0;
@@ -553,7 +602,7 @@ export class Renderer {
     ctx.setLineDash([]);
     const sg = cam.project(g[0], g[1], g[2] + 0.003, [0, 0, 0]);
     if (sg[2] > cam.near) {
-      const r = Math.max(3, 0.03 * cam.scaleAt(sg[2]));
+      const r = Math.max(3, 0.03 * this.scale * cam.scaleAt(sg[2]));
       ctx.beginPath();
       ctx.ellipse(sg[0], sg[1], r, r * Math.max(0.25, Math.abs(Math.sin(cam.pitch))), 0, 0, 2 * Math.PI);
       ctx.strokeStyle = color;
@@ -563,7 +612,7 @@ export class Renderer {
     // The usual CoM symbol: a disc with alternating quadrants.
     const sc = cam.project(c[0], c[1], c[2], [0, 0, 0]);
     if (sc[2] > cam.near) {
-      const r = Math.max(4, 0.035 * cam.scaleAt(sc[2]));
+      const r = Math.max(4, 0.035 * this.scale * cam.scaleAt(sc[2]));
       for (let q = 0; q < 4; q++) {
         ctx.beginPath();
         ctx.moveTo(sc[0], sc[1]);
@@ -620,7 +669,9 @@ export class Renderer {
       let t = l2 > 0 ? ((sx - s.ax) * dx + (sy - s.ay) * dy) / l2 : 0;
       t = Math.max(0, Math.min(1, t));
       const d = Math.hypot(sx - (s.ax + t * dx), sy - (s.ay + t * dy));
-      if (d <= Math.max(s.r, 4) && (!best || s.depth < best.depth)) best = { geom: g, depth: s.depth };
+      if (d <= Math.max(s.r, 4) && (!best || s.depth < best.depth)) {
+        best = g < this.geoms.length ? { geom: g, depth: s.depth } : { bone: g - this.geoms.length, body: this.bones[g - this.geoms.length].body, depth: s.depth };
+      }
     }
     return best;
   }
