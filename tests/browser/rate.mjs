@@ -14,7 +14,9 @@
 // `balance` measures standing; `kick` and `jump` trigger the behavior at the
 // start of the window (at simulated t = 0.5 s after reset, as e2e.mjs does).
 //
-//   node tests/browser/rate.mjs                          # 1 kHz and 200 Hz, conic and QP, balance and kick
+// Each robot of --robots (ids of www/models/index.json) is measured on its own page (?robot=ID).
+//
+//   node tests/browser/rate.mjs                          # humanoid26 and G1; 1 kHz and 200 Hz, conic and QP, balance and kick
 //   node tests/browser/rate.mjs --hz 1000 --formulation conic --modes balance,kick,jump --window 10
 // Prints one line per case and the RTF ≥ 1 verdict; exit status 1 if a 1 kHz case of the default
 // configuration (conic, dense solver) is below --min-rtf (default 1.0); the other configurations are reported
@@ -23,10 +25,11 @@
 import { openPage, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
-  const o = { hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['dense'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
+  const o = { robots: ['humanoid26', 'unitree_g1'], hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['dense'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     if (a === '--hz') (o.hz = v.split(',').map(Number)), i++;
+    else if (a === '--robots') (o.robots = v.split(',')), i++;
     else if (a === '--formulation') (o.formulation = v.split(',')), i++;
     else if (a === '--solver') (o.solver = v.split(',')), i++;
     else if (a === '--modes') (o.modes = v.split(',')), i++;
@@ -35,7 +38,7 @@ function parseArgs(argv) {
     else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
     else if (a === '--verbose') o.verbose = true;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
+      console.log('usage: node tests/browser/rate.mjs [--robots humanoid26,unitree_g1] [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
@@ -125,41 +128,50 @@ async function measure(page, o, hz, formulation, solver, mode) {
 
 async function main() {
   const o = parseArgs(process.argv.slice(2));
-  const { page, consoleErrors, close } = await openPage({ verbose: o.verbose });
   let bad = false;
-  try {
-    console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);
-    console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  DRAW_MS  SOLVE_MS p50/p95/max  (steps)  FELL');
-    for (const hz of o.hz) {
-      for (const f of o.formulation) {
-        for (const solver of f === 'conic' ? o.solver : ['clarabel'])
-        for (const mode of o.modes) {
-          const r = await measure(page, o, hz, f, solver, mode);
-          const name = `page_${f}${solver === 'clarabel' ? '' : '_' + solver}_${hz}hz_${mode}`;
-          const s = r.solve;
-          console.log(
-            `${name.padEnd(27)} ${r.rtf.toFixed(2).padStart(5)} ${r.control.toFixed(0).padStart(11)} ${r.fps.toFixed(0).padStart(5)} ${r.stepUs.toFixed(0).padStart(8)} ` +
-              `${(r.busy * 100).toFixed(0).padStart(4)}% ${r.otherMs.toFixed(1).padStart(8)}  ${s.p50.toFixed(2)}/${s.p95.toFixed(2)}/${s.max.toFixed(2)} (${s.n})  ${r.fell ? 'FELL' : 'no'}`,
-          );
-          if (!r.isolated) console.log('  note: the page is not cross-origin isolated: performance.now() has 100 µs resolution');
-          if (r.set !== hz || r.form !== f) {
-            console.log(`  the page did not take the options: set ${r.set} Hz ${r.form}`);
-            bad = true;
+  console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);
+  for (const robot of o.robots) {
+    const { page, consoleErrors, close } = await openPage({ verbose: o.verbose, query: `?robot=${encodeURIComponent(robot)}` });
+    try {
+      const got = await page.evaluate(() => window.ptsc.robot?.id);
+      if (got !== robot) {
+        console.log(`robot ${robot}: the page shows '${got}' instead (see www/models/index.json)`);
+        bad = true;
+        continue;
+      }
+      console.log(`robot ${robot}`);
+      console.log('CASE                         RTF  CONTROL_HZ   FPS  STEP_US  BUSY  DRAW_MS  SOLVE_MS p50/p95/max  (steps)  FELL');
+      for (const hz of o.hz) {
+        for (const f of o.formulation) {
+          for (const solver of f === 'conic' ? o.solver : ['clarabel'])
+          for (const mode of o.modes) {
+            const r = await measure(page, o, hz, f, solver, mode);
+            const name = `page_${f}${solver === 'clarabel' ? '' : '_' + solver}_${hz}hz_${mode}`;
+            const s = r.solve;
+            console.log(
+              `${name.padEnd(27)} ${r.rtf.toFixed(2).padStart(5)} ${r.control.toFixed(0).padStart(11)} ${r.fps.toFixed(0).padStart(5)} ${r.stepUs.toFixed(0).padStart(8)} ` +
+                `${(r.busy * 100).toFixed(0).padStart(4)}% ${r.otherMs.toFixed(1).padStart(8)}  ${s.p50.toFixed(2)}/${s.p95.toFixed(2)}/${s.max.toFixed(2)} (${s.n})  ${r.fell ? 'FELL' : 'no'}`,
+            );
+            if (!r.isolated) console.log('  note: the page is not cross-origin isolated: performance.now() has 100 µs resolution');
+            if (r.set !== hz || r.form !== f) {
+              console.log(`  the page did not take the options: set ${r.set} Hz ${r.form}`);
+              bad = true;
+            }
+            // Judged: the page's default configuration (conic, dense solver); the others are reported.
+            const judged = f === 'conic' && solver === 'dense';
+            if (judged && hz >= 1000 && r.rtf < o.minRtf) bad = true;
           }
-          // Judged: the page's default configuration (conic, dense solver); the others are reported.
-          const judged = f === 'conic' && solver === 'dense';
-          if (judged && hz >= 1000 && r.rtf < o.minRtf) bad = true;
         }
       }
+      if (consoleErrors.length) {
+        console.log(`console errors: ${consoleErrors.slice(0, 3).join(' | ')}`);
+        bad = true;
+      }
+    } finally {
+      await close();
     }
-    if (consoleErrors.length) {
-      console.log(`console errors: ${consoleErrors.slice(0, 3).join(' | ')}`);
-      bad = true;
-    }
-    console.log(`verdict: ${bad ? 'FAIL' : 'PASS'} (1 kHz cases of the default configuration, conic with the dense solver, at RTF ≥ ${o.minRtf}; the others are reported)`);
-  } finally {
-    await close();
   }
+  console.log(`verdict: ${bad ? 'FAIL' : 'PASS'} (1 kHz cases of the default configuration, conic with the dense solver, at RTF ≥ ${o.minRtf}, on every robot; the others are reported)`);
   process.exit(bad ? 1 : 0);
 }
 
