@@ -40,9 +40,11 @@ impl BehaviorLayer {
         BehaviorLayer::for_robot(model, &crate::robot::RobotDescription::new(model, None)?, settings)
     }
 
-    /// A layer for the described humanoid, balancing.
+    /// A layer for the described humanoid, balancing, with `settings` scaled
+    /// to the robot ([`BehaviorSettings::scaled`]).
     pub fn for_robot(model: &Model, description: &crate::robot::RobotDescription, settings: BehaviorSettings) -> Result<BehaviorLayer, ControlError> {
         settings.validate().map_err(|e| ControlError::Setting { setting: "behavior", message: e.to_string() })?;
+        let settings = settings.scaled(&super::BodyScale::of(model, description));
         let legs = &description.legs;
         let body = Body {
             feet: [description.feet[0].body, description.feet[1].body],
@@ -98,6 +100,7 @@ impl BehaviorLayer {
         })
     }
 
+    /// The settings the layer runs: the ones it was given, scaled to the robot.
     pub fn settings(&self) -> &BehaviorSettings {
         &self.core.settings
     }

@@ -33,11 +33,13 @@ mod balance;
 mod jump;
 mod kick;
 mod layer;
+mod scale;
 pub mod settings;
 mod shared;
 pub mod spline;
 
 pub use layer::BehaviorLayer;
+pub use crate::robot::{BodyMeasures, BodyScale};
 pub use settings::{BehaviorSettings, JumpSettings, KickSettings, Side};
 
 use crate::control::presets::{self, HumanoidGains, HumanoidStack, HumanoidTasks};
@@ -177,14 +179,16 @@ pub fn humanoid_controller(
 }
 
 /// A controller for the described humanoid whose pose task aims at
-/// [`nominal_pose_for`] with the gains of [`humanoid_gains`], with the balance
-/// stack to start with.
+/// [`nominal_pose_for`] with the gains of [`humanoid_gains`] of the settings
+/// scaled to the robot ([`BehaviorSettings::scaled`]), with the balance stack
+/// to start with.
 pub fn humanoid_controller_for(
     model: &Model,
     description: &RobotDescription,
     controller: ControllerSettings,
     settings: &BehaviorSettings,
 ) -> Result<(Controller, HumanoidTasks), ControlError> {
+    let settings = &settings.scaled(&BodyScale::of(model, description));
     let nominal = nominal_pose_for(model, description, settings);
     let (mut c, ids) = presets::humanoid_controller_for(
         model,

@@ -32,6 +32,13 @@ impl Side {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BehaviorSettings {
+    /// Scale every number below to the robot ([`BehaviorSettings::scaled`],
+    /// `behavior/scale.rs`): the defaults
+    /// are humanoid26's, and another humanoid runs them in units of its own
+    /// leg length, mass and foot length (Froude scaling; on humanoid26 every
+    /// factor is 1). Off: the numbers are taken as they are, in SI units.
+    /// Default true.
+    pub scale_to_robot: bool,
     /// Knee flexion of the nominal pose (rad, ≥ 0; hips and ankles take −half
     /// each so the feet stay flat under the hips). Straight knees sit on the
     /// joint limit and make the legs singular. Default 0.3.
@@ -142,6 +149,7 @@ pub struct BehaviorSettings {
 impl Default for BehaviorSettings {
     fn default() -> Self {
         BehaviorSettings {
+            scale_to_robot: true,
             nominal_knee: 0.3,
             nominal_elbow: 0.3,
             com_kp: 40.0,

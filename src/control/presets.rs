@@ -7,7 +7,7 @@
 use super::{ContactFoot, Controller, ControllerSettings, PriorityStack, Task, TaskId};
 use crate::error::ControlError;
 use crate::model::{JointKind, Model};
-use crate::robot::RobotDescription;
+use crate::robot::{BodyScale, RobotDescription};
 
 /// The priority orders of section IV.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -251,10 +251,18 @@ pub struct SequenceStep {
 /// single support the CoM target sits over the stance foot, 8 cm to the left,
 /// which the momentum level cannot reach at once (as in a real weight shift).
 pub fn reference_sequence(model: &Model, kind: SequenceKind, dt: f64) -> Result<Vec<SequenceStep>, ControlError> {
+    reference_sequence_for(model, &RobotDescription::new(model, None)?, kind, dt)
+}
+
+/// [`reference_sequence`] for the described humanoid (a side file's feet, say):
+/// the same joint motions (angles), the CoM target's shift toward the stance
+/// foot in proportion to the leg length (8 cm on humanoid26, [`BodyScale`]).
+pub fn reference_sequence_for(model: &Model, description: &RobotDescription, kind: SequenceKind, dt: f64) -> Result<Vec<SequenceStep>, ControlError> {
     if !(dt.is_finite() && dt > 0.0 && dt < 0.1) {
         return Err(ControlError::Setting { setting: "dt", message: format!("must be in (0, 0.1) s, got {dt}") });
     }
-    let description = RobotDescription::new(model, None)?;
+    let shift = 0.08 * BodyScale::of(model, description).length;
+    let description = description.clone();
     let stance = crouched_stance_for(model, &description, 0.6)?;
     let [_, right_leg] = &description.legs;
     let config = |t: f64| -> Vec<f64> {
@@ -299,7 +307,7 @@ pub fn reference_sequence(model: &Model, kind: SequenceKind, dt: f64) -> Result<
             let left = &feet[0];
             let c: crate::spatial::Vector3<f64> = left.points.iter().map(|p| data.world_from_body[left.body].transform_point(p)).sum::<crate::spatial::Vector3<f64>>()
                 / left.points.len() as f64;
-            com_target.y = c.y.min(com_target.y + 0.08);
+            com_target.y = c.y.min(com_target.y + shift);
         }
         out.push(SequenceStep { t, q, v, support, com_target });
     }

@@ -42,8 +42,10 @@
 //!   sources ([`torque_model`]): the controller commands a torque within
 //!   those limits, as for a motor.
 
+mod measures;
 mod side_file;
 
+pub use measures::{BodyMeasures, BodyScale, HUMANOID26_MEASURES};
 pub use side_file::{ArmsFile, FeetFile, FootFile, SideFile};
 
 

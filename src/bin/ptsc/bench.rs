@@ -20,9 +20,13 @@ pub enum BenchTarget {
     /// recorded kick-like and double-support balance sequences, conic and QP side by
     /// side (on Clarabel, on the dense solver, and the conic with its objective squared
     /// on Clarabel): median and 95th percentile per step (µs) and the conic/QP ratios.
+    ///
+    /// `--model` may be given more than once: each robot (with its side file)
+    /// is run on sequences generated for it, in turn, and every later robot's
+    /// medians are printed as ratios to the first's (`control_ratio_model_…`).
     Control {
         #[arg(long, default_value = "models/humanoid26.xml")]
-        model: PathBuf,
+        model: Vec<PathBuf>,
         /// Passes over each sequence (the first one, which builds the solvers, is not timed).
         #[arg(long, default_value_t = 6)]
         passes: usize,
@@ -64,13 +68,26 @@ pub fn run(target: BenchTarget) -> Result<(), Box<dyn std::error::Error>> {
             bench_dynamics(&model);
         }
         BenchTarget::Control { model, passes, conic_errors, rebuild_solvers } => {
-            let model = ptsc::mjcf::load_file(&model)?;
             let settings = ptsc::control::ControllerSettings {
                 error_variables: conic_errors,
                 persistent_solvers: !rebuild_solvers,
                 ..ptsc::control::ControllerSettings::default()
             };
-            crate::control_cmd::bench(&model, passes, &settings)?;
+            let robots = model.iter().map(|p| ptsc::robot::Robot::load(p).map_err(|e| format!("{}: {e}", p.display()))).collect::<Result<Vec<_>, _>>()?;
+            let mut medians = Vec::new();
+            for (path, robot) in model.iter().zip(&robots) {
+                if model.len() > 1 {
+                    println!("model {} (nv = {}, nu = {})", path.display(), robot.model.nv, robot.model.nu());
+                }
+                medians.push(crate::control_cmd::bench(robot, passes, &settings)?);
+            }
+            for (path, m) in model.iter().zip(&medians).skip(1) {
+                for (name, median) in m {
+                    if let Some((_, first)) = medians[0].iter().find(|(n, _)| n == name) {
+                        println!("control_ratio_model_{} {:.3}  ({} / {}, medians of this run)", name.trim_start_matches("control_"), median / first, path.display(), model[0].display());
+                    }
+                }
+            }
         }
         BenchTarget::ClosedLoop { control_hz, solver } => {
             crate::closed_loop::bench(control_hz, solver)?

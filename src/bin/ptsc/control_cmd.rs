@@ -3,7 +3,7 @@
 //! standard form, so that any other solver can be held against it.
 
 use clap::{Args, ValueEnum};
-use ptsc::control::presets::{hold_current_pose, humanoid_controller, HumanoidGains, HumanoidStack};
+use ptsc::control::presets::{hold_current_pose, humanoid_controller, humanoid_controller_for, HumanoidGains, HumanoidStack};
 use ptsc::control::{ControllerSettings, Formulation, Support};
 use ptsc::error::check_vector;
 use ptsc::model::MujocoConversion;
@@ -146,13 +146,14 @@ pub struct SequenceTimer {
 impl SequenceTimer {
     pub fn new(
         model: &ptsc::model::Model,
+        description: &ptsc::robot::RobotDescription,
         formulation: Formulation,
         seq: &[ptsc::control::presets::SequenceStep],
         base: &ControllerSettings,
     ) -> Result<SequenceTimer, Box<dyn std::error::Error>> {
         use ptsc::control::presets::HumanoidStack;
         let settings = ControllerSettings { formulation, ..base.clone() };
-        let (ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &HumanoidGains::default(), HumanoidStack::Kick)?;
+        let (ctrl, ids) = humanoid_controller_for(model, description, settings, &seq[0].q, &HumanoidGains::default(), HumanoidStack::Kick)?;
         Ok(SequenceTimer {
             formulation,
             ctrl,
@@ -254,11 +255,14 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 /// dense interior-point solver (the QP's equality rows removed by its null-space
 /// reduction) and their ratio. Same settings otherwise. The configurations' timed passes take turns
 /// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense) runs only those.
-pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSettings) -> Result<(), Box<dyn std::error::Error>> {
-    use ptsc::control::presets::{reference_sequence, SequenceKind};
+/// Returns each configuration's median per sequence: ("control_CONFIG_SEQUENCE", µs).
+pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSettings) -> Result<Vec<(String, f64)>, Box<dyn std::error::Error>> {
+    use ptsc::control::presets::{reference_sequence_for, SequenceKind};
     use ptsc::control::SolverBackend;
+    let (model, description) = (&robot.model, &robot.description);
+    let mut all = Vec::new();
     for (name, kind) in [("kick", SequenceKind::Kick), ("balance", SequenceKind::Balance)] {
-        let seq = reference_sequence(model, kind, 0.005)?;
+        let seq = reference_sequence_for(model, description, kind, 0.005)?;
         let configs = [
             ("conic", Formulation::Conic, SolverBackend::Clarabel),
             ("qp", Formulation::Qp, SolverBackend::Clarabel),
@@ -284,7 +288,7 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             if let Some(w) = std::env::var("PTSC_WARM").ok().and_then(|v| v.parse().ok()) {
                 base.dense_warm_start = w;
             }
-            let mut timer = SequenceTimer::new(model, form, &seq, &base)?;
+            let mut timer = SequenceTimer::new(model, description, form, &seq, &base)?;
             timer.pass(model, &seq, false)?;
             runs.push((fname, form, backend, base, timer));
         }
@@ -301,8 +305,9 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             println!("control_{fname}_{name} {median:.3} {p95:.3}  ({} steps, {not_ok} not all levels solved; {backend:?})", samples.len());
             println!("  profile: {profile}");
             medians.push((fname, median, p95));
+            all.push((format!("control_{fname}_{name}"), median));
             if backend == SolverBackend::Dense {
-                println!("  dense solver, per iteration: {}", dense_profile(model, form, &seq, &base)?);
+                println!("  dense solver, per iteration: {}", dense_profile(model, description, form, &seq, &base)?);
             }
             if medians.len() == 2 && medians[0].0 == "conic" && medians[1].0 == "qp" {
                 println!(
@@ -323,13 +328,14 @@ pub fn bench(model: &ptsc::model::Model, passes: usize, settings: &ControllerSet
             println!("control_ratio_dense_{name} {:.3} {:.3}  (conic/QP, both on the dense solver, median and p95)", c.1 / q.1, c.2 / q.2);
         }
     }
-    Ok(())
+    Ok(all)
 }
 
 /// One untimed-for-medians pass of a dense controller with the solver's timers on
 /// (a second controller, so the clock reads do not touch the medians above).
 fn dense_profile(
     model: &ptsc::model::Model,
+    description: &ptsc::robot::RobotDescription,
     formulation: Formulation,
     seq: &[ptsc::control::presets::SequenceStep],
     base: &ControllerSettings,
@@ -337,7 +343,7 @@ fn dense_profile(
     use ptsc::control::presets::{apply_sequence_targets, HumanoidStack};
     let gains = HumanoidGains::default();
     let settings = ControllerSettings { formulation, solver_profile: true, ..base.clone() };
-    let (mut ctrl, ids) = humanoid_controller(model, settings, &seq[0].q, &gains, HumanoidStack::Kick)?;
+    let (mut ctrl, ids) = humanoid_controller_for(model, description, settings, &seq[0].q, &gains, HumanoidStack::Kick)?;
     let mut data = ptsc::model::Data::new(model);
     for pass in 0..2 {
         for step in seq {

@@ -38,6 +38,12 @@ fn describe_robot(robot: &ptsc::robot::Robot) -> String {
     let _ = writeln!(s, "  stance: {}", d.keyframe.as_ref().map_or("the crouch computed from the legs".to_string(), |(n, _)| format!("keyframe '{n}'")));
     let limits: Vec<String> = d.torque_limits.iter().map(|(lo, hi)| format!("[{lo}, {hi}]")).collect();
     let _ = writeln!(s, "  torque limits (actuator units): {}", limits.join(" "));
+    let (me, sc) = (ptsc::behavior::BodyMeasures::of(m, d), ptsc::behavior::BodyScale::of(m, d));
+    let _ = writeln!(
+        s,
+        "  measures: leg {:?} m, foot {:?} m, mass {:?} kg, arm inertia {:?} (of m L²); behaviors scaled by length {:.4}, foot {:.4}, mass {:.4} (times × {:.4})",
+        me.leg_length, me.foot_length, me.mass, me.arm_inertia, sc.length, sc.foot, sc.mass, sc.length.sqrt()
+    );
     s
 }
 
