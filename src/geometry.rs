@@ -99,8 +99,8 @@ pub fn sagittal_angles(data: &Data, torso: usize, arms: Option<([usize; 2], [(us
             let axis = data.world_from_body[arm].rotation.column(column);
             let down_world = if sign < 0.0 { -axis } else { axis.into_owned() };
             let d = r.tr_mul(&down_world);
-            // An arm held out sideways (OP3's neutral arms) has an ill-defined
-            // sagittal angle: atan2 of two small numbers, which can jump by 360°.
+            // (An arm held out sideways at neutral, OP3's, is measured by the body
+            // axis the description chose for it: its length has no sagittal angle.)
             shoulders[k] = d[0].atan2(-d[2]);
         }
     }

@@ -729,6 +729,16 @@ fn find_arms(
             let i = (0..3).max_by(|&i, &j| d[i].abs().total_cmp(&d[j].abs())).unwrap_or(2);
             if d.norm() > 0.0 {
                 upper_arm_axis[k] = (i, if d[i] >= 0.0 { 1.0 } else { -1.0 });
+                // An upper arm held out sideways at neutral (OP3's) has no sagittal
+                // angle along its length (atan2 of two small numbers): take its body
+                // axis nearest world −z instead, which the shoulder's pitch turns
+                // in the sagittal plane.
+                let r = &data.world_from_body[upper_arm[k]].rotation;
+                let along = r.column(i);
+                if along.y.abs() > along.x.abs().max(along.z.abs()) {
+                    let c = (0..3).filter(|&c| c != i).max_by(|&a, &b| r[(2, a)].abs().total_cmp(&r[(2, b)].abs())).unwrap_or(2);
+                    upper_arm_axis[k] = (c, if r[(2, c)] <= 0.0 { 1.0 } else { -1.0 });
+                }
             }
             let j = &model.bodies[f].joint;
             if let JointKind::Hinge { .. } = j.kind {
