@@ -223,8 +223,20 @@ fn op3_and_g1_kick_and_stand() {
 }
 
 #[test]
-fn op3_kicks_at_1khz_and_jumps() {
+fn op3_kicks_at_1khz() {
     stands_after("robotis_op3/op3.xml", Behavior::Kick, 1000.0);
-    let jump = stands_after("robotis_op3/op3.xml", Behavior::Jump, 200.0);
-    assert!(jump.touchdown_time_s.is_finite(), "the jump reached Land");
+}
+
+/// OP3's jump (Squat → Thrust → Flight → Land → Balance, standing after it),
+/// and the arms-locked comparison of Fig. 9: free, its shoulders swing in the
+/// thrust; pinned, they do not.
+#[test]
+fn op3_jumps_with_and_without_arm_swing() {
+    let free = stands_after("robotis_op3/op3.xml", Behavior::Jump, 200.0);
+    assert!(free.touchdown_time_s.is_finite(), "the jump reached Land");
+    let locked = behavior_run("robotis_op3/op3.xml", Behavior::Jump, 200.0, true);
+    assert!(locked.success, "{locked:?}");
+    let (f, l) = (free.shoulder_excursion_deg, locked.shoulder_excursion_deg);
+    assert!(f.left > 5.0 && f.right > 5.0, "free arms swing in the thrust: {f:?}");
+    assert!(l.left < 1.0 && l.right < 1.0, "locked arms do not: {l:?}");
 }
