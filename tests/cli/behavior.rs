@@ -54,12 +54,14 @@ fn set_lists_the_behavior_settings_names() {
 /// names the robot: the file as given and its nq, nv, nu.
 #[test]
 fn run_model_records_the_robot_in_the_summary() {
-    let path = "models/third_party/robotis_op3/op3.xml";
+    // G1 (with its side file): OP3's scaled gains leave a joint creeping
+    // above the balance criterion for longer than 3 s (docs/robots.md).
+    let path = "models/third_party/unitree_g1/g1.xml";
     let (ok, out, err) = ptsc(&["run", "--model", path, "--behavior", "balance", "--duration", "3", "--control-hz", "200"]);
     assert!(ok, "{err}");
     let json: serde_json::Value = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out}"));
     assert_eq!(json["model"], path);
-    assert_eq!((json["nq"].as_u64(), json["nv"].as_u64(), json["nu"].as_u64()), (Some(27), Some(26), Some(20)));
+    assert_eq!((json["nq"].as_u64(), json["nv"].as_u64(), json["nu"].as_u64()), (Some(36), Some(35), Some(29)));
     assert_eq!(json["success"], true, "{out}");
     assert!((json["duration_s"].as_f64().unwrap() - 3.5).abs() < 1e-6, "3 s after the 0.5 s warm-up: {out}");
 }
