@@ -8,7 +8,7 @@ use crate::model::{Data, Model};
 
 /// humanoid26's measures, as [`BodyMeasures::of`] computes them for
 /// `models/humanoid26.xml` (`tests/behavior/robots.rs` checks they agree).
-pub const HUMANOID26_MEASURES: BodyMeasures = BodyMeasures { leg_length: 0.9275, foot_length: 0.266, mass: 75.0, arm_inertia: 0.0 };
+pub const HUMANOID26_MEASURES: BodyMeasures = BodyMeasures { leg_length: 0.9275, foot_length: 0.266, mass: 75.0, arm_inertia: 0.014157693209445443 };
 
 /// The sizes the behaviors scale with.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -24,7 +24,9 @@ pub struct BodyMeasures {
     /// The arms' moment of inertia about the shoulders' pitch axis (world y
     /// through each arm's first body), both arms, over m L² (dimensionless; 0
     /// without arms): how much angular momentum an arm swing gives for its
-    /// size, relative to the body's.
+    /// size, relative to the body's. Printed by `ptsc info`; the scaling rule
+    /// does not use it (G1's is humanoid26's, and G1 still needs a heavier arm
+    /// pose weight: docs/robots.md).
     pub arm_inertia: f64,
 }
 

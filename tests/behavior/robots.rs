@@ -160,7 +160,7 @@ fn behaviors_scale_with_the_robot() {
     let h26 = Robot::humanoid26().unwrap();
     let m = BodyMeasures::of(&h26.model, &h26.description);
     let r = ptsc::robot::HUMANOID26_MEASURES;
-    assert!((m.leg_length - r.leg_length).abs() < 1e-12 && (m.foot_length - r.foot_length).abs() < 1e-12 && m.mass == r.mass, "{m:?}");
+    assert!((m.leg_length - r.leg_length).abs() < 1e-12 && (m.foot_length - r.foot_length).abs() < 1e-12 && m.mass == r.mass && (m.arm_inertia - r.arm_inertia).abs() < 1e-12, "{m:?}");
     assert_eq!(BodyScale::of(&h26.model, &h26.description), BodyScale::ONE);
     let b = BehaviorSettings::default();
     assert_eq!(b.scaled(&BodyScale::ONE), b, "scale 1 changes nothing");
