@@ -475,6 +475,13 @@ impl Controller {
         &self.output
     }
 
+    /// e* of the last step: each stack row's error at the optimum of its own
+    /// level (what eq. (22) holds the lower levels to), in stack order (rows as
+    /// [`Controller::task_rows`]); 0 for a level skipped as exact.
+    pub fn held_errors(&self) -> &[f64] {
+        self.ws.e_star.as_slice()
+    }
+
     /// Forgets the last good torques (the fallback then uses gravity compensation).
     pub fn reset(&mut self) {
         self.has_last_good_tau = false;

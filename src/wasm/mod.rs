@@ -275,6 +275,29 @@ impl Demo {
         unsafe { Float64Array::view(s) }
     }
 
+    /// The last control step taken apart, for the page's "Inspect this step"
+    /// drawer ([`crate::world::StepInspection`]; null without a controller or
+    /// before the first step). Allocates: call it when paused, not per frame.
+    #[wasm_bindgen(unchecked_return_type = "StepInspection | null")]
+    pub fn inspect(&self) -> Result<JsValue, JsError> {
+        to_js(&self.world.inspect())
+    }
+
+    /// The last control step's level problems, one JSON text per level, the
+    /// same as `ptsc control --dump` writes to `level_k.json` (empty without a controller).
+    #[wasm_bindgen(js_name = levelProblems)]
+    pub fn level_problems(&self) -> Result<Vec<String>, JsError> {
+        self.world.level_problems_json().map_err(js_err)
+    }
+
+    /// The behaviors' priority stacks ("balance", "kick", "flight") as the controller
+    /// runs them (the live edit `stackLevels` applied) and as defined, and the one in
+    /// use ([`crate::world::StackOrders`]); null without a controller.
+    #[wasm_bindgen(unchecked_return_type = "StackOrders | null")]
+    pub fn stacks(&self) -> Result<JsValue, JsError> {
+        to_js(&self.world.stack_orders())
+    }
+
     /// A small record for the HUD and the explainer (once per frame): the
     /// world's status ([`crate::world::WorldStatus`]) with camelCase names.
     #[wasm_bindgen(unchecked_return_type = "DemoStatus")]

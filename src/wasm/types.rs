@@ -61,6 +61,33 @@ export interface BenchControlResult {
   assemblyUs: Float64Array; solveUs: Float64Array;
 }
 
+/** `demo.inspect()`: the last control step taken apart (see src/world/inspect.rs). */
+export interface StepInspection {
+  time: number; state: string; formulation: "conic" | "qp"; status: string;
+  /** The controller's μ and the QP pyramids' sides. */
+  mu: number; pyramidSides: number;
+  levels: {
+    priority: number;
+    tasks: { name: string; rows: number; weights: number[]; kp: number[]; kd: number[]; eStar: number[]; error: number[] }[];
+    taskRows: number; variables: number; constraints: number;
+    /** [name, count] in order: q̈, τ, F_sp (f), e, z. */
+    variableBlocks: [string, number][];
+    /** Rows start..end of the level's A; role: dynamics, support, errors, hold, torque, own, friction, pyramid; index: the held level or the support point (1-based). */
+    rowBlocks: { start: number; end: number; cone: "zero" | "nonneg" | "soc"; role: string; index: number | null; meaning: string }[];
+    zStar: number; holdEpsilon: number; status: string; iterations: number; solver: string; solveMs: number; skipped: boolean;
+  }[];
+  torques: { name: string; tau: number; lower: number | null; upper: number | null; atLimit: boolean }[];
+  /** The controller's contact points; coneMargin = μ f_z − ‖f_t‖ (N), pyramidMargin (QP) for its pyramid. */
+  contacts: { name: string; inSupport: boolean; force: [number, number, number]; coneMargin: number; pyramidMargin: number | null }[];
+}
+
+/** `demo.stacks()`: the behaviors' stacks as run (levels of task names) and as defined, and the one in use. */
+export interface StackOrders {
+  active: "balance" | "kick" | "flight";
+  stacks: Record<"balance" | "kick" | "flight", string[][]>;
+  presets: Record<"balance" | "kick" | "flight", string[][]>;
+}
+
 export interface DemoStatus {
   time: number; state: string; stateTime: number; behavior: string;
   /** A non-sole point (hand, knee, pelvis, head) touched the ground since the last reset. */

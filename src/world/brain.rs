@@ -2,9 +2,10 @@
 //! PTSC controller (and, in compare mode, the other formulation in the
 //! shadow) — or nothing for a passive robot.
 
+use super::edits::ResolvedEdits;
 use super::{invalid, LevelSummary, TaskReport, WorldSettings};
 use crate::behavior::{BehaviorLayer, Sensors, STATE_NAMES};
-use crate::control::presets::HumanoidTasks;
+use crate::control::presets::{HumanoidStack, HumanoidTasks};
 use crate::control::{ControlStatus, Controller, ControllerSettings, Formulation};
 use crate::error::Error;
 use crate::model::Model;
@@ -49,6 +50,20 @@ pub(super) struct PtscBrain {
     pub(super) layer: BehaviorLayer,
     /// The last step's status, for the page.
     pub(super) status: ControlStatus,
+    /// Every task's weights as built (live edits scale these), for the controller and the shadow.
+    base_weights: Vec<Vec<f64>>,
+    shadow_base_weights: Vec<Vec<f64>>,
+    /// The live edits applied every control step (None: none), for the controller and the shadow.
+    edits: Option<(ResolvedEdits, Option<ResolvedEdits>)>,
+    /// The behaviors' stack of the last control step.
+    last_stack: HumanoidStack,
+}
+
+/// Live edits resolved for a brain, ready to install ([`Brain::install_edits`]); None: no edits.
+pub(super) type BrainEdits = Option<(ResolvedEdits, Option<ResolvedEdits>)>;
+
+fn task_weights(c: &Controller) -> Vec<Vec<f64>> {
+    c.tasks().iter().map(|t| t.weights.clone()).collect()
 }
 
 /// Per-control-step outputs of the brain that the world records.
@@ -89,14 +104,59 @@ impl PtscBrain {
         } else {
             None
         };
-        Ok(PtscBrain {
+        let mut b = PtscBrain {
+            base_weights: task_weights(&controller),
+            shadow_base_weights: shadow.as_ref().map_or_else(Vec::new, |(c, _)| task_weights(c)),
             controller,
             tasks,
             shadow,
             formulation: settings.controller.formulation,
             layer: BehaviorLayer::for_robot(model, description, settings.behavior.clone())?,
             status: ControlStatus::NotRun,
-        })
+            edits: None,
+            last_stack: HumanoidStack::Balance,
+        };
+        let edits = b.resolve_edits(model, description, settings)?;
+        b.install_edits(edits);
+        Ok(b)
+    }
+
+    /// `settings.edits` for this brain's controllers (checked; nothing changes yet).
+    fn resolve_edits(&self, model: &Model, description: &RobotDescription, settings: &WorldSettings) -> Result<BrainEdits, Error> {
+        let e = &settings.edits;
+        if e.is_default() {
+            return Ok(None);
+        }
+        let gamma = settings.behavior.kick.gamma;
+        let main = e.resolve(model, description, &self.controller, &self.tasks, &self.base_weights, gamma)?;
+        let shadow = match &self.shadow {
+            Some((c, ids)) => Some(e.resolve(model, description, c, ids, &self.shadow_base_weights, gamma)?),
+            None => None,
+        };
+        Ok(Some((main, shadow)))
+    }
+
+    /// Installs resolved edits: the weights now, the gains and task orders at every step from the next.
+    fn install_edits(&mut self, edits: BrainEdits) {
+        // Back to the weights as built, then the edit's.
+        let restore = |c: &mut Controller, base: &[Vec<f64>]| {
+            for (id, w) in base.iter().enumerate() {
+                if let Some(t) = c.task_mut(id) {
+                    t.weights.copy_from_slice(w);
+                }
+            }
+        };
+        restore(&mut self.controller, &self.base_weights);
+        if let Some((c, _)) = &mut self.shadow {
+            restore(c, &self.shadow_base_weights);
+        }
+        if let Some((main, shadow)) = &edits {
+            main.write_weights(&mut self.controller);
+            if let (Some(s), Some((c, _))) = (shadow, &mut self.shadow) {
+                s.write_weights(c);
+            }
+        }
+        self.edits = edits;
     }
 
     /// Starts `behavior` from the state (q, q̇ = v, t); the foot switches are
@@ -168,9 +228,16 @@ impl Brain {
                 // contact has been computed yet). The behavior layer chooses
                 // the support set from them and its state.
                 let sensors = Sensors { t, q, v, foot_contact: foot_contact.unwrap_or([true, true]) };
-                let commands = *b.layer.update(model, &sensors)?;
+                let mut commands = *b.layer.update(model, &sensors)?;
+                if let Some((e, _)) = &b.edits {
+                    e.edit_commands(b.layer.state(), &mut commands);
+                }
                 crate::behavior::apply_commands(model, &mut b.controller, &b.tasks, &commands)?;
+                if let Some((e, _)) = &b.edits {
+                    e.apply(model, &mut b.controller, commands.stack)?;
+                }
                 let support = commands.support;
+                b.last_stack = commands.stack;
                 let out = b.controller.step(model, q, v, support)?;
                 ctrl.copy_from_slice(&out.tau);
                 b.status = out.status;
@@ -180,6 +247,9 @@ impl Brain {
                 let shadow_ms = match &mut b.shadow {
                     Some((c, ids)) => {
                         crate::behavior::apply_commands(model, c, ids, &commands)?;
+                        if let Some((_, Some(e))) = &b.edits {
+                            e.apply(model, c, commands.stack)?;
+                        }
                         c.step(model, q, v, support)?.timing.total * 1e3
                     }
                     None => f64::NAN,
@@ -191,6 +261,27 @@ impl Brain {
                 Ok(report)
             }
         }
+    }
+
+    /// Live edits for this brain from `settings.edits` (checked against its tasks; nothing changes yet).
+    pub(super) fn resolve_edits(&self, model: &Model, description: &RobotDescription, settings: &WorldSettings) -> Result<BrainEdits, Error> {
+        match self {
+            Brain::Passive => Ok(None),
+            Brain::Ptsc(b) => b.resolve_edits(model, description, settings),
+        }
+    }
+
+    /// Installs edits from [`Brain::resolve_edits`].
+    pub(super) fn install_edits(&mut self, edits: BrainEdits) {
+        if let Brain::Ptsc(b) = self {
+            b.install_edits(edits);
+        }
+    }
+
+    /// The behaviors' stacks as run (live edits applied) and as defined, None without a controller.
+    pub(super) fn stack_orders(&self) -> Option<super::edits::StackOrders> {
+        let Brain::Ptsc(b) = self else { return None };
+        Some(super::edits::stack_orders(&b.controller, &b.tasks, b.edits.as_ref().map(|(e, _)| e), b.last_stack))
     }
 
     /// The priority levels with their tasks and the last step's error norms.

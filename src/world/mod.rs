@@ -41,6 +41,8 @@ use crate::spatial::Vector3;
 use std::sync::Arc;
 
 mod brain;
+mod edits;
+mod inspect;
 pub mod options;
 mod settings;
 mod status;
@@ -56,6 +58,8 @@ pub use settings::{InitialStance, WorldSettings, MAX_FRICTION, MAX_TELEMETRY_CAP
 pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 pub use status::{LevelSummary, TaskReport, WorldStatus};
+pub use edits::{LiveEdits, StackOrders, MAX_EDIT_SCALE};
+pub use inspect::{ContactInspection, LevelInspection, RowBlock, StepInspection, TaskInspection, TorqueInspection};
 pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE};
 use brain::{make_brain, Brain, BrainReport};
 
@@ -327,6 +331,12 @@ impl World {
             Brain::Passive => f64::NAN,
             Brain::Ptsc(b) => b.layer.stand_height(),
         }
+    }
+
+    /// The behaviors' priority stacks as the controller runs them (live edits
+    /// applied) and as the behaviors define them; None without a controller.
+    pub fn stack_orders(&self) -> Option<StackOrders> {
+        self.brain.stack_orders()
     }
 
     /// The controller's pose task (for checks that no state touches it), None without a controller.
@@ -639,6 +649,12 @@ impl World {
         } else {
             None
         };
+        // Live edits alone: applied to the running controller from the next step (no rebuild).
+        let edits = if !rebrain && settings.edits != self.settings.edits {
+            Some(self.brain.resolve_edits(&self.model, &self.description, &settings)?)
+        } else {
+            None
+        };
         if rebuild {
             let sim = Simulator::new(self.model.clone(), sim_settings(&self.description, &settings.sim), settings.build_terrain())?;
             let n = sim.contact_points().len();
@@ -653,6 +669,9 @@ impl World {
         if let Some(b) = brain {
             self.brain = b;
             self.behavior = Behavior::Balance;
+        }
+        if let Some(e) = edits {
+            self.brain.install_edits(e);
         }
         if recapacity {
             self.telemetry = vec![0.0; settings.telemetry_capacity * TELEMETRY_STRIDE];

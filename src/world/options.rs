@@ -19,6 +19,7 @@ use crate::control::{ConicObjective, Formulation, SolverBackend};
 use crate::error::{clip, InputError};
 use crate::sim::TerrainKind;
 use serde_json::Value;
+use std::collections::BTreeMap;
 
 /// An option name that is not in the table, a value of the wrong type or out of range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -148,6 +149,21 @@ options! {
     /// Start (and reset to) standing still in the behaviors' nominal pose, knees bent and soles on the ground, instead of the model's neutral pose, from which the controller first crouches. Default false.
     startStanding: "boolean", type bool, get |s| s.initial_stance == InitialStance::Nominal,
         set |s, v| s.initial_stance = if v { InitialStance::Nominal } else { InitialStance::Neutral };
+    /// Live edit: scale of the CoM gains of eq. (26), k_p × s and k_d × √s (the same damping ratio), 0..10, in every state; applied at the next control step without a reset. Default 1.
+    comGain: "number", type f64, get |s| s.edits.com_gain, set |s, v| s.edits.com_gain = v;
+    /// Live edit: scale of the angular-momentum damping k_d of eq. (27), 0..10, in every state. Default 1.
+    angularMomentumGain: "number", type f64, get |s| s.edits.angular_momentum_gain, set |s, v| s.edits.angular_momentum_gain = v;
+    /// Live edit: scale of the pose task's weights W (eq. 16) on its non-arm rows, 0..10. Default 1.
+    poseWeight: "number", type f64, get |s| s.edits.pose_weight, set |s, v| s.edits.pose_weight = v;
+    /// Live edit: scale of the pose task's weights on the arm rows, 0..10. Default 1.
+    armWeight: "number", type f64, get |s| s.edits.arm_weight, set |s, v| s.edits.arm_weight = v;
+    /// Live edit: the kick's γ in k_G,des = [0, γ I_yy θ̇_d, 0] (Fig. 6), 0..2. Default: the behavior's, 0.8.
+    gamma: "number", type f64, get |s| s.edits.gamma.unwrap_or(s.behavior.kick.gamma),
+        set |s, v| s.edits.gamma = (v != s.behavior.kick.gamma).then_some(v);
+    /// Live edit: a scale of task weights by task name, 0..10 (how a task trades against the others of its level), e.g. {"angular_momentum": 0.5}. Default {}.
+    taskWeights: "Record<string, number>", type BTreeMap<String, f64>, get |s| s.edits.task_weights.clone(), set |s, v| s.edits.task_weights = v;
+    /// Live edit: a task order for the behaviors' stacks ("balance", "kick", "flight"), levels of task names from the highest, each of the stack's tasks once, e.g. {"balance": [["left_foot", "right_foot"], ["linear_momentum"], ["angular_momentum", "pose"]]}. Default {}.
+    stackLevels: "Record<string, string[][]>", type BTreeMap<String, Vec<Vec<String>>>, get |s| s.edits.stack_levels.clone(), set |s, v| s.edits.stack_levels = v;
     /// Behavior to start (constructor) or switch to (setOption). Default "balance".
     behavior: "\"balance\" | \"kick\" | \"jump\"", special: "it starts a behavior";
     /// Telemetry rows kept between two `telemetry()` calls, 1..100000. Default 8192.

@@ -56,6 +56,9 @@ pub struct WorldSettings {
     /// Telemetry rows kept between two [`super::World::take_telemetry`] calls; further rows
     /// are counted in `telemetry_dropped` and lost. Default 8192 (8 s at 1 kHz).
     pub telemetry_capacity: usize,
+    /// Live edits of the running controller (gains, weights, γ, task orders), applied from
+    /// the next control step without a rebuild ([`super::LiveEdits`]). Default: none.
+    pub edits: super::LiveEdits,
 }
 
 impl Default for WorldSettings {
@@ -73,6 +76,7 @@ impl Default for WorldSettings {
             controller: ControllerSettings::default(),
             run_controller: true,
             telemetry_capacity: 8192,
+            edits: super::LiveEdits::default(),
         }
     }
 }
@@ -144,6 +148,7 @@ impl WorldSettings {
             return Err(invalid(format!("muController must be in (0, {MAX_FRICTION}], got {mu}")));
         }
         self.behavior.validate()?;
+        self.edits.validate()?;
         if self.telemetry_capacity == 0 || self.telemetry_capacity > MAX_TELEMETRY_CAPACITY {
             return Err(invalid(format!(
                 "telemetryCapacity must be 1..{MAX_TELEMETRY_CAPACITY} rows, got {}",

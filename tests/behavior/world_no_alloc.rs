@@ -26,6 +26,32 @@ fn check(name: &str, settings: WorldSettings) {
     assert_eq!(n, 0, "{name}: {n} allocations in 200 steps (0.1 s)");
 }
 
+/// Live edits (the page's "Edit live" panel) applied to a running world: no
+/// reset, and once applied (the new task order's layout and solvers built at
+/// its first steps) stepping allocates nothing.
+fn check_live_edits(settings: WorldSettings) {
+    let mut world = World::humanoid(settings).unwrap();
+    world.step(2000).unwrap();
+    let mut s = world.settings().clone();
+    s.edits.com_gain = 2.0;
+    s.edits.angular_momentum_gain = 0.5;
+    s.edits.pose_weight = 1.5;
+    s.edits.arm_weight = 0.5;
+    s.edits.task_weights.insert("angular_momentum".into(), 0.5);
+    let names = |l: &[&str]| l.iter().map(|n| n.to_string()).collect::<Vec<_>>();
+    s.edits.stack_levels.insert("balance".into(), vec![names(&["left_foot", "right_foot"]), names(&["linear_momentum"]), names(&["angular_momentum", "pose"])]);
+    let t = world.time();
+    assert!(!world.set_settings(s).unwrap(), "a live edit does not reset the world");
+    assert_eq!(world.time(), t);
+    world.step(1000).unwrap();
+    world.take_telemetry();
+    let moved = world.status().levels.iter().position(|l| l.tasks.iter().any(|t| t.name == "angular_momentum"));
+    assert_eq!(moved, Some(2), "angular_momentum runs in level 3 with the pose");
+    let n = allocations_in(&mut world, 200);
+    assert_eq!(n, 0, "live edits: {n} allocations in 200 steps (0.1 s)");
+    assert!(!world.fell(), "the edited controller keeps the robot up");
+}
+
 /// The world's own loop: simulator, telemetry, views (no controller); then
 /// the whole loop balancing with the controller on the dense backend, which
 /// allocates nothing per solve. One test: the counter is process-wide.
@@ -41,6 +67,7 @@ fn world_step_does_not_allocate() {
     let dense = ControllerSettings { solver: SolverBackend::Dense, ..ControllerSettings::default() };
     check("passive", WorldSettings { run_controller: false, ..WorldSettings::default() });
     check("conic, dense", WorldSettings { controller: dense.clone(), control_hz: 200.0, ..WorldSettings::default() });
+    check_live_edits(WorldSettings { controller: dense.clone(), control_hz: 200.0, ..WorldSettings::default() });
     // Compare mode on one dense solver: the QP in the shadow, its equality rows by the null-space reduction.
     let one_solver = ControllerSettings { dense_equality_rows: true, ..dense };
     let both = WorldSettings { controller: one_solver.clone(), compare: true, control_hz: 200.0, ..WorldSettings::default() };

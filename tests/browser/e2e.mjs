@@ -673,6 +673,120 @@ async function main() {
     await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: false });
     await page.setViewportSize({ width: 1440, height: 900 });
 
+    // --- Teaching tools (issue 20, features 1 and 8) ---------------------
+
+    // Inspect this step: I pauses and opens the drawer with every priority
+    // level; its rows name the holds of eq. (22); each level's problem
+    // downloads as the dump's JSON; the cone margins are the dump's own rows.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(1200);
+      await page.focus('#scene');
+      await page.keyboard.press('i');
+      await sleep(200);
+      const ins = await page.evaluate(() => {
+        const app = window.ptsc.app;
+        const sections = [...document.querySelectorAll('#inspect .inspect-level')].map((el) => ({
+          priority: Number(el.dataset.priority), variables: Number(el.dataset.variables), constraints: Number(el.dataset.constraints), skipped: el.dataset.skipped === 'true',
+          holds: [...el.querySelectorAll('tr[data-role="hold"]')].map((r) => Number(r.dataset.index)),
+          friction: [...el.querySelectorAll('tr[data-role="friction"]')].map((r) => ({ start: Number(r.dataset.start), end: Number(r.dataset.end), count: Number(r.dataset.count) })),
+          links: [...el.querySelectorAll('a.dump')].map((a) => a.getAttribute('download')),
+        }));
+        return {
+          open: !document.getElementById('inspect').hidden, paused: app.paused, levels: window.ptsc.status().levels.length, sections,
+          problems: window.ptsc.demo.levelProblems(),
+          margins: [...document.querySelectorAll('#inspect tr.contact')].map((r) => Number(r.dataset.margin)),
+          torques: document.querySelector('#inspect .inspect-torques h3').textContent,
+          limited: window.ptsc.demo.inspect().torques.filter((t) => t.atLimit).length, nu: window.ptsc.info.model.nu,
+        };
+      });
+      const forms = ins.problems.map((t) => JSON.parse(t));
+      const sizesMatch = ins.sections.length === ins.levels && ins.sections.every((s, k) => forms[k] && s.variables === forms[k].A.n && s.constraints === forms[k].A.m && forms[k].x.length === forms[k].A.n && s.links[0] === `level_${k + 1}.json`);
+      const holdsNamed = ins.sections.every((s) => s.holds.join(',') === Array.from({ length: s.priority - 1 }, (_, j) => j + 1).join(','));
+      await page.screenshot({ path: path.join(SHOTS, 'demo-inspect.png') });
+      check('[teach 1] Inspect (key I) pauses and shows every priority level, its variables and rows as in the dump, and which rows hold the levels above (eq. 22)',
+        ins.open && ins.paused && sizesMatch && holdsNamed && new RegExp(`^Torques ${ins.limited} of ${ins.nu} at a limit`).test(ins.torques),
+        ins.sections.map((s) => `L${s.priority}: ${s.variables} vars, ${s.constraints} rows, holds [${s.holds}]`).join('; ') + `; "${ins.torques}"`);
+      // The cone margins μ f_z − ‖f_t‖ the drawer shows are s = b − A x of the
+      // friction rows (μ f_z, f_x, f_y) of the applied level's problem.
+      const last = ins.sections.length - 1;
+      const f = forms[last];
+      const ax = new Float64Array(f.A.m);
+      for (let j = 0; j < f.A.n; j++) for (let p = f.A.colptr[j]; p < f.A.colptr[j + 1]; p++) ax[f.A.rowval[p]] += f.A.nzval[p] * f.x[j];
+      const fromDump = [];
+      for (const g of ins.sections[last].friction) for (let r = g.start; r < g.end; r += 3) {
+        const s0 = f.b[r] - ax[r], s1 = f.b[r + 1] - ax[r + 1], s2 = f.b[r + 2] - ax[r + 2];
+        fromDump.push(s0 - Math.hypot(s1, s2));
+      }
+      const worst = Math.max(...fromDump.map((m, i) => Math.abs(m - ins.margins[i])));
+      check('[teach 1] the contacts’ cone margins are the dump’s friction rows (b − A x), all inside the cone',
+        !ins.sections[last].skipped && fromDump.length === ins.margins.length && fromDump.length > 0 && worst < 1e-6 && ins.margins.every((m) => m > -1e-6),
+        `${fromDump.length} points, margins ${Math.min(...ins.margins).toFixed(1)}…${Math.max(...ins.margins).toFixed(1)} N, largest difference ${worst.toExponential(1)} N`);
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#inspect a.dump >> nth=0')]);
+      const dlText = fs.readFileSync(await dl.path(), 'utf8');
+      const dlJson = JSON.parse(dlText);
+      check('[teach 1] a level downloads as level_k.json, the JSON of `ptsc control --dump` (P, q, A, b, cones, x, status)',
+        dl.suggestedFilename() === 'level_1.json' && dlText === ins.problems[0] && ['P', 'q', 'A', 'b', 'cones', 'x', 'status'].every((k) => k in dlJson) && dlJson.cones.some((c) => 'soc' in c),
+        `${dl.suggestedFilename()}: ${dlText.length} bytes, ${dlJson.A.m} × ${dlJson.A.n}, status ${dlJson.status}`);
+      const t0 = await page.evaluate(() => window.ptsc.app.inspector.data.time);
+      await page.click('#inspect-step');
+      await sleep(300);
+      const t1 = await page.evaluate(() => ({ t: window.ptsc.app.inspector.data.time, when: document.getElementById('inspect-when').textContent }));
+      check('[teach 1] Step in the drawer advances one control step and inspects it', Math.abs(t1.t - t0 - info.controlDt) < 1e-9 && t1.when.includes(t1.t.toFixed(3)), `t ${t0.toFixed(4)} → ${t1.t.toFixed(4)} s, "${t1.when}"`);
+      await page.keyboard.press('Escape');
+      const closed = await page.evaluate(() => document.getElementById('inspect').hidden);
+      check('[teach 1] Escape closes the drawer', closed);
+      await page.evaluate(() => window.ptsc.app.setPaused(false));
+    }
+
+    // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.
+    await page.evaluate(() => window.ptsc.demo.setOption('muController', 0.7));
+    await page.keyboard.press('?');
+    await sleep(100);
+    const help = await page.evaluate(async () => {
+      const { PAGE_KEYS, VIEW_KEYS } = await import('./js/shortcuts.js');
+      return {
+        open: !document.getElementById('help').hidden,
+        page: [...document.querySelectorAll('#help-page-keys tr')].map((r) => r.cells[0].textContent),
+        view: document.querySelectorAll('#help-view-keys tr').length,
+        n: [PAGE_KEYS.length, VIEW_KEYS.length],
+        link: document.getElementById('help-link').value,
+      };
+    });
+    await page.screenshot({ path: path.join(SHOTS, 'demo-help.png') });
+    await page.keyboard.press('Escape');
+    const helpClosed = await page.evaluate(() => document.getElementById('help').hidden);
+    check('[teach 8] ? opens the shortcuts (every key the page handles) and a link to this view; Escape closes it',
+      help.open && helpClosed && help.page.length === help.n[0] && help.view === help.n[1] && ['Space', 'K', 'J', 'I', '?'].every((k) => help.page.includes(k)) && /[?&]muController=0\.7(&|$)/.test(help.link),
+      `${help.page.length} page keys, ${help.view} view keys; link ${help.link.replace(server.url, '/')}`);
+
+    // A link a teacher puts on a slide: options by their library names (one
+    // without a control, muController), the behavior, speed; the address bar follows.
+    await page.goto(`${server.url}?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&muSlippery=0.3&muController=0.7&controlHz=500`, { waitUntil: 'load' });
+    await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+    await sleep(300);
+    const link = await page.evaluate(() => ({
+      o: window.ptsc.demo.options(), s: window.ptsc.status(), speed: window.ptsc.app.speed, link: window.ptsc.link,
+      ui: { terrain: document.getElementById('opt-terrain').value, arms: document.getElementById('opt-arms-locked').checked, speed: document.getElementById('opt-speed').value, hz: document.getElementById('opt-control-hz').value },
+      href: location.search,
+    }));
+    await page.screenshot({ path: path.join(SHOTS, 'demo-link.png') });
+    const q = new URLSearchParams(link.href);
+    check('[teach 8] ?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&… sets the options, their controls, the speed, and starts the jump at 0.5 s',
+      link.o.terrain === 'slippery' && link.o.armsLocked === true && link.o.muSlippery === 0.3 && link.o.muController === 0.7 && link.o.controlHz === 500 &&
+      link.ui.terrain === 'slippery' && link.ui.arms && link.ui.speed === '0.25' && link.ui.hz === '500' && link.speed === 0.25 &&
+      link.s.behavior === 'jump' && link.link.refused.length === 0 && q.get('behavior') === 'jump' && q.get('armsLocked') === '1' && q.get('speed') === '0.25',
+      `options ${JSON.stringify({ terrain: link.o.terrain, arms: link.o.armsLocked, mu: link.o.muSlippery, muCtrl: link.o.muController, hz: link.o.controlHz })}, behavior ${link.s.behavior} (${link.s.state}), address bar ${link.href}`);
+    // Bad parameters: each refused with the reason on the page, the rest applied, nothing thrown.
+    await page.goto(`${server.url}?controlHz=333&noSuchOption=1&armsLocked=maybe&autoplay=0&formulation=qp`, { waitUntil: 'load' });
+    await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+    await sleep(300);
+    const bad = await page.evaluate(() => ({ o: window.ptsc.demo.options(), paused: window.ptsc.app.paused, refused: window.ptsc.link.refused, banner: document.getElementById('error-text').textContent, t: window.ptsc.status().time }));
+    check('[teach 8] a link’s bad parameters are refused with the library’s reason, the others applied; autoplay=0 starts paused',
+      bad.paused && bad.t === 0 && bad.o.formulation === 'qp' && bad.o.controlHz === 200 && bad.o.armsLocked === false && bad.refused.length === 3 &&
+      /controlHz/.test(bad.banner) && /noSuchOption: not an option/.test(bad.banner) && /armsLocked.*1 or 0/.test(bad.banner),
+      bad.banner.slice(0, 160));
+
     check('no requests outside the page’s own files', foreign.length === 0, foreign.slice(0, 3).join(', '));
     check('no console errors', consoleErrors.length === 0, consoleErrors.slice(0, 3).join(' | '));
     await page.screenshot({ path: path.join(SHOTS, 'demo-end.png') });

@@ -2,6 +2,7 @@
 // the buttons, the view toggles and the keyboard.
 
 import { $, guarded, showError } from './errors.js';
+import { PAGE_KEYS, VIEW_KEYS, dispatchKey } from './shortcuts.js';
 
 // Every control with a data-option attribute is bound to the Demo option of
 // that name (`DemoOptions` in pkg/ptsc.d.ts): a checkbox gives a boolean, a
@@ -64,46 +65,23 @@ export function bindControls(app) {
   toggle('show-cop', 'cop');
   $('show-follow').addEventListener('change', (e) => (app.camera.follow = e.target.checked));
   $('solve-log').addEventListener('change', (e) => app.solvePlot.setLog(e.target.checked));
-  // Keyboard camera on the focused 3D view: arrows orbit, shift+arrows pan, +/- zoom.
+  // Keyboard: the camera keys on the focused 3D view, the page keys anywhere
+  // but in a field (the table in shortcuts.js, which the help overlay lists).
   app.canvas.addEventListener('keydown', (e) => {
-    const cam = app.camera;
-    const step = 0.08;
-    let used = true;
-    if (e.shiftKey && e.key.startsWith('Arrow')) {
-      const d = { ArrowLeft: [-30, 0], ArrowRight: [30, 0], ArrowUp: [0, -30], ArrowDown: [0, 30] }[e.key];
-      cam.pan(d[0], d[1]);
-      cam.follow = false;
-      $('show-follow').checked = false;
-    } else if (e.key === 'ArrowLeft') cam.orbit(step, 0);
-    else if (e.key === 'ArrowRight') cam.orbit(-step, 0);
-    else if (e.key === 'ArrowUp') cam.orbit(0, step);
-    else if (e.key === 'ArrowDown') cam.orbit(0, -step);
-    else if (e.key === '+' || e.key === '=') cam.zoom(1 / 1.12);
-    else if (e.key === '-' || e.key === '_') cam.zoom(1.12);
-    else used = false;
-    if (used) e.preventDefault();
+    if (dispatchKey(VIEW_KEYS, app, e)) {
+      e.preventDefault();
+      e.stopPropagation();
+    }
   });
   window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
-    const k = e.key.toLowerCase();
-    if (k === ' ') {
-      e.preventDefault();
-      app.setPaused(!app.paused);
-    } else if (k === 'r') app.reset();
-    else if (k === 'b') app.trigger('balance');
-    else if (k === 'k') app.trigger('kick');
-    else if (k === 'j') app.trigger('jump');
-    else if (k === 'p') app.pushTorso();
-    else if (k === '.') app.singleStep();
-    else if (k === 'f') {
-      app.camera.follow = !app.camera.follow;
-      $('show-follow').checked = app.camera.follow;
-    }
+    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement) return;
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (dispatchKey(PAGE_KEYS, app, e) && e.key === ' ') e.preventDefault();
   });
 }
 
 /** Sets one option from its control; a refused value is put back in the control, with the reason on the page. */
-function setOption(app, el, name, value) {
+export function setOption(app, el, name, value) {
   // Arms locked rebuilds the controller, which would abort a running behavior
   // (mid-flight: a fall). Applied when the robot is back in Balance.
   const s = app.status;

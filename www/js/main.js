@@ -18,6 +18,10 @@ import { bindControls, readOptions } from './controls.js';
 import { bindPointer, updateDrag } from './drag.js';
 import { updateHud, updateExplainer, updatePlotSummaries } from './hud.js';
 import { fallReason, solverNames } from './explain.js';
+import { applyUrl } from './url.js';
+import { Help } from './help.js';
+import { Inspector } from './inspect.js';
+import { LivePanel } from './live.js';
 
 
 // --- boot ------------------------------------------------------------------
@@ -512,7 +516,12 @@ function explainStop(msg, o, s) {
 boot()
   .then(({ demo, wasm }) => {
     $('loading').hidden = true;
-    new App(demo, wasm);
+    const app = new App(demo, wasm);
+    // The teaching tools (new modules), then the link's options, speed and behavior.
+    app.help = new Help(app);
+    app.inspector = new Inspector(app);
+    applyUrl(app);
+    app.live = new LivePanel(app);
   })
   .catch((e) => {
     $('loading').textContent = 'The demo could not start (see the message above).';
