@@ -382,3 +382,82 @@ fn row_blocks(form: &StandardForm, c: &Controller, k: usize, nc: usize, nv: usiz
     }
     r.out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{World, WorldSettings};
+    use crate::control::{ConicObjective, ControllerSettings, ErrorVariables, Formulation, PriorityHold};
+    use crate::control::dump::ConeJson;
+
+    /// Every layout conic.rs and qp.rs write: the row blocks cover the rows of
+    /// the dumped problem, each inside one cone of its kind; the holds name
+    /// the levels above; one friction (or pyramid) block per support point.
+    #[test]
+    fn row_blocks_follow_the_dumped_cones_in_every_layout() {
+        let base = ControllerSettings::default();
+        let variants = [
+            ("conic", base.clone()),
+            ("conic squared", ControllerSettings { conic_objective: ConicObjective::Squared, ..base.clone() }),
+            ("conic explicit", ControllerSettings { error_variables: ErrorVariables::Explicit, ..base.clone() }),
+            ("conic accelerations", ControllerSettings { error_variables: ErrorVariables::Accelerations, ..base.clone() }),
+            ("conic exact", ControllerSettings { priority_hold: PriorityHold::Exact, ..base.clone() }),
+            ("qp", ControllerSettings { formulation: Formulation::Qp, ..base.clone() }),
+            ("qp exact", ControllerSettings { formulation: Formulation::Qp, priority_hold: PriorityHold::Exact, ..base.clone() }),
+        ];
+        for (name, controller) in variants {
+            let mut w = World::humanoid(WorldSettings { controller, control_hz: 200.0, ..WorldSettings::default() }).unwrap();
+            w.step(200).unwrap();
+            let ins = w.inspect().unwrap_or_else(|| panic!("{name}: nothing to inspect"));
+            let json = w.level_problems_json().unwrap();
+            assert_eq!(json.len(), ins.levels.len(), "{name}");
+            let nc = ins.contacts.iter().filter(|c| c.in_support).count();
+            assert!(nc > 0, "{name}: standing");
+            for (k, lvl) in ins.levels.iter().enumerate() {
+                let form: crate::control::dump::StandardForm = serde_json::from_str(&json[k]).unwrap();
+                assert_eq!((lvl.variables, lvl.constraints), (form.a.n, form.a.m), "{name} level {}", k + 1);
+                assert_eq!(lvl.variable_blocks.iter().map(|(_, n)| n).sum::<usize>(), form.a.n, "{name} level {}: {:?}", k + 1, lvl.variable_blocks);
+                // The cones as row ranges.
+                let mut cones = Vec::new();
+                let mut row = 0;
+                for c in &form.cones {
+                    let (kind, n) = match *c {
+                        ConeJson::Zero(n) => ("zero", n),
+                        ConeJson::Nonneg(n) => ("nonneg", n),
+                        ConeJson::Soc(n) => ("soc", n),
+                    };
+                    cones.push((kind, row, row + n));
+                    row += n;
+                }
+                let mut next = 0;
+                for b in &lvl.row_blocks {
+                    assert_eq!(b.start, next, "{name} level {}: blocks contiguous {:?}", k + 1, lvl.row_blocks);
+                    next = b.end;
+                    assert!(cones.iter().any(|&(kind, s, e)| kind == b.cone && s <= b.start && b.end <= e), "{name} level {}: {b:?} in a {} cone", k + 1, b.cone);
+                }
+                assert_eq!(next, form.a.m, "{name} level {}: the blocks cover every row", k + 1);
+                let count = |role: &str| lvl.row_blocks.iter().filter(|b| b.role == role).count();
+                let qp = name.starts_with("qp");
+                assert_eq!(count(if qp { "pyramid" } else { "friction" }), nc, "{name} level {}", k + 1);
+                if name == "conic" || name == "conic squared" || name == "conic explicit" || name == "conic accelerations" {
+                    let held: Vec<_> = lvl.row_blocks.iter().filter(|b| b.role == "hold").map(|b| b.index).collect();
+                    assert_eq!(held, (1..=k).map(Some).collect::<Vec<_>>(), "{name} level {}", k + 1);
+                } else if k > usize::from(qp) {
+                    // (The QP leaves out the rows eq. (12) fixes: level 1's feet, held by level 2.)
+                    assert!(count("hold") >= 1, "{name} level {}: the levels above are held", k + 1);
+                } else if k == 0 {
+                    assert_eq!(count("hold"), 0, "{name}: nothing above level 1");
+                }
+                if qp {
+                    assert_eq!(count("dynamics"), 1, "{name}: eq. (2)");
+                    assert_eq!(count("support"), 1, "{name}: eq. (12)");
+                }
+            }
+            for c in ins.contacts.iter().filter(|c| c.in_support) {
+                assert!(c.cone_margin >= -1e-6 * c.force[2].abs().max(1.0), "{name}: {c:?} outside the cone");
+                if let Some(p) = c.pyramid_margin {
+                    assert!(p >= -1e-6 * c.force[2].abs().max(1.0), "{name}: {c:?} outside the pyramid");
+                }
+            }
+        }
+    }
+}

@@ -28,11 +28,23 @@ fn the_page_and_its_docs_use_the_option_names() {
     let controls = after(&read("www/index.html"), "data-option=\"");
     assert!(controls.len() >= 9, "{controls:?}");
     let mut used = controls.clone();
-    for file in ["www/js/main.js", "tests/browser/e2e.mjs", "tests/browser/rate.mjs", "tests/browser/memory.mjs", "www/README.md"] {
+    let mut files: Vec<String> = ["tests/browser/e2e.mjs", "tests/browser/rate.mjs", "tests/browser/memory.mjs", "www/README.md"].map(String::from).to_vec();
+    let js = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("www/js");
+    for e in std::fs::read_dir(&js).unwrap() {
+        let name = e.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".js") {
+            files.push(format!("www/js/{name}"));
+        }
+    }
+    for file in &files {
         let text = read(file);
         used.extend(after(&text, "setOption('"));
         used.extend(after(&text, "setOption(\""));
+        // live.js: its sliders' options, and the records it sets.
+        used.extend(after(&text, "{ option: '"));
+        used.extend(after(&text, "this.set(null, '"));
     }
+    assert!(used.iter().any(|n| n == "stackLevels") && used.iter().any(|n| n == "comGain"), "the live-edit panel's options are checked too");
     for name in &used {
         assert!(known.contains(name.as_str()), "'{name}' is not an option of src/world/options.rs: {known:?}");
     }
@@ -41,10 +53,10 @@ fn the_page_and_its_docs_use_the_option_names() {
     assert!(!readme.contains("interface DemoOptions {"), "www/README.md copies DemoOptions; point at pkg/ptsc.d.ts");
 }
 
-#[test]
-fn demo_status_declaration_matches_the_serialized_status() {
+/// The top-level field names of a TypeScript interface in src/wasm/types.rs.
+fn declared_fields(interface: &str) -> BTreeSet<String> {
     let wasm = read("src/wasm/types.rs");
-    let start = wasm.find("export interface DemoStatus {").expect("DemoStatus in src/wasm/types.rs");
+    let start = wasm.find(&format!("export interface {interface} {{")).unwrap_or_else(|| panic!("{interface} in src/wasm/types.rs"));
     let body = &wasm[start..];
     let body = &body[body.find('{').unwrap() + 1..body.find("\n}").unwrap()];
     // Field names at the top level of the interface: `name:` or `name?:` outside nested braces and comments.
@@ -70,9 +82,22 @@ fn demo_status_declaration_matches_the_serialized_status() {
             }
         }
     }
+    declared
+}
+
+fn keys(v: &serde_json::Value) -> BTreeSet<String> {
+    v.as_object().unwrap().keys().cloned().collect()
+}
+
+#[test]
+fn demo_status_declaration_matches_the_serialized_status() {
     let mut world = World::humanoid(WorldSettings::default()).unwrap();
     world.step(10).unwrap();
     let status = serde_json::to_value(world.status()).unwrap();
-    let serialized: BTreeSet<String> = status.as_object().unwrap().keys().cloned().collect();
-    assert_eq!(declared, serialized, "DemoStatus in src/wasm/types.rs against WorldStatus's serde names");
+    assert_eq!(declared_fields("DemoStatus"), keys(&status), "DemoStatus in src/wasm/types.rs against WorldStatus's serde names");
+    // The inspection drawer's and the stack editor's records too.
+    let inspect = serde_json::to_value(world.inspect().expect("a control step to inspect")).unwrap();
+    assert_eq!(declared_fields("StepInspection"), keys(&inspect), "StepInspection against the serialized inspection");
+    let stacks = serde_json::to_value(world.stack_orders().unwrap()).unwrap();
+    assert_eq!(declared_fields("StackOrders"), keys(&stacks), "StackOrders against the serialized stacks");
 }

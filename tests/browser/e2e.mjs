@@ -92,6 +92,17 @@ async function waitFor(page, fn, arg, { timeout = 10000, interval = 100 } = {}) 
   }
 }
 
+/** Presses a behavior's button at 0.5 s of simulated time after the last reset (not after a wall-clock delay), then runs on. */
+async function pressAtHalfSecond(page, name) {
+  await page.evaluate(() => {
+    window.ptsc.app.setPaused(true);
+    const d = window.ptsc.demo;
+    if (d.time < 0.5) d.advance(0.5 - d.time);
+  });
+  await page.click(`#btn-${name}`);
+  await page.evaluate(() => window.ptsc.app.setPaused(false));
+}
+
 async function main() {
   if (!fs.existsSync(path.join(ROOT, 'www', 'pkg', 'ptsc.js'))) {
     console.error('www/pkg/ptsc.js is missing: build the wasm package first (scripts/build-wasm.sh)');
@@ -739,6 +750,144 @@ async function main() {
       await page.evaluate(() => window.ptsc.app.setPaused(false));
     }
 
+    // Live editing: a slider and a task moved a level down apply at the next
+    // control step without a reset; the explainer says what changed.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(1500);
+      await page.evaluate(() => (document.getElementById('live').open = true));
+      const kp = () => page.evaluate(() => window.ptsc.demo.inspect().levels.flatMap((l) => l.tasks).find((t) => t.name === 'linear_momentum').kp[0]);
+      const kp0 = await kp();
+      const e0 = await page.evaluate(() => ({ t: window.ptsc.status().time, steps: window.ptsc.status().controlSteps }));
+      await page.$eval('#live-comGain', (el) => {
+        el.value = '2';
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      });
+      await sleep(300);
+      const e1 = await page.evaluate(() => ({ t: window.ptsc.status().time, o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits').textContent, note: document.getElementById('view-note').textContent }));
+      const kp1 = await kp();
+      check('[teach 5] live edit: CoM gains ×2 apply at the next control step without a reset, and the explainer says what changed (eq. 26)',
+        e1.o.comGain === 2 && e1.t > e0.t && Math.abs(kp1 - 2 * kp0) < 1e-9 * kp0 && /CoM gains ×2/.test(e1.ex) && /eq\. \(26\)/.test(e1.ex) && /applied from the next control step/.test(e1.note),
+        `k_p ${kp0} → ${kp1}, t ${e0.t.toFixed(2)} → ${e1.t.toFixed(2)} s; "${e1.ex.slice(0, 90)}…"`);
+      // angular_momentum one level down: into the pose's level.
+      await page.selectOption('#live-stack', 'balance');
+      await page.click('#live-levels .live-task[data-task="angular_momentum"] button[data-move="1"]');
+      await sleep(2000);
+      const e2 = await page.evaluate(() => ({ s: window.ptsc.status(), o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits').textContent, rows: [...document.querySelectorAll('#live-levels tr')].map((r) => [...r.querySelectorAll('.live-task')].map((x) => x.dataset.task).join('+')) }));
+      const where = e2.s.levels.findIndex((l) => l.tasks.some((t) => t.name === 'angular_momentum'));
+      await page.screenshot({ path: path.join(SHOTS, 'demo-live-edit.png') });
+      check('[teach 5] moving a task down a level reorders the running stack (no reset), and the robot keeps standing',
+        where === 2 && e2.s.levels.length === 3 && e2.o.stackLevels.balance?.[2]?.includes('angular_momentum') && e2.s.time > e1.t && !e2.s.fell && e2.s.pelvisHeight > 0.85 && /balance stack reordered/.test(e2.ex),
+        `levels ${e2.s.levels.map((l) => l.tasks.map((t) => t.name).join('+')).join(' | ')}; panel ${e2.rows.join(' | ')}`);
+      await page.click('#live-restore');
+      await sleep(200);
+      const e3 = await page.evaluate(() => ({ o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits') }));
+      check('[teach 5] Restore puts every live edit back', e3.o.comGain === 1 && Object.keys(e3.o.stackLevels).length === 0 && Object.keys(e3.o.taskWeights).length === 0,
+        JSON.stringify({ comGain: e3.o.comGain, stackLevels: e3.o.stackLevels }));
+
+      // Equations: the ones the explainer names for the state, rendered by the
+      // vendored KaTeX, the state's terms highlighted (the kick's γ in eq. 27).
+      await page.evaluate(() => (document.getElementById('equations').open = true));
+      await waitFor(page, () => document.querySelectorAll('#eq-body .eq .katex').length > 0, null, { timeout: 5000 });
+      const eqBal = await page.evaluate(async () => {
+        const { equationsNamed } = await import('./js/equations.js');
+        const { explainState } = await import('./js/explain.js');
+        return { shown: [...document.querySelectorAll('#eq-body .eq')].map((e) => Number(e.dataset.eq)), named: equationsNamed(explainState('Balance')), katex: document.querySelectorAll('#eq-body .katex').length };
+      });
+      await pressAtHalfSecond(page, 'kick');
+      const inKick = await waitFor(page, () => window.ptsc.status().state === 'Kick', null, { timeout: 8000, interval: 20 });
+      await page.evaluate(() => window.ptsc.app.setPaused(true));
+      await sleep(500);
+      const eqKick = await page.evaluate(() => {
+        const e = document.querySelector('#eq-body .eq[data-eq="27"]');
+        return { state: window.ptsc.status().state, has27: !!e, coloured: e ? [...e.querySelectorAll('.katex [style*="color"]')].map((x) => x.textContent).join(' ') : '' };
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-equations.png') });
+      const fonts = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name).filter((n) => /katex/.test(n)).map((n) => n.replace(location.origin, '')));
+      check('[teach 7] the equations the explainer names are rendered (vendored KaTeX), the state’s terms highlighted (γ in eq. 27 during the kick)',
+        eqBal.shown.join(',') === eqBal.named.join(',') && eqBal.named.length > 0 && eqBal.katex === eqBal.shown.length && !!inKick && eqKick.has27 && /γ/.test(eqKick.coloured) && fonts.every((f) => f.startsWith('/vendor/katex/')),
+        `balance: eqs ${eqBal.shown.join(', ')}; kick: coloured "${eqKick.coloured.slice(0, 60)}"; ${fonts.length} KaTeX files, e.g. ${fonts.slice(0, 3).join(', ')}`);
+      await page.evaluate(() => {
+        document.getElementById('equations').open = false;
+        window.ptsc.app.setPaused(false);
+      });
+      await waitFor(page, () => { const x = window.ptsc.status(); return x.fell || (x.state === 'Balance' && x.stateTime > 1); }, null, { timeout: 15000 });
+    }
+
+    // Plot tools: the previous run overlaid after a reset; a jump scrubbed back
+    // to its flight apex (the 3D view draws that moment); hover readout; CSV, PNG.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await page.check('#plot-ghost');
+      await pressAtHalfSecond(page, 'jump');
+      await waitFor(page, () => { const x = window.ptsc.status(); return x.fell || (x.behavior === 'jump' && x.state === 'Balance' && x.stateTime > 0.8 && x.time > 2); }, null, { timeout: 20000 });
+      await page.evaluate(() => window.ptsc.app.setPaused(true));
+      await sleep(200);
+      const ghost = await page.evaluate(() => window.ptsc.app.plots.map((p) => ({ n: p.ghost?.count ?? 0, drawn: p.layout.ghost })));
+      check('[teach 6] "overlay the previous run" draws the run before the reset under this one', ghost.every((g) => g.n > 100 && g.drawn), JSON.stringify(ghost));
+      await page.uncheck('#plot-ghost');
+      const sc0 = await page.evaluate(() => {
+        const app = window.ptsc.app, t = app.plotTools;
+        let best = -1, bz = -Infinity, lowest = Infinity;
+        for (let k = 0; k < t.count; k++) {
+          const i = (t.head - 1 - k + 1024) % 1024;
+          const z = t.meta[i * 8 + 3];
+          lowest = Math.min(lowest, t.meta[i * 8]);
+          if (z > bz) { bz = z; best = i; }
+        }
+        const chest = app.info.model.geoms.findIndex((g) => g.name === 'chest');
+        const c = app.status.com, a = [t.meta[best * 8 + 1], t.meta[best * 8 + 2], t.meta[best * 8 + 3]];
+        const moved = Math.hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
+        const hz = app.status.controlHz;
+        return { fit: Math.min(app.anglePlot.window, 8192 / hz, window.ptsc.demo.options().telemetryCapacity / hz), tApex: t.meta[best * 8], state: t.state[best], zApex: bz, zNow: app.status.com[2], now: app.status.time, w: t.windowSeconds(), chestX: app.renderer.screen[chest].ax, chestY: app.renderer.screen[chest].ay, chest, moved, oldest: lowest, bar: !document.getElementById('scrub-bar').hidden };
+      });
+      await page.$eval('#scrub', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, 1 - (sc0.now - sc0.tApex) / sc0.w);
+      await sleep(200);
+      const sc1 = await page.evaluate((chest) => {
+        const app = window.ptsc.app, t = app.plotTools;
+        return { shown: t.shown, x: app.renderer.screen[chest].ax, y: app.renderer.screen[chest].ay, cursor: app.anglePlot.cursor, label: document.getElementById('scrub-time').textContent };
+      }, sc0.chest);
+      await page.screenshot({ path: path.join(SHOTS, 'demo-scrub.png') });
+      check('[teach 6] paused, the scrub bar goes back to the jump’s flight apex: the 3D view and the plots’ cursor follow',
+        sc0.bar && sc0.w === sc0.fit && sc0.oldest < sc0.tApex && !!sc1.shown && Math.abs(sc1.shown.time - sc0.tApex) < 0.02 && sc1.shown.state === sc0.state && sc0.state === 'Flight' &&
+        sc0.moved > 0.05 && Math.hypot(sc1.x - sc0.chestX, sc1.y - sc0.chestY) > 8 && Math.abs(sc1.cursor - sc0.tApex) < 0.02,
+        `apex t = ${sc0.tApex.toFixed(3)} s (${sc0.state}), CoM ${(sc0.moved * 100).toFixed(0)} cm from now (z ${sc0.zApex.toFixed(3)} vs ${sc0.zNow.toFixed(3)} m); chest drawn at (${sc0.chestX.toFixed(0)}, ${sc0.chestY.toFixed(0)}) → (${sc1.x.toFixed(0)}, ${sc1.y.toFixed(0)}) px; window ${sc0.w} s; "${sc1.label}"`);
+      // Hover readout with units and sign conventions.
+      const box = await page.evaluate(() => document.getElementById('plot-angles').getBoundingClientRect().toJSON());
+      await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2);
+      await sleep(150);
+      const hv = await page.evaluate(() => { const app = window.ptsc.app; const v = app.anglePlot.valueAt(app.plotTools.lastHover?.t ?? 0); return { text: document.getElementById('plot-readout').textContent, shown: !document.getElementById('plot-readout').hidden, last: app.plotTools.lastHover, v, torso: app.anglePlot.format(v.values[2]) }; });
+      check('[teach 6] hovering a plot reads out the values at that time with units and sign conventions',
+        hv.shown && /t = \d+\.\d{3} s/.test(hv.text) && /deg/.test(hv.text) && /positive leaning forward/.test(hv.text) && hv.last && hv.v.values.every((x, k) => Object.is(x, hv.last.values[k])) && hv.text.includes(`torso: ${hv.torso} deg`),
+        hv.text.slice(0, 120));
+      await page.mouse.move(5, 5);
+      // CSV and PNG.
+      const [csvDl] = await Promise.all([page.waitForEvent('download'), page.click('#plot-csv')]);
+      const csv = fs.readFileSync(await csvDl.path(), 'utf8').trim().split('\n');
+      const head = csv[0].split(',');
+      const exp = await page.evaluate(() => {
+        const p = window.ptsc.app.anglePlot;
+        const [t0] = p.span();
+        const snap = p.snapshot();
+        const inWin = [...snap.t].filter((t) => t >= t0);
+        const mid = inWin[Math.floor(inWin.length / 2)];
+        return { n: inWin.length, mid, torso: p.valueAt(mid).values[2] };
+      });
+      const row = csv.slice(1).map((l) => l.split(',')).find((r) => Number(r[0]) === exp.mid);
+      const pngs = [];
+      const onDl = (d) => pngs.push(d);
+      page.on('download', onDl);
+      await page.click('#plot-png');
+      for (let i = 0; i < 30 && pngs.length < 3; i++) await sleep(100);
+      page.off('download', onDl);
+      const png = pngs.length ? fs.readFileSync(await pngs[0].path()) : Buffer.alloc(0);
+      check('[teach 6] CSV of the plots’ window (time, state, every series with its unit) and a PNG per plot',
+        ['time_s', 'state', 'left_shoulder_deg', 'torso_deg', 'conic_ms', 'qp_ms', 'left_foot_fz_N', 'other_fz_N'].every((h) => head.includes(h)) && csv.length - 1 === exp.n && !!row && Number(row[head.indexOf('torso_deg')]) === exp.torso &&
+          pngs.length === 3 && png.subarray(0, 4).toString('latin1') === '\x89PNG',
+        `${csv.length - 1} rows × ${head.length} columns (${head.slice(0, 5).join(', ')}, …); ${pngs.map((d) => d.suggestedFilename()).join(', ')}`);
+      await page.evaluate(() => window.ptsc.app.setPaused(false));
+    }
+
     // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.
     await page.evaluate(() => window.ptsc.demo.setOption('muController', 0.7));
     await page.keyboard.press('?');
@@ -762,18 +911,18 @@ async function main() {
 
     // A link a teacher puts on a slide: options by their library names (one
     // without a control, muController), the behavior, speed; the address bar follows.
-    await page.goto(`${server.url}?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&muSlippery=0.3&muController=0.7&controlHz=500`, { waitUntil: 'load' });
+    await page.goto(`${server.url}?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&muSlippery=0.3&muController=0.7&controlHz=500&comGain=1.5`, { waitUntil: 'load' });
     await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
     await sleep(300);
     const link = await page.evaluate(() => ({
       o: window.ptsc.demo.options(), s: window.ptsc.status(), speed: window.ptsc.app.speed, link: window.ptsc.link,
-      ui: { terrain: document.getElementById('opt-terrain').value, arms: document.getElementById('opt-arms-locked').checked, speed: document.getElementById('opt-speed').value, hz: document.getElementById('opt-control-hz').value },
+      ui: { comGain: document.getElementById('live-comGain').value, terrain: document.getElementById('opt-terrain').value, arms: document.getElementById('opt-arms-locked').checked, speed: document.getElementById('opt-speed').value, hz: document.getElementById('opt-control-hz').value },
       href: location.search,
     }));
     await page.screenshot({ path: path.join(SHOTS, 'demo-link.png') });
     const q = new URLSearchParams(link.href);
     check('[teach 8] ?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&… sets the options, their controls, the speed, and starts the jump at 0.5 s',
-      link.o.terrain === 'slippery' && link.o.armsLocked === true && link.o.muSlippery === 0.3 && link.o.muController === 0.7 && link.o.controlHz === 500 &&
+      link.o.terrain === 'slippery' && link.o.armsLocked === true && link.o.muSlippery === 0.3 && link.o.muController === 0.7 && link.o.controlHz === 500 && link.o.comGain === 1.5 && link.ui.comGain === '1.5' &&
       link.ui.terrain === 'slippery' && link.ui.arms && link.ui.speed === '0.25' && link.ui.hz === '500' && link.speed === 0.25 &&
       link.s.behavior === 'jump' && link.link.refused.length === 0 && q.get('behavior') === 'jump' && q.get('armsLocked') === '1' && q.get('speed') === '0.25',
       `options ${JSON.stringify({ terrain: link.o.terrain, arms: link.o.armsLocked, mu: link.o.muSlippery, muCtrl: link.o.muController, hz: link.o.controlHz })}, behavior ${link.s.behavior} (${link.s.state}), address bar ${link.href}`);

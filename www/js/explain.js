@@ -21,8 +21,8 @@ const TEXT = {
     'Kick, step 2: the right foot follows a cubic spline off the ground under the foot PD laws, eqs. (24)–(25). Only the left foot\'s corners ' +
     'may push now, so the support set shrinks and the CoM must stay over one foot.',
   kick:
-    'Kick, step 3: the foot swings on an arc about the initial hip position, driven by splines of the leg angle θ_d. The desired angular momentum is ' +
-    'k_G = [0, γ I_yy,0 θ̇_d, 0] with γ = 0.8, so the whole body rotates with the leg; the arms swing without being told to, as in Fig. 6.',
+    'Kick, step 3: the foot swings on an arc about the initial hip position, driven by splines of the leg angle θ_d. The desired angular momentum of eq. (27) is ' +
+    'k_G,d = [0, γ I_yy,0 θ̇_d, 0] with γ = 0.8, so the whole body rotates with the leg; the arms swing without being told to, as in Fig. 6.',
   retract:
     'Kick, step 4: the foot returns along a spline to its place beside the stance foot, under eqs. (24)–(25), before both feet carry the body again.',
   return:

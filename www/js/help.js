@@ -13,8 +13,27 @@ const GESTURES = [
   ['drag a body (mouse or finger)', 'pull it with a spring: a push (the force is shown)'],
 ];
 
-export class Help {
+/** A panel shown over the page (`el`): open, toggle, close (true if it was open); subclasses define show(). */
+export class Overlay {
+  get open() {
+    return !this.el.hidden;
+  }
+
+  toggle() {
+    if (this.open) this.close();
+    else this.show();
+  }
+
+  close() {
+    if (!this.open) return false;
+    this.el.hidden = true;
+    return true;
+  }
+}
+
+export class Help extends Overlay {
   constructor(app) {
+    super();
     this.app = app;
     const btn = document.createElement('button');
     btn.id = 'btn-help';
@@ -54,15 +73,6 @@ export class Help {
     });
   }
 
-  get open() {
-    return !this.el.hidden;
-  }
-
-  toggle() {
-    if (this.open) this.close();
-    else this.show();
-  }
-
   show() {
     $('help-link').value = currentLink(this.app);
     $('help-copy').textContent = 'Copy';
@@ -70,10 +80,4 @@ export class Help {
     this.el.querySelector('.help-close').focus();
   }
 
-  /** Closes it; true if it was open. */
-  close() {
-    if (!this.open) return false;
-    this.el.hidden = true;
-    return true;
-  }
 }

@@ -11,6 +11,7 @@
 // would move on under it); Step (the button or the period key) refreshes it.
 
 import { $, escapeHtml, fmtErr, guarded } from './errors.js';
+import { Overlay } from './help.js';
 
 const norm = (v) => Math.sqrt(v.reduce((a, x) => a + x * x, 0));
 const num = (x, d = 2) => (x === null || x === undefined ? '–' : Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(1) : x.toFixed(d));
@@ -28,8 +29,9 @@ function foldBlocks(blocks) {
   return out;
 }
 
-export class Inspector {
+export class Inspector extends Overlay {
   constructor(app) {
+    super();
     this.app = app;
     this.urls = [];
     this.shownStep = -1;
@@ -66,25 +68,10 @@ export class Inspector {
     requestAnimationFrame(watch);
   }
 
-  get open() {
-    return !this.el.hidden;
-  }
-
-  toggle() {
-    if (this.open) this.close();
-    else this.show();
-  }
-
   show() {
     if (!this.app.paused) this.app.setPaused(true);
     this.el.hidden = false;
     this.render();
-  }
-
-  close() {
-    if (!this.open) return false;
-    this.el.hidden = true;
-    return true;
   }
 
   render() {

@@ -22,6 +22,8 @@ import { applyUrl } from './url.js';
 import { Help } from './help.js';
 import { Inspector } from './inspect.js';
 import { LivePanel } from './live.js';
+import { EquationsPanel } from './equations.js';
+import { PlotTools } from './plottools.js';
 
 
 // --- boot ------------------------------------------------------------------
@@ -376,7 +378,8 @@ class App {
     const s = this.status;
     if (this.drag && this.paused) updateDrag(this, poses);
     if (this.camera.follow) this.camera.followPoint(s.com, wallDt);
-    this.renderer.draw(this.camera, {
+    if (steps > 0) this.plotTools?.record(s, poses);
+    const frame = {
       geomPoses: poses,
       contacts,
       contactCount: contacts.length / this.info.layout.contactStride,
@@ -388,7 +391,9 @@ class App {
       cop: s.cop,
       drag: this.drag,
       controller: s.controller,
-    });
+    };
+    // Scrubbing (paused): the recorded frame instead of the live one.
+    this.renderer.draw(this.camera, this.plotTools ? this.plotTools.view(frame) : frame);
     for (const p of this.plots) p.draw();
     updateHud(this, now, s);
     if (now - this.lastExplain > 120) {
@@ -521,6 +526,8 @@ boot()
     app.help = new Help(app);
     app.inspector = new Inspector(app);
     applyUrl(app);
+    app.equations = new EquationsPanel(app);
+    app.plotTools = new PlotTools(app);
     app.live = new LivePanel(app);
   })
   .catch((e) => {

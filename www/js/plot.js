@@ -4,7 +4,8 @@
 //
 // Data are kept in fixed-size ring buffers (no growth over a long run).
 
-const CAPACITY = 8192;
+/** Samples kept per plot (one per control step): 8.2 s at 1 kHz. */
+export const CAPACITY = 8192;
 
 export class TimePlot {
   /**
@@ -46,6 +47,9 @@ export class TimePlot {
     this.lo = 0;
     this.hi = 1;
     this.hidden = new Set();
+    this.cursor = null;
+    this.ghost = null;
+    this.showGhost = false;
     this.dirty = true;
     this.dpr = 1;
     this.resize();
@@ -62,11 +66,64 @@ export class TimePlot {
   }
 
   clear() {
+    // The run being cleared stays as the "previous run" (overlaid when `showGhost`).
+    if (this.count > 0) this.ghost = this.snapshot();
     this.head = 0;
     this.count = 0;
     this.marks = [];
     this.warmups = [];
     this.dirty = true;
+  }
+
+  /** The samples in time order: { t, y: [series][k], count } (a copy). */
+  snapshot() {
+    const n = this.count, first = (this.head - n + CAPACITY) % CAPACITY;
+    const t = new Float64Array(n), y = this.series.map(() => new Float64Array(n));
+    for (let k = 0; k < n; k++) {
+      const i = (first + k) % CAPACITY;
+      t[k] = this.t[i];
+      for (let s = 0; s < y.length; s++) y[s][k] = this.y[s][i];
+    }
+    return { t, y, count: n };
+  }
+
+  /** The sample nearest to time `t` in the window: { t, values } or null. */
+  valueAt(t) {
+    const n = this.count;
+    if (!n) return null;
+    // Binary search over the ring in time order.
+    const first = (this.head - n + CAPACITY) % CAPACITY;
+    const at = (k) => this.t[(first + k) % CAPACITY];
+    let lo = 0, hi = n - 1;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (at(mid) < t) lo = mid + 1;
+      else hi = mid;
+    }
+    if (lo > 0 && Math.abs(at(lo - 1) - t) < Math.abs(at(lo) - t)) lo--;
+    const i = (first + lo) % CAPACITY;
+    const state = [...this.marks].reverse().find((m) => m.t <= this.t[i])?.label ?? null;
+    return { t: this.t[i], values: this.series.map((_, s) => this.y[s][i]), state };
+  }
+
+  /** A time cursor (scrubbing, hover): a vertical line at `t`, or none. */
+  setCursor(t) {
+    if (this.cursor !== t) {
+      this.cursor = t;
+      this.dirty = true;
+    }
+  }
+
+  /** Shows the previous run (kept at the last clear) dashed and faded under this one. */
+  setGhost(on) {
+    this.showGhost = !!on;
+    this.dirty = true;
+  }
+
+  /** The time range drawn: [tStart, tEnd]. */
+  span() {
+    const tEnd = Math.max(this.window, this.lastTime());
+    return [tEnd - this.window, tEnd];
   }
 
   /** Marks [t0, t1] as warm-up: shaded, and left out of the robust y range. */
@@ -325,6 +382,33 @@ export class TimePlot {
     ctx.rect(L, T, pw, ph);
     ctx.clip();
     ctx.lineJoin = 'round';
+    // The previous run, faded and dotted, on the same time axis (both start at t = 0).
+    const g = this.showGhost ? this.ghost : null;
+    if (g) {
+      ctx.globalAlpha = 0.4;
+      for (let s = 0; s < this.series.length; s++) {
+        if (this.hidden.has(s)) continue;
+        ctx.strokeStyle = this.series[s].color;
+        ctx.lineWidth = 1.2;
+        ctx.setLineDash([2, 3]);
+        ctx.beginPath();
+        let pen = false;
+        for (let k = 0; k < g.count; k++) {
+          const v = g.y[s][k];
+          if (g.t[k] < tStart || g.t[k] > tEnd || !Number.isFinite(v)) {
+            pen = false;
+            continue;
+          }
+          const x = X(g.t[k]), y = Y(v);
+          if (pen) ctx.lineTo(x, y);
+          else ctx.moveTo(x, y);
+          pen = true;
+        }
+        ctx.stroke();
+      }
+      ctx.globalAlpha = 1;
+      ctx.setLineDash([]);
+    }
     for (let s = 0; s < this.series.length; s++) {
       if (this.hidden.has(s)) continue;
       const ser = this.series[s];
@@ -356,6 +440,18 @@ export class TimePlot {
     }
     ctx.setLineDash([]);
     ctx.restore();
+
+    // The time cursor (scrubbing or hovering).
+    if (this.cursor !== null && this.cursor >= tStart && this.cursor <= tEnd) {
+      const x = Math.round(X(this.cursor)) + 0.5;
+      ctx.strokeStyle = '#ffd166';
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      ctx.moveTo(x, T);
+      ctx.lineTo(x, T + ph);
+      ctx.stroke();
+    }
+    this.layout.x = { L, pw, tStart, tEnd };
 
     // Clipped spikes (above the robust range): a red tick at the top.
     let clipped = 0;
@@ -423,7 +519,7 @@ export class TimePlot {
       ctx.fillText(hl.label, box.x + 1, box.y + 1);
       hlineLabels.push(box);
     }
-    this.layout = { legend, hlineLabels, labels, clipped };
+    this.layout = { legend, hlineLabels, labels, clipped, x: this.layout.x, ghost: !!g };
   }
 }
 
