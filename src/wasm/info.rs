@@ -5,7 +5,7 @@
 
 use crate::model::GeomShape;
 use crate::sim::ContactKind;
-use crate::world::{World, CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE, TELEMETRY_FIELDS};
+use crate::world::{World, CONTACT_FIELDS, CONTACT_STRIDE, PLAN_FIELDS, PLAN_HEAD_FIELDS, PLAN_STRIDE, POSE_STRIDE, TELEMETRY_FIELDS};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -61,6 +61,10 @@ pub(super) struct Layout {
     pose_stride: usize,
     contact_stride: usize,
     contact_fields: &'static [&'static str],
+    /// `planned()`: the head's values, then `plan_stride` per controller contact point.
+    plan_head_fields: &'static [&'static str],
+    plan_stride: usize,
+    plan_fields: &'static [&'static str],
 }
 
 #[derive(Serialize)]
@@ -157,7 +161,14 @@ pub(super) fn describe(w: &World) -> Info<'_> {
                 .collect(),
             state_names: w.state_names(),
             telemetry_fields: &TELEMETRY_FIELDS,
-            layout: Layout { pose_stride: POSE_STRIDE, contact_stride: CONTACT_STRIDE, contact_fields: &CONTACT_FIELDS },
+            layout: Layout {
+                pose_stride: POSE_STRIDE,
+                contact_stride: CONTACT_STRIDE,
+                contact_fields: &CONTACT_FIELDS,
+                plan_head_fields: &PLAN_HEAD_FIELDS,
+                plan_stride: PLAN_STRIDE,
+                plan_fields: &PLAN_FIELDS,
+            },
             capabilities: Capabilities {
                 controller: w.has_controller(),
                 behaviors: w.available_behaviors().iter().map(|b| b.name()).collect(),

@@ -259,6 +259,16 @@ impl Demo {
         unsafe { Float64Array::view(s) }
     }
 
+    /// What the controller planned at its last step: `info().layout.planHeadFields`
+    /// (the desired CoM, the feet's desired positions or NaN), then per controller
+    /// contact point `planStride` values (`planFields`: position, planned force,
+    /// in support). Empty without a controller. A view over wasm memory.
+    pub fn planned(&mut self) -> Float64Array {
+        let s = self.world.plan_view();
+        // SAFETY: as in `geom_poses`.
+        unsafe { Float64Array::view(s) }
+    }
+
     /// The support polygon (convex hull of the sole points in contact), counter-clockwise x, y pairs.
     #[wasm_bindgen(js_name = supportPolygon)]
     pub fn support_polygon(&mut self) -> Float64Array {

@@ -35,7 +35,8 @@ export interface DemoInfo {
   stateNames: string[];
   /** Column names of `telemetry()`, one row per control step. */
   telemetryFields: string[];
-  layout: { poseStride: number; contactStride: number; contactFields: string[] };
+  /** planned(): planHeadFields (desired CoM, feet targets or NaN), then planStride values (planFields) per controller contact point. */
+  layout: { poseStride: number; contactStride: number; contactFields: string[]; planHeadFields: string[]; planStride: number; planFields: string[] };
   capabilities: { controller: boolean; behaviors: string[]; formulations: string[] };
   /** Simulation step and control period (s). */
   simDt: number;

@@ -57,6 +57,9 @@ pub(super) struct PtscBrain {
     edits: Option<(ResolvedEdits, Option<ResolvedEdits>)>,
     /// The behaviors' stack of the last control step.
     last_stack: HumanoidStack,
+    /// What the last step's commands asked for: the desired CoM, each foot's desired position while tracking.
+    plan_com: [f64; 3],
+    plan_feet: [Option<[f64; 3]>; 2],
 }
 
 /// Live edits resolved for a brain, ready to install ([`Brain::install_edits`]); None: no edits.
@@ -115,6 +118,8 @@ impl PtscBrain {
             status: ControlStatus::NotRun,
             edits: None,
             last_stack: HumanoidStack::Balance,
+            plan_com: [f64::NAN; 3],
+            plan_feet: [None; 2],
         };
         let edits = b.resolve_edits(model, description, settings)?;
         b.install_edits(edits);
@@ -238,6 +243,11 @@ impl Brain {
                 }
                 let support = commands.support;
                 b.last_stack = commands.stack;
+                b.plan_com = [commands.com.x, commands.com.y, commands.com.z];
+                b.plan_feet = commands.feet.map(|f| match f {
+                    crate::behavior::FootCommand::Track { target, .. } => Some([target.position.x, target.position.y, target.position.z]),
+                    _ => None,
+                });
                 let out = b.controller.step(model, q, v, support)?;
                 ctrl.copy_from_slice(&out.tau);
                 b.status = out.status;
@@ -275,6 +285,20 @@ impl Brain {
     pub(super) fn install_edits(&mut self, edits: BrainEdits) {
         if let Brain::Ptsc(b) = self {
             b.install_edits(edits);
+        }
+    }
+
+    /// The controller, the desired CoM and the feet's desired positions of the last step; None without a controller.
+    pub(super) fn plan(&self) -> Option<(&Controller, [f64; 3], [Option<[f64; 3]>; 2])> {
+        let Brain::Ptsc(b) = self else { return None };
+        Some((&b.controller, b.plan_com, b.plan_feet))
+    }
+
+    /// Values of [`super::World::plan_view`] for this brain (0 without a controller).
+    pub(super) fn plan_len(&self) -> usize {
+        match self {
+            Brain::Passive => 0,
+            Brain::Ptsc(b) => super::views::PLAN_HEAD_FIELDS.len() + super::views::PLAN_STRIDE * b.controller.output().forces.len(),
         }
     }
 

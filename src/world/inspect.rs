@@ -461,3 +461,31 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod plan_tests {
+    use super::super::{World, WorldSettings, PLAN_HEAD_FIELDS, PLAN_STRIDE};
+
+    /// The plan view (the page's "planned" overlay): standing, the planned
+    /// forces at the support points carry the weight, the points are on the
+    /// ground, the desired CoM is over the feet; a passive world has none.
+    #[test]
+    fn the_plan_view_is_the_controllers_last_step() {
+        let mut w = World::humanoid(WorldSettings { control_hz: 200.0, ..WorldSettings::default() }).unwrap();
+        w.step(2000).unwrap();
+        let weight = w.model().total_mass * 9.81;
+        let com = w.status().com;
+        let plan = w.plan_view().to_vec();
+        let points: Vec<&[f64]> = plan[PLAN_HEAD_FIELDS.len()..].chunks_exact(PLAN_STRIDE).collect();
+        let support: Vec<_> = points.iter().filter(|p| p[6] == 1.0).collect();
+        assert_eq!(support.len(), 8, "both feet's corners");
+        let fz: f64 = support.iter().map(|p| p[5]).sum();
+        assert!((fz - weight).abs() < 0.05 * weight, "Σ f_z {fz} against m g {weight}");
+        assert!(support.iter().all(|p| p[2].abs() < 0.02), "on the ground");
+        assert!(((plan[0] - com[0]).powi(2) + (plan[1] - com[1]).powi(2)).sqrt() < 0.05, "desired CoM {:?} near the CoM {com:?}", &plan[..3]);
+        assert!(plan[3..9].iter().all(|x| x.is_nan()), "no foot tracks a path in balance");
+        let mut passive = World::humanoid(WorldSettings { run_controller: false, ..WorldSettings::default() }).unwrap();
+        passive.step(10).unwrap();
+        assert!(passive.plan_view().is_empty());
+    }
+}

@@ -60,7 +60,7 @@ pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 pub use status::{LevelSummary, TaskReport, WorldStatus};
 pub use edits::{LiveEdits, StackOrders, MAX_EDIT_SCALE};
 pub use inspect::{ContactInspection, LevelInspection, RowBlock, StepInspection, TaskInspection, TorqueInspection};
-pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE};
+pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, PLAN_FIELDS, PLAN_HEAD_FIELDS, PLAN_STRIDE, POSE_STRIDE};
 use brain::{make_brain, Brain, BrainReport};
 
 
@@ -152,6 +152,8 @@ pub struct World {
     contacts: Vec<f64>,
     support: Vec<f64>,
     hull_scratch: Vec<[f64; 2]>,
+    /// [`World::plan_view`]'s buffer, sized for the brain.
+    plan: Vec<f64>,
 }
 
 impl World {
@@ -204,6 +206,7 @@ impl World {
             contacts: vec![0.0; npoints * CONTACT_STRIDE],
             support: Vec::with_capacity(2 * npoints),
             hull_scratch: Vec::with_capacity(npoints + 1),
+            plan: vec![0.0; brain.plan_len()],
             brain,
             behavior: Behavior::Balance,
             description,
@@ -669,6 +672,7 @@ impl World {
         if let Some(b) = brain {
             self.brain = b;
             self.behavior = Behavior::Balance;
+            self.plan.resize(self.brain.plan_len(), 0.0);
         }
         if let Some(e) = edits {
             self.brain.install_edits(e);

@@ -15,6 +15,13 @@ pub const CONTACT_FIELDS: [&str; 12] = ["x", "y", "z", "fx", "fy", "fz", "nx", "
 pub const CONTACT_STRIDE: usize = CONTACT_FIELDS.len();
 /// Values per pose: the rotation's 9 entries column by column, then the translation.
 pub const POSE_STRIDE: usize = 12;
+/// The head of [`World::plan_view`]: the desired CoM (eq. 26) and each foot's
+/// desired position while it tracks a path (eqs. 24–25; NaN when held).
+pub const PLAN_HEAD_FIELDS: [&str; 9] = ["com_x", "com_y", "com_z", "left_x", "left_y", "left_z", "right_x", "right_y", "right_z"];
+/// Then, per contact point of the controller: where it is, the force the controller planned there, in support (0/1).
+pub const PLAN_FIELDS: [&str; 7] = ["x", "y", "z", "fx", "fy", "fz", "support"];
+/// Values per planned contact point.
+pub const PLAN_STRIDE: usize = PLAN_FIELDS.len();
 
 /// The terrain sampled on a regular grid, for drawing (the page has no other view of it).
 #[derive(Clone, Debug, PartialEq)]
@@ -64,6 +71,36 @@ impl World {
         forward_kinematics_pose(&self.model, &mut self.data, self.sim.q());
         let d = &self.description;
         (0..2).flat_map(|k| d.sole_world(&self.data, k).map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>()).collect()
+    }
+
+    /// What the controller planned at its last step, beside what the simulator
+    /// does: [`PLAN_HEAD_FIELDS`], then [`PLAN_STRIDE`] values per contact point
+    /// of the controller (its feet's corners, [`PLAN_FIELDS`]) at the current
+    /// pose. Empty without a controller.
+    pub fn plan_view(&mut self) -> &[f64] {
+        let Some((c, com, feet)) = self.brain.plan() else { return &[] };
+        let n = PLAN_HEAD_FIELDS.len() + PLAN_STRIDE * c.output().forces.len();
+        if self.plan.len() != n {
+            return &[];
+        }
+        forward_kinematics_pose(&self.model, &mut self.data, self.sim.q());
+        self.plan[..3].copy_from_slice(&com);
+        for (k, f) in feet.iter().enumerate() {
+            self.plan[3 + 3 * k..6 + 3 * k].copy_from_slice(&f.unwrap_or([f64::NAN; 3]));
+        }
+        let active = c.task_space().active_points;
+        let mut p = 0;
+        for foot in c.feet() {
+            let x = &self.data.world_from_body[foot.body];
+            for point in &foot.points {
+                let w = x.transform_point(point);
+                let f = c.output().forces[p];
+                let o = PLAN_HEAD_FIELDS.len() + PLAN_STRIDE * p;
+                self.plan[o..o + PLAN_STRIDE].copy_from_slice(&[w.x, w.y, w.z, f.x, f.y, f.z, if active.contains(&p) { 1.0 } else { 0.0 }]);
+                p += 1;
+            }
+        }
+        &self.plan
     }
 
     pub fn site_positions(&mut self) -> &[f64] {

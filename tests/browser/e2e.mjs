@@ -797,7 +797,7 @@ async function main() {
       await pressAtHalfSecond(page, 'kick');
       const inKick = await waitFor(page, () => window.ptsc.status().state === 'Kick', null, { timeout: 8000, interval: 20 });
       await page.evaluate(() => window.ptsc.app.setPaused(true));
-      await sleep(500);
+      await waitFor(page, () => document.getElementById('eq-body').dataset.state?.startsWith('Kick|'), null, { timeout: 3000 });
       const eqKick = await page.evaluate(() => {
         const e = document.querySelector('#eq-body .eq[data-eq="27"]');
         return { state: window.ptsc.status().state, has27: !!e, coloured: e ? [...e.querySelectorAll('.katex [style*="color"]')].map((x) => x.textContent).join(' ') : '' };
@@ -888,6 +888,32 @@ async function main() {
       await page.evaluate(() => window.ptsc.app.setPaused(false));
     }
 
+    // Planned beside simulated: the controller's forces at its support points
+    // (they carry the weight, on the ground), the desired CoM drawn.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(2000);
+      await page.check('#show-planned');
+      await sleep(200);
+      const pl = await page.evaluate(() => {
+        const app = window.ptsc.app, lay = app.info.layout, plan = window.ptsc.demo.planned();
+        const f = Object.fromEntries(lay.planFields.map((n, i) => [n, i]));
+        let fz = 0, n = 0, zmax = 0;
+        for (let o = lay.planHeadFields.length; o < plan.length; o += lay.planStride) {
+          if (plan[o + f.support] < 0.5) continue;
+          n++;
+          fz += plan[o + f.fz];
+          zmax = Math.max(zmax, Math.abs(plan[o + f.z]));
+        }
+        return { n, fz, zmax, weight: app.info.model.totalMass * 9.81, drawn: app.planned.drawn, com: [...plan.subarray(0, 3)], s: window.ptsc.status() };
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-planned.png') });
+      await page.uncheck('#show-planned');
+      check('[teach 2] planned vs simulated: the controller’s forces at its support points carry the weight on the ground, drawn with the desired CoM',
+        pl.n === 8 && Math.abs(pl.fz - pl.weight) < 0.1 * pl.weight && pl.zmax < 0.02 && pl.drawn.forces === pl.n && !!pl.drawn.com && Math.hypot(pl.com[0] - pl.s.com[0], pl.com[1] - pl.s.com[1]) < 0.05,
+        `${pl.n} points, Σ f_z ${pl.fz.toFixed(0)} N (m g ${pl.weight.toFixed(0)} N), highest point ${(pl.zmax * 100).toFixed(1)} cm; desired CoM ${pl.com.map((x) => x.toFixed(3)).join(', ')}`);
+    }
+
     // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.
     await page.evaluate(() => window.ptsc.demo.setOption('muController', 0.7));
     await page.keyboard.press('?');
@@ -935,6 +961,38 @@ async function main() {
       bad.paused && bad.t === 0 && bad.o.formulation === 'qp' && bad.o.controlHz === 200 && bad.o.armsLocked === false && bad.refused.length === 3 &&
       /controlHz/.test(bad.banner) && /noSuchOption: not an option/.test(bad.banner) && /armsLocked.*1 or 0/.test(bad.banner),
       bad.banner.slice(0, 160));
+
+    // Lessons: ?lesson=kick sets the options, the side view, slows down in the
+    // swing with its callout, pauses after it with Fig. 6's; every lesson's
+    // options are the library's.
+    if (caps.controller) {
+      await page.goto(`${server.url}?lesson=kick`, { waitUntil: 'load' });
+      await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+      const l0 = await page.evaluate(() => ({ lesson: window.ptsc.lesson?.lesson.id, refused: window.ptsc.link.refused, yaw: window.ptsc.app.camera.yaw, o: window.ptsc.demo.options(), s: window.ptsc.status() }));
+      const swing = await waitFor(page, () => window.ptsc.status().state === 'Kick' && window.ptsc.app.speed === 0.25 && document.querySelector('#lesson-card .lesson-text').textContent, null, { timeout: 20000, interval: 50 });
+      const paused = await waitFor(page, () => window.ptsc.lesson?.waiting && { text: document.querySelector('#lesson-card .lesson-text').textContent, paused: window.ptsc.app.paused, state: window.ptsc.status().state, cont: !document.getElementById('lesson-continue').hidden }, null, { timeout: 30000, interval: 50 });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-lesson-kick.png') });
+      await page.click('#lesson-continue');
+      const ended = await waitFor(page, () => window.ptsc.lesson?.done && window.ptsc.status().state === 'Balance' && { speed: window.ptsc.app.speed, fell: window.ptsc.status().fell }, null, { timeout: 30000 });
+      check('[teach 6] ?lesson=kick: the side view, slowed to 0.25× in the swing (eq. 27), paused after it with Fig. 6; Continue runs it to the end',
+        l0.lesson === 'kick' && l0.refused.length === 0 && Math.abs(l0.yaw - Math.PI / 2) < 1e-9 && l0.o.armsLocked === false && l0.s.behavior === 'kick' &&
+        /eq\. 27/.test(swing || '') && paused && paused.paused && paused.cont && /Fig\. 6/.test(paused.text) && paused.state !== 'Kick' && ended && ended.speed === 1 && !ended.fell,
+        `swing: "${String(swing).slice(0, 60)}…"; paused in ${paused?.state}: "${paused?.text?.slice(0, 50)}…"; end ${JSON.stringify(ended)}`);
+      const all = await page.evaluate(async () => {
+        const { LESSONS } = await import('./js/lessons.js');
+        const out = [];
+        for (const l of LESSONS) {
+          const n = window.ptsc.messages.length;
+          window.ptsc.app.lessons.start(l.id);
+          const o = window.ptsc.demo.options();
+          out.push({ id: l.id, refused: window.ptsc.lesson.refused, errors: window.ptsc.messages.slice(n).map((m) => m.message), set: Object.entries(l.options).every(([k, v]) => o[k] === v) });
+          window.ptsc.app.lessons.stop();
+        }
+        return out;
+      });
+      check('[teach 6] every lesson sets its options through the library without a refusal', all.length >= 5 && all.every((l) => l.refused.length === 0 && l.errors.length === 0 && l.set),
+        all.map((l) => `${l.id}${l.set ? '' : ' (not set)'}${l.errors.length ? `: ${l.errors[0]}` : ''}`).join(', '));
+    }
 
     check('no requests outside the page’s own files', foreign.length === 0, foreign.slice(0, 3).join(', '));
     check('no console errors', consoleErrors.length === 0, consoleErrors.slice(0, 3).join(' | '));

@@ -134,7 +134,11 @@ export class EquationsPanel {
     $('ex-text').after(el);
     this.el = el;
     el.addEventListener('toggle', () => el.open && this.update(true));
-    setInterval(() => el.open && this.update(false), 300);
+    const watch = () => {
+      requestAnimationFrame(watch);
+      if (el.open) this.update(false);
+    };
+    requestAnimationFrame(watch);
   }
 
   /** The state key explain.js uses, and its text (with the arms' variant). */
@@ -157,6 +161,8 @@ export class EquationsPanel {
       body.textContent = e.message;
       return;
     }
+    if (key !== this.key) return; // the state moved on while KaTeX loaded
+    body.dataset.state = key;
     const active = ACTIVE[state] ?? [];
     const named = equationsNamed(text);
     body.innerHTML = named.length ? '' : '<p class="muted">The explainer names no equation in this state.</p>';

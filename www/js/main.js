@@ -24,6 +24,8 @@ import { Inspector } from './inspect.js';
 import { LivePanel } from './live.js';
 import { EquationsPanel } from './equations.js';
 import { PlotTools } from './plottools.js';
+import { Lessons } from './lessons.js';
+import { PlannedOverlay } from './planned.js';
 
 
 // --- boot ------------------------------------------------------------------
@@ -394,6 +396,7 @@ class App {
     };
     // Scrubbing (paused): the recorded frame instead of the live one.
     this.renderer.draw(this.camera, this.plotTools ? this.plotTools.view(frame) : frame);
+    this.planned?.draw();
     for (const p of this.plots) p.draw();
     updateHud(this, now, s);
     if (now - this.lastExplain > 120) {
@@ -525,9 +528,11 @@ boot()
     // The teaching tools (new modules), then the link's options, speed and behavior.
     app.help = new Help(app);
     app.inspector = new Inspector(app);
-    applyUrl(app);
     app.equations = new EquationsPanel(app);
     app.plotTools = new PlotTools(app);
+    app.planned = new PlannedOverlay(app);
+    app.lessons = new Lessons(app);
+    applyUrl(app);
     app.live = new LivePanel(app);
   })
   .catch((e) => {

@@ -7,8 +7,8 @@
 // drawn last, on top, because they are annotations.
 
 const LIGHT = normalize([-0.35, -0.55, 0.76]);
-const FORCE_SCALE = 0.001; // metres of arrow per newton (standing: ~9 cm per sole corner)
-const FORCE_MAX_LEN = 0.45; // longer arrows (impacts) are capped and drawn dashed
+export const FORCE_SCALE = 0.001; // metres of arrow per newton (standing: ~9 cm per sole corner)
+export const FORCE_MAX_LEN = 0.45; // longer arrows (impacts) are capped and drawn dashed
 const CONE_HEIGHT = 0.09; // metres
 const GRID_EXTENT = 7; // metres around the camera target
 const TMP = [0, 0, 0];

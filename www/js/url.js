@@ -15,7 +15,7 @@ import { $, showError, guarded } from './errors.js';
 import { setOption } from './controls.js';
 
 /** The page's own parameters (not options of the library). */
-const PAGE_PARAMS = ['speed', 'autoplay'];
+const PAGE_PARAMS = ['speed', 'autoplay', 'lesson'];
 /** When a behavior given in the link starts (s of simulated time after the start). */
 export const LINK_BEHAVIOR_TIME = 0.5;
 
@@ -109,6 +109,7 @@ export function applyUrl(app, search = window.location.search) {
       done.behavior = behavior;
     }
   }
+  if (params.has('lesson') && !app.lessons?.start(params.get('lesson'))) refuse('lesson', `"${params.get('lesson')}" is not a lesson`);
   done.paused = app.paused;
   if (done.refused.length) showError('Link', `ignored ${done.refused.join('; ')}`, 'warn');
   window.ptsc.link = done;
@@ -117,7 +118,7 @@ export function applyUrl(app, search = window.location.search) {
 }
 
 /** Sets an option from a link: through its control if the page has one, else straight to the library. */
-function setLinkOption(app, name, value) {
+export function setLinkOption(app, name, value) {
   const n = window.ptsc.messages.length;
   const el = document.querySelector(`[data-option="${name}"]`);
   if (el) {
@@ -145,7 +146,7 @@ function setLinkOption(app, name, value) {
   return window.ptsc.messages.length === n;
 }
 
-function setSpeed(app, x) {
+export function setSpeed(app, x) {
   const sel = $('opt-speed');
   if (![...sel.options].some((o) => Number(o.value) === x)) sel.add(new Option(`${x}×`, String(x)));
   sel.value = [...sel.options].find((o) => Number(o.value) === x).value;
