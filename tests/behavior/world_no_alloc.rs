@@ -13,6 +13,7 @@ fn allocations_in(world: &mut World, steps: usize) -> usize {
     world.geom_poses();
     world.contact_view();
     world.support_polygon();
+    world.plan_view();
     crate::support::alloc::allocations() - before
 }
 

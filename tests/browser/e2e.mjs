@@ -23,8 +23,14 @@
 // fall-safe passive mode, unwrapped angles, controls disabled while loading,
 // the wasm served compressed, Patch μ, the HUD's rate, the force plot, the 3D
 // legend and the controller's cones, the phone layout with touch (Chromium's
-// touch emulation), accessibility. Prints one line per check and
-// "N passed, M failed".
+// touch emulation), accessibility. The teaching tools, by checks named
+// "[teach n]" after the issue's feature numbers: Inspect this step (levels,
+// rows and holds against the dump, cone margins from the dump's rows, the
+// level_k.json download), planned beside simulated, live edits (a slider, a
+// task moved a level, Restore), the equations with KaTeX, the plot tools
+// (previous run, scrubbing with the 3D view following, hover readout, CSV,
+// PNG), lessons, the ? overlay and shareable links (good and bad parameters).
+// Prints one line per check and "N passed, M failed".
 
 import { chromium } from 'playwright-core';
 import fs from 'node:fs';
@@ -824,7 +830,7 @@ async function main() {
       await page.evaluate(() => window.ptsc.app.setPaused(true));
       await sleep(200);
       const ghost = await page.evaluate(() => window.ptsc.app.plots.map((p) => ({ n: p.ghost?.count ?? 0, drawn: p.layout.ghost })));
-      check('[teach 6] "overlay the previous run" draws the run before the reset under this one', ghost.every((g) => g.n > 100 && g.drawn), JSON.stringify(ghost));
+      check('[teach 4] "overlay the previous run" draws the run before the reset under this one', ghost.every((g) => g.n > 100 && g.drawn), JSON.stringify(ghost));
       await page.uncheck('#plot-ghost');
       const sc0 = await page.evaluate(() => {
         const app = window.ptsc.app, t = app.plotTools;
@@ -848,7 +854,7 @@ async function main() {
         return { shown: t.shown, x: app.renderer.screen[chest].ax, y: app.renderer.screen[chest].ay, cursor: app.anglePlot.cursor, label: document.getElementById('scrub-time').textContent };
       }, sc0.chest);
       await page.screenshot({ path: path.join(SHOTS, 'demo-scrub.png') });
-      check('[teach 6] paused, the scrub bar goes back to the jump’s flight apex: the 3D view and the plots’ cursor follow',
+      check('[teach 4] paused, the scrub bar goes back to the jump’s flight apex: the 3D view and the plots’ cursor follow',
         sc0.bar && sc0.w === sc0.fit && sc0.oldest < sc0.tApex && !!sc1.shown && Math.abs(sc1.shown.time - sc0.tApex) < 0.02 && sc1.shown.state === sc0.state && sc0.state === 'Flight' &&
         sc0.moved > 0.05 && Math.hypot(sc1.x - sc0.chestX, sc1.y - sc0.chestY) > 8 && Math.abs(sc1.cursor - sc0.tApex) < 0.02,
         `apex t = ${sc0.tApex.toFixed(3)} s (${sc0.state}), CoM ${(sc0.moved * 100).toFixed(0)} cm from now (z ${sc0.zApex.toFixed(3)} vs ${sc0.zNow.toFixed(3)} m); chest drawn at (${sc0.chestX.toFixed(0)}, ${sc0.chestY.toFixed(0)}) → (${sc1.x.toFixed(0)}, ${sc1.y.toFixed(0)}) px; window ${sc0.w} s; "${sc1.label}"`);
@@ -857,7 +863,7 @@ async function main() {
       await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2);
       await sleep(150);
       const hv = await page.evaluate(() => { const app = window.ptsc.app; const v = app.anglePlot.valueAt(app.plotTools.lastHover?.t ?? 0); return { text: document.getElementById('plot-readout').textContent, shown: !document.getElementById('plot-readout').hidden, last: app.plotTools.lastHover, v, torso: app.anglePlot.format(v.values[2]) }; });
-      check('[teach 6] hovering a plot reads out the values at that time with units and sign conventions',
+      check('[teach 4] hovering a plot reads out the values at that time with units and sign conventions',
         hv.shown && /t = \d+\.\d{3} s/.test(hv.text) && /deg/.test(hv.text) && /positive leaning forward/.test(hv.text) && hv.last && hv.v.values.every((x, k) => Object.is(x, hv.last.values[k])) && hv.text.includes(`torso: ${hv.torso} deg`),
         hv.text.slice(0, 120));
       await page.mouse.move(5, 5);
@@ -881,7 +887,7 @@ async function main() {
       for (let i = 0; i < 30 && pngs.length < 3; i++) await sleep(100);
       page.off('download', onDl);
       const png = pngs.length ? fs.readFileSync(await pngs[0].path()) : Buffer.alloc(0);
-      check('[teach 6] CSV of the plots’ window (time, state, every series with its unit) and a PNG per plot',
+      check('[teach 4] CSV of the plots’ window (time, state, every series with its unit) and a PNG per plot',
         ['time_s', 'state', 'left_shoulder_deg', 'torso_deg', 'conic_ms', 'qp_ms', 'left_foot_fz_N', 'other_fz_N'].every((h) => head.includes(h)) && csv.length - 1 === exp.n && !!row && Number(row[head.indexOf('torso_deg')]) === exp.torso &&
           pngs.length === 3 && png.subarray(0, 4).toString('latin1') === '\x89PNG',
         `${csv.length - 1} rows × ${head.length} columns (${head.slice(0, 5).join(', ')}, …); ${pngs.map((d) => d.suggestedFilename()).join(', ')}`);
@@ -916,6 +922,7 @@ async function main() {
 
     // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.
     await page.evaluate(() => window.ptsc.demo.setOption('muController', 0.7));
+    await page.focus('#scene'); // (keys typed into a checkbox or a field are theirs)
     await page.keyboard.press('?');
     await sleep(100);
     const help = await page.evaluate(async () => {
