@@ -39,6 +39,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import http from 'node:http';
 import { startServer } from '../../scripts/serve.mjs';
+import { pressAtHalfSecond } from './harness.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -96,17 +97,6 @@ async function waitFor(page, fn, arg, { timeout = 10000, interval = 100 } = {}) 
     if (Date.now() - t0 > timeout) return v;
     await sleep(interval);
   }
-}
-
-/** Presses a behavior's button at 0.5 s of simulated time after the last reset (not after a wall-clock delay), then runs on. */
-async function pressAtHalfSecond(page, name) {
-  await page.evaluate(() => {
-    window.ptsc.app.setPaused(true);
-    const d = window.ptsc.demo;
-    if (d.time < 0.5) d.advance(0.5 - d.time);
-  });
-  await page.click(`#btn-${name}`);
-  await page.evaluate(() => window.ptsc.app.setPaused(false));
 }
 
 async function main() {

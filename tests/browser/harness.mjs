@@ -111,3 +111,14 @@ export function medianP95(values) {
   const n = Math.max(1, s.length);
   return [s[Math.floor(n / 2)], s[Math.min(n - 1, Math.floor((n * 95) / 100))]];
 }
+
+/** Presses a behavior's button at 0.5 s of simulated time after the last reset (the native scenarios' warm-up), not after a wall-clock delay, then runs on. */
+export async function pressAtHalfSecond(page, name) {
+  await page.evaluate(() => {
+    window.ptsc.app.setPaused(true);
+    const demo = window.ptsc.demo;
+    if (demo.time < 0.5) demo.advance(0.5 - demo.time);
+  });
+  await page.click(`#btn-${name}`);
+  await page.evaluate(() => window.ptsc.app.setPaused(false));
+}

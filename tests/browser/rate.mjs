@@ -20,7 +20,7 @@
 // configuration (conic, dense solver) is below --min-rtf (default 1.0); the other configurations are reported
 // or the page logs a console error.
 
-import { openPage, sleep, waitFor } from './harness.mjs';
+import { openPage, pressAtHalfSecond, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
   const o = { hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['dense'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
@@ -34,8 +34,10 @@ function parseArgs(argv) {
     else if (a === '--window') (o.window = Number(v)), i++;
     else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
     else if (a === '--verbose') o.verbose = true;
+    // The teaching panels open while measuring: equations (KaTeX), live edits, lessons, the planned overlay.
+    else if (a === '--panels') o.panels = true;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
+      console.log('usage: node tests/browser/rate.mjs [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1] [--panels]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
@@ -49,13 +51,7 @@ async function measure(page, o, hz, formulation, solver, mode) {
   await page.click('#btn-reset');
   if (mode !== 'balance') {
     // Start the behavior at simulated t = 0.5 s (see e2e.mjs), then measure.
-    await page.evaluate(() => {
-      window.ptsc.app.setPaused(true);
-      const demo = window.ptsc.demo;
-      if (demo.time < 0.5) demo.advance(0.5 - demo.time);
-    });
-    await page.click(`#btn-${mode}`);
-    await page.evaluate(() => window.ptsc.app.setPaused(false));
+    await pressAtHalfSecond(page, mode);
   } else {
     await sleep(o.warmup * 1000);
   }
@@ -126,6 +122,12 @@ async function measure(page, o, hz, formulation, solver, mode) {
 async function main() {
   const o = parseArgs(process.argv.slice(2));
   const { page, consoleErrors, close } = await openPage({ verbose: o.verbose });
+  if (o.panels) {
+    await page.evaluate(() => {
+      for (const id of ['equations', 'live', 'lessons']) document.getElementById(id).open = true;
+    });
+    await page.check('#show-planned');
+  }
   let bad = false;
   try {
     console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);

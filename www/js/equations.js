@@ -7,7 +7,7 @@
 // The forms are the ones the library implements (src/control/: conic.rs,
 // qp.rs, hold.rs; src/behavior/ for (24)–(27)), in the paper's numbering.
 
-import { $, escapeHtml } from './errors.js';
+import { $, escapeHtml, everyFrame } from './errors.js';
 import { explainState } from './explain.js';
 
 // \hl{key}{...} marks a term; it is coloured when the state lists `key`.
@@ -134,11 +134,7 @@ export class EquationsPanel {
     $('ex-text').after(el);
     this.el = el;
     el.addEventListener('toggle', () => el.open && this.update(true));
-    const watch = () => {
-      requestAnimationFrame(watch);
-      if (el.open) this.update(false);
-    };
-    requestAnimationFrame(watch);
+    everyFrame(() => el.open && this.update(false));
   }
 
   /** The state key explain.js uses, and its text (with the arms' variant). */

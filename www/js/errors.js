@@ -43,6 +43,15 @@ export function guarded(title, fn, level = 'error') {
 }
 
 
+/** Calls `fn` once per animation frame, for as long as the page lives. */
+export function everyFrame(fn) {
+  const loop = () => {
+    requestAnimationFrame(loop);
+    fn();
+  };
+  requestAnimationFrame(loop);
+}
+
 export function fmtErr(e) {
   const a = Math.abs(e);
   return a === 0 ? '0' : a < 0.01 ? e.toExponential(1) : a < 100 ? e.toFixed(2) : e.toFixed(0);

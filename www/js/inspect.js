@@ -10,7 +10,7 @@
 // Opening it pauses the page (the inspection allocates, and a running step
 // would move on under it); Step (the button or the period key) refreshes it.
 
-import { $, escapeHtml, fmtErr, guarded } from './errors.js';
+import { $, escapeHtml, everyFrame, fmtErr, guarded } from './errors.js';
 import { Overlay } from './help.js';
 
 const norm = (v) => Math.sqrt(v.reduce((a, x) => a + x * x, 0));
@@ -56,16 +56,14 @@ export class Inspector extends Overlay {
     this.el = el;
     el.querySelector('.inspect-close').addEventListener('click', () => this.close());
     $('inspect-step').addEventListener('click', () => app.singleStep());
-    const watch = () => {
-      requestAnimationFrame(watch);
+    everyFrame(() => {
       if (!this.open) return;
       const s = app.status;
       if (!s) return;
       // Refreshed while paused when a Step moved on; left as it is while running.
       $('inspect-when').textContent = app.paused ? `t = ${s.time.toFixed(3)} s, ${s.state}` : `running: pause (or Step) to inspect; showing t = ${this.data?.time.toFixed(3) ?? '–'} s`;
       if (app.paused && s.controlSteps !== this.shownStep) this.render();
-    };
-    requestAnimationFrame(watch);
+    });
   }
 
   show() {

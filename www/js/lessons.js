@@ -4,7 +4,7 @@
 // pauses with a callout, step by step; Continue goes on. `?lesson=NAME` in a
 // link starts one. Camera presets (side, front) for the sagittal figures.
 
-import { $, escapeHtml, guarded } from './errors.js';
+import { $, escapeHtml, everyFrame, guarded } from './errors.js';
 import { setLinkOption, setSpeed, LINK_BEHAVIOR_TIME } from './url.js';
 
 /** Camera presets: yaw about z (0: from the front, +x), pitch. */
@@ -126,11 +126,7 @@ export class Lessons {
     document.querySelector('.viewport').append(card);
     $('lesson-continue').addEventListener('click', () => this.resume());
     $('lesson-stop').addEventListener('click', () => this.stop());
-    const tick = () => {
-      requestAnimationFrame(tick);
-      this.tick();
-    };
-    requestAnimationFrame(tick);
+    everyFrame(() => this.tick());
   }
 
   /** Sets an option the way a link does (its control follows; a refusal is on the page). */
