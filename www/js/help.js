@@ -58,7 +58,7 @@ export class Help extends Overlay {
       <table class="keys" id="help-view-keys"><caption>With the 3D view focused (click it or Tab to it)</caption><tbody>${rows(VIEW_KEYS)}</tbody></table>
       <table class="keys"><caption>Mouse and touch on the 3D view</caption><tbody>${GESTURES.map(([g, w]) => `<tr><td>${escapeHtml(g)}</td><td>${escapeHtml(w)}</td></tr>`).join('')}</tbody></table>
       <h3>A link to this view</h3>
-      <p class="hint">Every option of the library by name (as in <code>new Demo({…})</code>), plus <code>behavior</code> (started 0.5 s in), <code>speed</code> and <code>autoplay=0</code> (start paused), e.g. <code>?behavior=jump&amp;terrain=slippery&amp;armsLocked=1&amp;speed=0.25</code>.</p>
+      <p class="hint">Every option of the library by name (as in <code>new Demo({…})</code>), plus <code>behavior</code> (started 0.5 s in), <code>speed</code> and <code>autoplay=0</code> (start paused), <code>lesson=kick</code> (a lesson, see the sidebar), e.g. <code>?behavior=jump&amp;terrain=slippery&amp;armsLocked=1&amp;speed=0.25</code>.</p>
       <div class="link-row"><input id="help-link" readonly aria-label="Link to this view"><button id="help-copy">Copy</button></div>
     </div>`;
     document.body.append(el);
