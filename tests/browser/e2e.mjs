@@ -856,6 +856,14 @@ async function main() {
       check('[teach 4] hovering a plot reads out the values at that time with units and sign conventions',
         hv.shown && /t = \d+\.\d{3} s/.test(hv.text) && /deg/.test(hv.text) && /positive leaning forward/.test(hv.text) && hv.last && hv.v.values.every((x, k) => Object.is(x, hv.last.values[k])) && hv.text.includes(`torso: ${hv.torso} deg`),
         hv.text.slice(0, 120));
+      // Zoom: the wheel over a plot narrows every plot's window, and back.
+      await page.mouse.wheel(0, -100);
+      await sleep(100);
+      const zin = await page.evaluate(() => window.ptsc.app.plots.map((p) => p.window));
+      await page.mouse.wheel(0, 100);
+      await sleep(100);
+      const zout = await page.evaluate(() => window.ptsc.app.plots.map((p) => p.window));
+      check('[teach 4] the wheel over a plot zooms the time axis of every plot (and back)', zin.every((w) => Math.abs(w - 6.4) < 1e-9) && zout.every((w) => w === 8), `windows ${zin.join(', ')} s → ${zout.join(', ')} s`);
       await page.mouse.move(5, 5);
       // CSV and PNG.
       const [csvDl] = await Promise.all([page.waitForEvent('download'), page.click('#plot-csv')]);
@@ -890,7 +898,7 @@ async function main() {
       await page.evaluate(() => window.ptsc.app.reset());
       await sleep(2000);
       await page.check('#show-planned');
-      await sleep(200);
+      await sleep(1000);
       const pl = await page.evaluate(() => {
         const app = window.ptsc.app, lay = app.info.layout, plan = window.ptsc.demo.planned();
         const f = Object.fromEntries(lay.planFields.map((n, i) => [n, i]));
@@ -906,7 +914,7 @@ async function main() {
       await page.screenshot({ path: path.join(SHOTS, 'demo-planned.png') });
       await page.uncheck('#show-planned');
       check('[teach 2] planned vs simulated: the controller’s forces at its support points carry the weight on the ground, drawn with the desired CoM',
-        pl.n === 8 && Math.abs(pl.fz - pl.weight) < 0.1 * pl.weight && pl.zmax < 0.02 && pl.drawn.forces === pl.n && !!pl.drawn.com && Math.hypot(pl.com[0] - pl.s.com[0], pl.com[1] - pl.s.com[1]) < 0.05,
+        pl.n === 8 && Math.abs(pl.fz - pl.weight) < 0.1 * pl.weight && pl.zmax < 0.02 && pl.drawn.forces === pl.n && !!pl.drawn.com && pl.drawn.trail > 3 && Math.hypot(pl.com[0] - pl.s.com[0], pl.com[1] - pl.s.com[1]) < 0.05,
         `${pl.n} points, Σ f_z ${pl.fz.toFixed(0)} N (m g ${pl.weight.toFixed(0)} N), highest point ${(pl.zmax * 100).toFixed(1)} cm; desired CoM ${pl.com.map((x) => x.toFixed(3)).join(', ')}`);
     }
 

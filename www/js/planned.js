@@ -1,13 +1,14 @@
 // What the controller plans beside what the simulator does: at each of the
 // controller's contact points the force it planned (cyan, beside the
 // simulator's orange force), the desired CoM of eq. (26) (a cyan ring) and each swinging foot's desired position (eqs. 24–25, a cyan
-// square), from `demo.planned()` (src/world/views.rs). Drawn over the 3D view
+// square), with their desired paths over the last seconds (dotted), from `demo.planned()` (src/world/views.rs). Drawn over the 3D view
 // after the renderer, with the renderer's scale of metres per newton.
 
 import { $ } from './errors.js';
 import { FORCE_SCALE, FORCE_MAX_LEN } from './render.js';
 
 const COLOR = '#5fd3ff';
+const TRAIL = 240; // the desired paths' last points (one per drawn frame: ~4 s at 60 fps)
 
 export class PlannedOverlay {
   constructor(app) {
@@ -25,18 +26,61 @@ export class PlannedOverlay {
     const li = document.createElement('li');
     li.innerHTML = '<span class="sw planned"></span> planned by the controller: contact forces, desired CoM (ring), swing foot target (square)';
     document.querySelector('#overlay-legend ul').append(li);
-    this.drawn = { forces: 0, com: null };
+    this.drawn = { forces: 0, com: null, trail: 0 };
+    // The desired CoM and feet of the last frames (x y z each, NaN: none), a ring.
+    this.trail = new Float64Array(TRAIL * 9).fill(NaN);
+    this.trailHead = 0;
+    this.lastTime = -1;
+  }
+
+  /** Keeps the plan's head (desired CoM, foot targets) once per new simulated time; a reset clears it. */
+  record(plan, t) {
+    if (t < this.lastTime) this.trail.fill(NaN);
+    if (t === this.lastTime) return;
+    this.lastTime = t;
+    this.trail.set(plan.subarray(0, 9), this.trailHead * 9);
+    this.trailHead = (this.trailHead + 1) % TRAIL;
+  }
+
+  /** The desired paths: a dotted polyline per target over the kept points. */
+  drawTrail(r, cam, ctx) {
+    let drawn = 0;
+    ctx.strokeStyle = COLOR;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([2, 3]);
+    for (let q = 0; q < 3; q++) {
+      ctx.beginPath();
+      let pen = false;
+      for (let k = 0; k < TRAIL; k++) {
+        const o = ((this.trailHead + k) % TRAIL) * 9 + 3 * q;
+        const p = this.trail.subarray(o, o + 3);
+        const c = p.every(Number.isFinite) ? cam.project(p[0], p[1], p[2], [0, 0, 0]) : null;
+        if (!c || c[2] <= cam.near) {
+          pen = false;
+          continue;
+        }
+        if (pen) ctx.lineTo(c[0], c[1]);
+        else ctx.moveTo(c[0], c[1]);
+        pen = true;
+        drawn++;
+      }
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    return drawn;
   }
 
   /** Draws the plan of the last control step (nothing while scrubbing: it is not recorded). */
   draw() {
-    this.drawn = { forces: 0, com: null };
+    this.drawn = { forces: 0, com: null, trail: 0 };
     const app = this.app;
     if (!this.show || app.plotTools?.scrubTime != null) return;
     const plan = app.demo.planned();
     if (!plan.length) return;
+    this.record(plan, app.status.time);
     const r = app.renderer, cam = app.camera, ctx = r.ctx, f = this.f;
     ctx.setTransform(r.dpr, 0, 0, r.dpr, 0, 0);
+    this.drawn.trail = this.drawTrail(r, cam, ctx);
     const n = (plan.length - this.head) / this.stride;
     for (let k = 0; k < n; k++) {
       const o = this.head + k * this.stride;

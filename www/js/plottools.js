@@ -1,6 +1,6 @@
 // Plot tools: pause and scrub through the last seconds (the 3D view follows:
 // it draws the frame recorded then), a hover readout with units and sign
-// conventions, "overlay the previous run" (Fig. 9: free against locked arms),
+// conventions, zoom (the wheel over a plot: its time window), "overlay the previous run" (Fig. 9: free against locked arms),
 // and CSV / PNG export of the plots.
 //
 // The scrub window is what both the plots and the library keep: at most the
@@ -13,6 +13,7 @@ import { CAPACITY } from './plot.js';
 
 const FRAMES = 1024; // recorded 3D frames, one per ≥ 1/120 s of simulated time: > 8 s
 const MIN_FRAME_DT = 1 / 120;
+const MAX_WINDOW = 8; // s: the plots' widest window (their ring holds 8.2 s at 1 kHz)
 
 // What each plot's numbers are, for the readout and the CSV header.
 const PLOTS = [
@@ -66,6 +67,15 @@ export class PlotTools {
     document.body.append(readout);
     for (const d of PLOTS) {
       const plot = app[d.key];
+      // Zoom: the wheel over a plot narrows or widens the time window of every plot (1–8 s; they share the time axis).
+      plot.canvas.addEventListener('wheel', (e) => {
+        e.preventDefault();
+        const w = Math.min(MAX_WINDOW, Math.max(1, plot.window * (e.deltaY > 0 ? 1.25 : 0.8)));
+        for (const p of app.plots) {
+          p.window = w;
+          p.dirty = true;
+        }
+      }, { passive: false });
       plot.canvas.addEventListener('pointermove', (e) => this.hover(d, plot, e));
       plot.canvas.addEventListener('pointerleave', () => {
         readout.hidden = true;
