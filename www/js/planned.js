@@ -5,7 +5,6 @@
 // after the renderer, with the renderer's scale of metres per newton.
 
 import { $ } from './errors.js';
-import { FORCE_SCALE, FORCE_MAX_LEN } from './render.js';
 
 const COLOR = '#5fd3ff';
 const TRAIL = 240; // the desired paths' last points (one per drawn frame: ~4 s at 60 fps)
@@ -89,7 +88,8 @@ export class PlannedOverlay {
       const force = [plan[o + f.fx], plan[o + f.fy], plan[o + f.fz]];
       const fn = Math.hypot(...force);
       if (fn < 1) continue;
-      const s = Math.min(fn * FORCE_SCALE, FORCE_MAX_LEN) / fn;
+      // The renderer's arrow scale for this robot (render.js: scaled to its size and mass).
+      const s = Math.min(fn * r.forceScale, r.forceMaxLen) / fn;
       // Offset a little so that it does not hide the simulator's arrow.
       const a = [p[0] + 0.01, p[1] + 0.01, p[2]];
       r.drawArrow(cam, a, [a[0] + force[0] * s, a[1] + force[1] * s, a[2] + force[2] * s], COLOR, 1.5);

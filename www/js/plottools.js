@@ -28,6 +28,10 @@ export class PlotTools {
     const nPose = app.info.model.geoms.length * app.info.layout.poseStride;
     this.poses = new Float32Array(FRAMES * nPose);
     this.nPose = nPose;
+    // Body poses too: robots drawn from a skeleton (mesh links, render.js) need them.
+    const nBody = app.info.model.bodies.length * app.info.layout.poseStride;
+    this.bodies = new Float32Array(FRAMES * nBody);
+    this.nBody = nBody;
     this.meta = new Float64Array(FRAMES * 8); // time, com xyz, cop xyz (NaN: none), support height
     this.state = new Array(FRAMES).fill('');
     this.head = 0;
@@ -92,12 +96,13 @@ export class PlotTools {
   }
 
   /** Records the frame just drawn-to-be (after stepping). */
-  record(s, poses) {
+  record(s, poses, bodyPoses) {
     const last = this.count ? this.meta[((this.head - 1 + FRAMES) % FRAMES) * 8] : -Infinity;
     if (s.time < last) this.count = 0; // a reset
     else if (s.time - last < MIN_FRAME_DT) return;
     const i = this.head;
     this.poses.set(poses.subarray(0, this.nPose), i * this.nPose);
+    if (bodyPoses) this.bodies.set(bodyPoses.subarray(0, this.nBody), i * this.nBody);
     const m = i * 8;
     this.meta[m] = s.time;
     this.meta.set(s.com, m + 1);
@@ -140,6 +145,7 @@ export class PlotTools {
     this.shown = { time: this.meta[m], state: this.state[i], index: i };
     return {
       geomPoses: this.poses.subarray(i * this.nPose, (i + 1) * this.nPose),
+      bodyPoses: this.bodies.subarray(i * this.nBody, (i + 1) * this.nBody),
       contacts: live.contacts.subarray(0, 0),
       contactCount: 0,
       support: null,

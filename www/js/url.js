@@ -15,7 +15,8 @@ import { $, showError, guarded } from './errors.js';
 import { setOption } from './controls.js';
 
 /** The page's own parameters (not options of the library). */
-const PAGE_PARAMS = ['speed', 'autoplay', 'lesson'];
+// (`robot` is read by robots.js before the Demo is made: `?robot=unitree_g1`.)
+const PAGE_PARAMS = ['robot', 'speed', 'autoplay', 'lesson'];
 /** When a behavior given in the link starts (s of simulated time after the start). */
 export const LINK_BEHAVIOR_TIME = 0.5;
 
@@ -156,8 +157,10 @@ export function setSpeed(app, x) {
 /** The link to what the page shows now: the options that differ from its start, the behavior, speed, paused. */
 export function currentLink(app, base = window.location.href) {
   const url = new URL(base);
+  const robot = url.searchParams.get('robot');
   url.search = '';
   const p = url.searchParams;
+  if (robot) p.set('robot', robot);
   const start = app.linkBaseline?.options ?? {};
   const now = app.demo.options();
   for (const [name, v] of Object.entries(now)) {
