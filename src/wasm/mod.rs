@@ -273,6 +273,16 @@ impl Demo {
         unsafe { Float64Array::view(s) }
     }
 
+    /// What the controller planned at its last step: `info().layout.planHeadFields`
+    /// (the desired CoM, the feet's desired positions or NaN), then per controller
+    /// contact point `planStride` values (`planFields`: position, planned force,
+    /// in support). Empty without a controller. A view over wasm memory.
+    pub fn planned(&mut self) -> Float64Array {
+        let s = self.world.plan_view();
+        // SAFETY: as in `geom_poses`.
+        unsafe { Float64Array::view(s) }
+    }
+
     /// The support polygon (convex hull of the sole points in contact), counter-clockwise x, y pairs.
     #[wasm_bindgen(js_name = supportPolygon)]
     pub fn support_polygon(&mut self) -> Float64Array {
@@ -287,6 +297,29 @@ impl Demo {
         let s = self.world.take_telemetry();
         // SAFETY: as in `geom_poses`.
         unsafe { Float64Array::view(s) }
+    }
+
+    /// The last control step taken apart, for the page's "Inspect this step"
+    /// drawer ([`crate::world::StepInspection`]; null without a controller or
+    /// before the first step). Allocates: call it when paused, not per frame.
+    #[wasm_bindgen(unchecked_return_type = "StepInspection | null")]
+    pub fn inspect(&self) -> Result<JsValue, JsError> {
+        to_js(&self.world.inspect())
+    }
+
+    /// The last control step's level problems, one JSON text per level, the
+    /// same as `ptsc control --dump` writes to `level_k.json` (empty without a controller).
+    #[wasm_bindgen(js_name = levelProblems)]
+    pub fn level_problems(&self) -> Result<Vec<String>, JsError> {
+        self.world.level_problems_json().map_err(js_err)
+    }
+
+    /// The behaviors' priority stacks ("balance", "kick", "flight") as the controller
+    /// runs them (the live edit `stackLevels` applied) and as defined, and the one in
+    /// use ([`crate::world::StackOrders`]); null without a controller.
+    #[wasm_bindgen(unchecked_return_type = "StackOrders | null")]
+    pub fn stacks(&self) -> Result<JsValue, JsError> {
+        to_js(&self.world.stack_orders())
     }
 
     /// A small record for the HUD and the explainer (once per frame): the

@@ -41,6 +41,8 @@ use crate::spatial::Vector3;
 use std::sync::Arc;
 
 mod brain;
+mod edits;
+mod inspect;
 pub mod options;
 mod settings;
 mod status;
@@ -56,7 +58,9 @@ pub use settings::{InitialStance, WorldSettings, MAX_FRICTION, MAX_TELEMETRY_CAP
 pub use telemetry::{write_csv, TelemetryRow, TELEMETRY_FIELDS, TELEMETRY_STRIDE};
 pub use options::{OptionError, DEMO_OPTIONS_TS, OPTION_NAMES};
 pub use status::{LevelSummary, TaskReport, WorldStatus};
-pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, POSE_STRIDE};
+pub use edits::{LiveEdits, StackOrders, MAX_EDIT_SCALE};
+pub use inspect::{ContactInspection, LevelInspection, RowBlock, StepInspection, TaskInspection, TorqueInspection};
+pub use views::{TerrainGrid, CONTACT_FIELDS, CONTACT_STRIDE, PLAN_FIELDS, PLAN_HEAD_FIELDS, PLAN_STRIDE, POSE_STRIDE};
 use brain::{make_brain, Brain, BrainReport};
 
 
@@ -148,6 +152,8 @@ pub struct World {
     contacts: Vec<f64>,
     support: Vec<f64>,
     hull_scratch: Vec<[f64; 2]>,
+    /// [`World::plan_view`]'s buffer, sized for the brain.
+    plan: Vec<f64>,
 }
 
 impl World {
@@ -200,6 +206,7 @@ impl World {
             contacts: vec![0.0; npoints * CONTACT_STRIDE],
             support: Vec::with_capacity(2 * npoints),
             hull_scratch: Vec::with_capacity(npoints + 1),
+            plan: vec![0.0; brain.plan_len()],
             brain,
             behavior: Behavior::Balance,
             description,
@@ -327,6 +334,12 @@ impl World {
             Brain::Passive => f64::NAN,
             Brain::Ptsc(b) => b.layer.stand_height(),
         }
+    }
+
+    /// The behaviors' priority stacks as the controller runs them (live edits
+    /// applied) and as the behaviors define them; None without a controller.
+    pub fn stack_orders(&self) -> Option<StackOrders> {
+        self.brain.stack_orders()
     }
 
     /// The controller's pose task (for checks that no state touches it), None without a controller.
@@ -639,6 +652,12 @@ impl World {
         } else {
             None
         };
+        // Live edits alone: applied to the running controller from the next step (no rebuild).
+        let edits = if !rebrain && settings.edits != self.settings.edits {
+            Some(self.brain.resolve_edits(&self.model, &self.description, &settings)?)
+        } else {
+            None
+        };
         if rebuild {
             let sim = Simulator::new(self.model.clone(), sim_settings(&self.description, &settings.sim), settings.build_terrain())?;
             let n = sim.contact_points().len();
@@ -653,6 +672,10 @@ impl World {
         if let Some(b) = brain {
             self.brain = b;
             self.behavior = Behavior::Balance;
+            self.plan.resize(self.brain.plan_len(), 0.0);
+        }
+        if let Some(e) = edits {
+            self.brain.install_edits(e);
         }
         if recapacity {
             self.telemetry = vec![0.0; settings.telemetry_capacity * TELEMETRY_STRIDE];

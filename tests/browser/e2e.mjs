@@ -23,8 +23,14 @@
 // fall-safe passive mode, unwrapped angles, controls disabled while loading,
 // the wasm served compressed, Patch μ, the HUD's rate, the force plot, the 3D
 // legend and the controller's cones, the phone layout with touch (Chromium's
-// touch emulation), accessibility. Prints one line per check and
-// "N passed, M failed".
+// touch emulation), accessibility. The teaching tools, by checks named
+// "[teach n]" after the issue's feature numbers: Inspect this step (levels,
+// rows and holds against the dump, cone margins from the dump's rows, the
+// level_k.json download), planned beside simulated, live edits (a slider, a
+// task moved a level, Restore), the equations with KaTeX, the plot tools
+// (previous run, scrubbing with the 3D view following, hover readout, CSV,
+// PNG), lessons, the ? overlay and shareable links (good and bad parameters).
+// Prints one line per check and "N passed, M failed".
 
 import { chromium } from 'playwright-core';
 import fs from 'node:fs';
@@ -33,6 +39,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import http from 'node:http';
 import { startServer } from '../../scripts/serve.mjs';
+import { pressAtHalfSecond } from './harness.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..', '..');
@@ -672,6 +679,325 @@ async function main() {
       `yaw ${cam0.yaw.toFixed(2)} → ${cam1.yaw.toFixed(2)}, distance ${cam0.d.toFixed(2)} → ${cam1.d.toFixed(2)}, pushed ${(tmoved * 100).toFixed(1)} cm`);
     await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: false });
     await page.setViewportSize({ width: 1440, height: 900 });
+
+    // --- Teaching tools (issue 20, features 1 and 8) ---------------------
+
+    // Inspect this step: I pauses and opens the drawer with every priority
+    // level; its rows name the holds of eq. (22); each level's problem
+    // downloads as the dump's JSON; the cone margins are the dump's own rows.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(1200);
+      await page.focus('#scene');
+      await page.keyboard.press('i');
+      await sleep(200);
+      const ins = await page.evaluate(() => {
+        const app = window.ptsc.app;
+        const sections = [...document.querySelectorAll('#inspect .inspect-level')].map((el) => ({
+          priority: Number(el.dataset.priority), variables: Number(el.dataset.variables), constraints: Number(el.dataset.constraints), skipped: el.dataset.skipped === 'true',
+          holds: [...el.querySelectorAll('tr[data-role="hold"]')].map((r) => Number(r.dataset.index)),
+          friction: [...el.querySelectorAll('tr[data-role="friction"]')].map((r) => ({ start: Number(r.dataset.start), end: Number(r.dataset.end), count: Number(r.dataset.count) })),
+          links: [...el.querySelectorAll('a.dump')].map((a) => a.getAttribute('download')),
+        }));
+        return {
+          open: !document.getElementById('inspect').hidden, paused: app.paused, levels: window.ptsc.status().levels.length, sections,
+          problems: window.ptsc.demo.levelProblems(),
+          margins: [...document.querySelectorAll('#inspect tr.contact')].map((r) => Number(r.dataset.margin)),
+          torques: document.querySelector('#inspect .inspect-torques h3').textContent,
+          limited: window.ptsc.demo.inspect().torques.filter((t) => t.atLimit).length, nu: window.ptsc.info.model.nu,
+        };
+      });
+      const forms = ins.problems.map((t) => JSON.parse(t));
+      const sizesMatch = ins.sections.length === ins.levels && ins.sections.every((s, k) => forms[k] && s.variables === forms[k].A.n && s.constraints === forms[k].A.m && forms[k].x.length === forms[k].A.n && s.links[0] === `level_${k + 1}.json`);
+      const holdsNamed = ins.sections.every((s) => s.holds.join(',') === Array.from({ length: s.priority - 1 }, (_, j) => j + 1).join(','));
+      await page.screenshot({ path: path.join(SHOTS, 'demo-inspect.png') });
+      check('[teach 1] Inspect (key I) pauses and shows every priority level, its variables and rows as in the dump, and which rows hold the levels above (eq. 22)',
+        ins.open && ins.paused && sizesMatch && holdsNamed && new RegExp(`^Torques ${ins.limited} of ${ins.nu} at a limit`).test(ins.torques),
+        ins.sections.map((s) => `L${s.priority}: ${s.variables} vars, ${s.constraints} rows, holds [${s.holds}]`).join('; ') + `; "${ins.torques}"`);
+      // The cone margins μ f_z − ‖f_t‖ the drawer shows are s = b − A x of the
+      // friction rows (μ f_z, f_x, f_y) of the applied level's problem.
+      const last = ins.sections.length - 1;
+      const f = forms[last];
+      const ax = new Float64Array(f.A.m);
+      for (let j = 0; j < f.A.n; j++) for (let p = f.A.colptr[j]; p < f.A.colptr[j + 1]; p++) ax[f.A.rowval[p]] += f.A.nzval[p] * f.x[j];
+      const fromDump = [];
+      for (const g of ins.sections[last].friction) for (let r = g.start; r < g.end; r += 3) {
+        const s0 = f.b[r] - ax[r], s1 = f.b[r + 1] - ax[r + 1], s2 = f.b[r + 2] - ax[r + 2];
+        fromDump.push(s0 - Math.hypot(s1, s2));
+      }
+      const worst = Math.max(...fromDump.map((m, i) => Math.abs(m - ins.margins[i])));
+      check('[teach 1] the contacts’ cone margins are the dump’s friction rows (b − A x), all inside the cone',
+        !ins.sections[last].skipped && fromDump.length === ins.margins.length && fromDump.length > 0 && worst < 1e-6 && ins.margins.every((m) => m > -1e-6),
+        `${fromDump.length} points, margins ${Math.min(...ins.margins).toFixed(1)}…${Math.max(...ins.margins).toFixed(1)} N, largest difference ${worst.toExponential(1)} N`);
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#inspect a.dump >> nth=0')]);
+      const dlText = fs.readFileSync(await dl.path(), 'utf8');
+      const dlJson = JSON.parse(dlText);
+      check('[teach 1] a level downloads as level_k.json, the JSON of `ptsc control --dump` (P, q, A, b, cones, x, status)',
+        dl.suggestedFilename() === 'level_1.json' && dlText === ins.problems[0] && ['P', 'q', 'A', 'b', 'cones', 'x', 'status'].every((k) => k in dlJson) && dlJson.cones.some((c) => 'soc' in c),
+        `${dl.suggestedFilename()}: ${dlText.length} bytes, ${dlJson.A.m} × ${dlJson.A.n}, status ${dlJson.status}`);
+      const t0 = await page.evaluate(() => window.ptsc.app.inspector.data.time);
+      await page.click('#inspect-step');
+      await sleep(300);
+      const t1 = await page.evaluate(() => ({ t: window.ptsc.app.inspector.data.time, when: document.getElementById('inspect-when').textContent }));
+      check('[teach 1] Step in the drawer advances one control step and inspects it', Math.abs(t1.t - t0 - info.controlDt) < 1e-9 && t1.when.includes(t1.t.toFixed(3)), `t ${t0.toFixed(4)} → ${t1.t.toFixed(4)} s, "${t1.when}"`);
+      await page.keyboard.press('Escape');
+      const closed = await page.evaluate(() => document.getElementById('inspect').hidden);
+      check('[teach 1] Escape closes the drawer', closed);
+      await page.evaluate(() => window.ptsc.app.setPaused(false));
+    }
+
+    // Live editing: a slider and a task moved a level down apply at the next
+    // control step without a reset; the explainer says what changed.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(1500);
+      await page.evaluate(() => (document.getElementById('live').open = true));
+      const kp = () => page.evaluate(() => window.ptsc.demo.inspect().levels.flatMap((l) => l.tasks).find((t) => t.name === 'linear_momentum').kp[0]);
+      const kp0 = await kp();
+      const e0 = await page.evaluate(() => ({ t: window.ptsc.status().time, steps: window.ptsc.status().controlSteps }));
+      await page.$eval('#live-comGain', (el) => {
+        el.value = '2';
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      });
+      await sleep(300);
+      const e1 = await page.evaluate(() => ({ t: window.ptsc.status().time, o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits').textContent, note: document.getElementById('view-note').textContent }));
+      const kp1 = await kp();
+      check('[teach 5] live edit: CoM gains ×2 apply at the next control step without a reset, and the explainer says what changed (eq. 26)',
+        e1.o.comGain === 2 && e1.t > e0.t && Math.abs(kp1 - 2 * kp0) < 1e-9 * kp0 && /CoM gains ×2/.test(e1.ex) && /eq\. \(26\)/.test(e1.ex) && /applied from the next control step/.test(e1.note),
+        `k_p ${kp0} → ${kp1}, t ${e0.t.toFixed(2)} → ${e1.t.toFixed(2)} s; "${e1.ex.slice(0, 90)}…"`);
+      // angular_momentum one level down: into the pose's level.
+      await page.selectOption('#live-stack', 'balance');
+      await page.click('#live-levels .live-task[data-task="angular_momentum"] button[data-move="1"]');
+      await sleep(2000);
+      const e2 = await page.evaluate(() => ({ s: window.ptsc.status(), o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits').textContent, rows: [...document.querySelectorAll('#live-levels tr')].map((r) => [...r.querySelectorAll('.live-task')].map((x) => x.dataset.task).join('+')) }));
+      const where = e2.s.levels.findIndex((l) => l.tasks.some((t) => t.name === 'angular_momentum'));
+      await page.screenshot({ path: path.join(SHOTS, 'demo-live-edit.png') });
+      check('[teach 5] moving a task down a level reorders the running stack (no reset), and the robot keeps standing',
+        where === 2 && e2.s.levels.length === 3 && e2.o.stackLevels.balance?.[2]?.includes('angular_momentum') && e2.s.time > e1.t && !e2.s.fell && e2.s.pelvisHeight > 0.85 && /balance stack reordered/.test(e2.ex),
+        `levels ${e2.s.levels.map((l) => l.tasks.map((t) => t.name).join('+')).join(' | ')}; panel ${e2.rows.join(' | ')}`);
+      await page.click('#live-restore');
+      await sleep(200);
+      const e3 = await page.evaluate(() => ({ o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits') }));
+      check('[teach 5] Restore puts every live edit back', e3.o.comGain === 1 && Object.keys(e3.o.stackLevels).length === 0 && Object.keys(e3.o.taskWeights).length === 0,
+        JSON.stringify({ comGain: e3.o.comGain, stackLevels: e3.o.stackLevels }));
+
+      // Equations: the ones the explainer names for the state, rendered by the
+      // vendored KaTeX, the state's terms highlighted (the kick's γ in eq. 27).
+      await page.evaluate(() => (document.getElementById('equations').open = true));
+      await waitFor(page, () => document.querySelectorAll('#eq-body .eq .katex').length > 0, null, { timeout: 5000 });
+      const eqBal = await page.evaluate(async () => {
+        const { equationsNamed } = await import('./js/equations.js');
+        const { explainState } = await import('./js/explain.js');
+        return { shown: [...document.querySelectorAll('#eq-body .eq')].map((e) => Number(e.dataset.eq)), named: equationsNamed(explainState('Balance')), katex: document.querySelectorAll('#eq-body .katex').length };
+      });
+      await pressAtHalfSecond(page, 'kick');
+      const inKick = await waitFor(page, () => window.ptsc.status().state === 'Kick', null, { timeout: 8000, interval: 20 });
+      await page.evaluate(() => window.ptsc.app.setPaused(true));
+      await waitFor(page, () => document.getElementById('eq-body').dataset.state?.startsWith('Kick|'), null, { timeout: 3000 });
+      const eqKick = await page.evaluate(() => {
+        const e = document.querySelector('#eq-body .eq[data-eq="27"]');
+        return { state: window.ptsc.status().state, has27: !!e, coloured: e ? [...e.querySelectorAll('.katex [style*="color"]')].map((x) => x.textContent).join(' ') : '' };
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-equations.png') });
+      const fonts = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name).filter((n) => /katex/.test(n)).map((n) => n.replace(location.origin, '')));
+      check('[teach 7] the equations the explainer names are rendered (vendored KaTeX), the state’s terms highlighted (γ in eq. 27 during the kick)',
+        eqBal.shown.join(',') === eqBal.named.join(',') && eqBal.named.length > 0 && eqBal.katex === eqBal.shown.length && !!inKick && eqKick.has27 && /γ/.test(eqKick.coloured) && fonts.every((f) => f.startsWith('/vendor/katex/')),
+        `balance: eqs ${eqBal.shown.join(', ')}; kick: coloured "${eqKick.coloured.slice(0, 60)}"; ${fonts.length} KaTeX files, e.g. ${fonts.slice(0, 3).join(', ')}`);
+      await page.evaluate(() => {
+        document.getElementById('equations').open = false;
+        window.ptsc.app.setPaused(false);
+      });
+      await waitFor(page, () => { const x = window.ptsc.status(); return x.fell || (x.state === 'Balance' && x.stateTime > 1); }, null, { timeout: 15000 });
+    }
+
+    // Plot tools: the previous run overlaid after a reset; a jump scrubbed back
+    // to its flight apex (the 3D view draws that moment); hover readout; CSV, PNG.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await page.check('#plot-ghost');
+      await pressAtHalfSecond(page, 'jump');
+      await waitFor(page, () => { const x = window.ptsc.status(); return x.fell || (x.behavior === 'jump' && x.state === 'Balance' && x.stateTime > 0.8 && x.time > 2); }, null, { timeout: 20000 });
+      await page.evaluate(() => window.ptsc.app.setPaused(true));
+      await sleep(200);
+      const ghost = await page.evaluate(() => window.ptsc.app.plots.map((p) => ({ n: p.ghost?.count ?? 0, drawn: p.layout.ghost })));
+      check('[teach 4] "overlay the previous run" draws the run before the reset under this one', ghost.every((g) => g.n > 100 && g.drawn), JSON.stringify(ghost));
+      await page.uncheck('#plot-ghost');
+      const sc0 = await page.evaluate(() => {
+        const app = window.ptsc.app, t = app.plotTools;
+        let best = -1, bz = -Infinity, lowest = Infinity;
+        for (let k = 0; k < t.count; k++) {
+          const i = (t.head - 1 - k + 1024) % 1024;
+          const z = t.meta[i * 8 + 3];
+          lowest = Math.min(lowest, t.meta[i * 8]);
+          if (z > bz) { bz = z; best = i; }
+        }
+        const chest = app.info.model.geoms.findIndex((g) => g.name === 'chest');
+        const c = app.status.com, a = [t.meta[best * 8 + 1], t.meta[best * 8 + 2], t.meta[best * 8 + 3]];
+        const moved = Math.hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
+        const hz = app.status.controlHz;
+        return { fit: Math.min(app.anglePlot.window, 8192 / hz, window.ptsc.demo.options().telemetryCapacity / hz), tApex: t.meta[best * 8], state: t.state[best], zApex: bz, zNow: app.status.com[2], now: app.status.time, w: t.windowSeconds(), chestX: app.renderer.screen[chest].ax, chestY: app.renderer.screen[chest].ay, chest, moved, oldest: lowest, bar: !document.getElementById('scrub-bar').hidden };
+      });
+      await page.$eval('#scrub', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, 1 - (sc0.now - sc0.tApex) / sc0.w);
+      await sleep(200);
+      const sc1 = await page.evaluate((chest) => {
+        const app = window.ptsc.app, t = app.plotTools;
+        return { shown: t.shown, x: app.renderer.screen[chest].ax, y: app.renderer.screen[chest].ay, cursor: app.anglePlot.cursor, label: document.getElementById('scrub-time').textContent };
+      }, sc0.chest);
+      await page.screenshot({ path: path.join(SHOTS, 'demo-scrub.png') });
+      check('[teach 4] paused, the scrub bar goes back to the jump’s flight apex: the 3D view and the plots’ cursor follow',
+        sc0.bar && sc0.w === sc0.fit && sc0.oldest < sc0.tApex && !!sc1.shown && Math.abs(sc1.shown.time - sc0.tApex) < 0.02 && sc1.shown.state === sc0.state && sc0.state === 'Flight' &&
+        sc0.moved > 0.05 && Math.hypot(sc1.x - sc0.chestX, sc1.y - sc0.chestY) > 8 && Math.abs(sc1.cursor - sc0.tApex) < 0.02,
+        `apex t = ${sc0.tApex.toFixed(3)} s (${sc0.state}), CoM ${(sc0.moved * 100).toFixed(0)} cm from now (z ${sc0.zApex.toFixed(3)} vs ${sc0.zNow.toFixed(3)} m); chest drawn at (${sc0.chestX.toFixed(0)}, ${sc0.chestY.toFixed(0)}) → (${sc1.x.toFixed(0)}, ${sc1.y.toFixed(0)}) px; window ${sc0.w} s; "${sc1.label}"`);
+      // Hover readout with units and sign conventions.
+      const box = await page.evaluate(() => document.getElementById('plot-angles').getBoundingClientRect().toJSON());
+      await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2);
+      await sleep(150);
+      const hv = await page.evaluate(() => { const app = window.ptsc.app; const v = app.anglePlot.valueAt(app.plotTools.lastHover?.t ?? 0); return { text: document.getElementById('plot-readout').textContent, shown: !document.getElementById('plot-readout').hidden, last: app.plotTools.lastHover, v, torso: app.anglePlot.format(v.values[2]) }; });
+      check('[teach 4] hovering a plot reads out the values at that time with units and sign conventions',
+        hv.shown && /t = \d+\.\d{3} s/.test(hv.text) && /deg/.test(hv.text) && /positive leaning forward/.test(hv.text) && hv.last && hv.v.values.every((x, k) => Object.is(x, hv.last.values[k])) && hv.text.includes(`torso: ${hv.torso} deg`),
+        hv.text.slice(0, 120));
+      // Zoom: the wheel over a plot narrows every plot's window, and back.
+      await page.mouse.wheel(0, -100);
+      await sleep(100);
+      const zin = await page.evaluate(() => window.ptsc.app.plots.map((p) => p.window));
+      await page.mouse.wheel(0, 100);
+      await sleep(100);
+      const zout = await page.evaluate(() => window.ptsc.app.plots.map((p) => p.window));
+      check('[teach 4] the wheel over a plot zooms the time axis of every plot (and back)', zin.every((w) => Math.abs(w - 6.4) < 1e-9) && zout.every((w) => w === 8), `windows ${zin.join(', ')} s → ${zout.join(', ')} s`);
+      await page.mouse.move(5, 5);
+      // CSV and PNG.
+      const [csvDl] = await Promise.all([page.waitForEvent('download'), page.click('#plot-csv')]);
+      const csv = fs.readFileSync(await csvDl.path(), 'utf8').trim().split('\n');
+      const head = csv[0].split(',');
+      const exp = await page.evaluate(() => {
+        const p = window.ptsc.app.anglePlot;
+        const [t0] = p.span();
+        const snap = p.snapshot();
+        const inWin = [...snap.t].filter((t) => t >= t0);
+        const mid = inWin[Math.floor(inWin.length / 2)];
+        return { n: inWin.length, mid, torso: p.valueAt(mid).values[2] };
+      });
+      const row = csv.slice(1).map((l) => l.split(',')).find((r) => Number(r[0]) === exp.mid);
+      const pngs = [];
+      const onDl = (d) => pngs.push(d);
+      page.on('download', onDl);
+      await page.click('#plot-png');
+      for (let i = 0; i < 30 && pngs.length < 3; i++) await sleep(100);
+      page.off('download', onDl);
+      const png = pngs.length ? fs.readFileSync(await pngs[0].path()) : Buffer.alloc(0);
+      check('[teach 4] CSV of the plots’ window (time, state, every series with its unit) and a PNG per plot',
+        ['time_s', 'state', 'left_shoulder_deg', 'torso_deg', 'conic_ms', 'qp_ms', 'left_foot_fz_N', 'other_fz_N'].every((h) => head.includes(h)) && csv.length - 1 === exp.n && !!row && Number(row[head.indexOf('torso_deg')]) === exp.torso &&
+          pngs.length === 3 && png.subarray(0, 4).toString('latin1') === '\x89PNG',
+        `${csv.length - 1} rows × ${head.length} columns (${head.slice(0, 5).join(', ')}, …); ${pngs.map((d) => d.suggestedFilename()).join(', ')}`);
+      await page.evaluate(() => window.ptsc.app.setPaused(false));
+    }
+
+    // Planned beside simulated: the controller's forces at its support points
+    // (they carry the weight, on the ground), the desired CoM drawn.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(2000);
+      await page.check('#show-planned');
+      await sleep(1000);
+      const pl = await page.evaluate(() => {
+        const app = window.ptsc.app, lay = app.info.layout, plan = window.ptsc.demo.planned();
+        const f = Object.fromEntries(lay.planFields.map((n, i) => [n, i]));
+        let fz = 0, n = 0, zmax = 0;
+        for (let o = lay.planHeadFields.length; o < plan.length; o += lay.planStride) {
+          if (plan[o + f.support] < 0.5) continue;
+          n++;
+          fz += plan[o + f.fz];
+          zmax = Math.max(zmax, Math.abs(plan[o + f.z]));
+        }
+        return { n, fz, zmax, weight: app.info.model.totalMass * 9.81, drawn: app.planned.drawn, com: [...plan.subarray(0, 3)], s: window.ptsc.status() };
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-planned.png') });
+      await page.uncheck('#show-planned');
+      check('[teach 2] planned vs simulated: the controller’s forces at its support points carry the weight on the ground, drawn with the desired CoM',
+        pl.n === 8 && Math.abs(pl.fz - pl.weight) < 0.1 * pl.weight && pl.zmax < 0.02 && pl.drawn.forces === pl.n && !!pl.drawn.com && pl.drawn.trail > 3 && Math.hypot(pl.com[0] - pl.s.com[0], pl.com[1] - pl.s.com[1]) < 0.05,
+        `${pl.n} points, Σ f_z ${pl.fz.toFixed(0)} N (m g ${pl.weight.toFixed(0)} N), highest point ${(pl.zmax * 100).toFixed(1)} cm; desired CoM ${pl.com.map((x) => x.toFixed(3)).join(', ')}`);
+    }
+
+    // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.
+    await page.evaluate(() => window.ptsc.demo.setOption('muController', 0.7));
+    await page.focus('#scene'); // (keys typed into a checkbox or a field are theirs)
+    await page.keyboard.press('?');
+    await sleep(100);
+    const help = await page.evaluate(async () => {
+      const { PAGE_KEYS, VIEW_KEYS } = await import('./js/shortcuts.js');
+      return {
+        open: !document.getElementById('help').hidden,
+        page: [...document.querySelectorAll('#help-page-keys tr')].map((r) => r.cells[0].textContent),
+        view: document.querySelectorAll('#help-view-keys tr').length,
+        n: [PAGE_KEYS.length, VIEW_KEYS.length],
+        link: document.getElementById('help-link').value,
+      };
+    });
+    await page.screenshot({ path: path.join(SHOTS, 'demo-help.png') });
+    await page.keyboard.press('Escape');
+    const helpClosed = await page.evaluate(() => document.getElementById('help').hidden);
+    check('[teach 8] ? opens the shortcuts (every key the page handles) and a link to this view; Escape closes it',
+      help.open && helpClosed && help.page.length === help.n[0] && help.view === help.n[1] && ['Space', 'K', 'J', 'I', '?'].every((k) => help.page.includes(k)) && /[?&]muController=0\.7(&|$)/.test(help.link),
+      `${help.page.length} page keys, ${help.view} view keys; link ${help.link.replace(server.url, '/')}`);
+
+    // A link a teacher puts on a slide: options by their library names (one
+    // without a control, muController), the behavior, speed; the address bar follows.
+    await page.goto(`${server.url}?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&muSlippery=0.3&muController=0.7&controlHz=500&comGain=1.5`, { waitUntil: 'load' });
+    await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+    await sleep(300);
+    const link = await page.evaluate(() => ({
+      o: window.ptsc.demo.options(), s: window.ptsc.status(), speed: window.ptsc.app.speed, link: window.ptsc.link,
+      ui: { comGain: document.getElementById('live-comGain').value, terrain: document.getElementById('opt-terrain').value, arms: document.getElementById('opt-arms-locked').checked, speed: document.getElementById('opt-speed').value, hz: document.getElementById('opt-control-hz').value },
+      href: location.search,
+    }));
+    await page.screenshot({ path: path.join(SHOTS, 'demo-link.png') });
+    const q = new URLSearchParams(link.href);
+    check('[teach 8] ?behavior=jump&terrain=slippery&armsLocked=1&speed=0.25&… sets the options, their controls, the speed, and starts the jump at 0.5 s',
+      link.o.terrain === 'slippery' && link.o.armsLocked === true && link.o.muSlippery === 0.3 && link.o.muController === 0.7 && link.o.controlHz === 500 && link.o.comGain === 1.5 && link.ui.comGain === '1.5' &&
+      link.ui.terrain === 'slippery' && link.ui.arms && link.ui.speed === '0.25' && link.ui.hz === '500' && link.speed === 0.25 &&
+      link.s.behavior === 'jump' && link.link.refused.length === 0 && q.get('behavior') === 'jump' && q.get('armsLocked') === '1' && q.get('speed') === '0.25',
+      `options ${JSON.stringify({ terrain: link.o.terrain, arms: link.o.armsLocked, mu: link.o.muSlippery, muCtrl: link.o.muController, hz: link.o.controlHz })}, behavior ${link.s.behavior} (${link.s.state}), address bar ${link.href}`);
+    // Bad parameters: each refused with the reason on the page, the rest applied, nothing thrown.
+    await page.goto(`${server.url}?controlHz=333&noSuchOption=1&armsLocked=maybe&autoplay=0&formulation=qp`, { waitUntil: 'load' });
+    await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+    await sleep(300);
+    const bad = await page.evaluate(() => ({ o: window.ptsc.demo.options(), paused: window.ptsc.app.paused, refused: window.ptsc.link.refused, banner: document.getElementById('error-text').textContent, t: window.ptsc.status().time }));
+    check('[teach 8] a link’s bad parameters are refused with the library’s reason, the others applied; autoplay=0 starts paused',
+      bad.paused && bad.t === 0 && bad.o.formulation === 'qp' && bad.o.controlHz === 200 && bad.o.armsLocked === false && bad.refused.length === 3 &&
+      /controlHz/.test(bad.banner) && /noSuchOption: not an option/.test(bad.banner) && /armsLocked.*1 or 0/.test(bad.banner),
+      bad.banner.slice(0, 160));
+
+    // Lessons: ?lesson=kick sets the options, the side view, slows down in the
+    // swing with its callout, pauses after it with Fig. 6's; every lesson's
+    // options are the library's.
+    if (caps.controller) {
+      await page.goto(`${server.url}?lesson=kick`, { waitUntil: 'load' });
+      await waitFor(page, () => window.ptsc && (window.ptsc.ready || window.ptsc.failed), null, { timeout: 20000 });
+      const l0 = await page.evaluate(() => ({ lesson: window.ptsc.lesson?.lesson.id, refused: window.ptsc.link.refused, yaw: window.ptsc.app.camera.yaw, o: window.ptsc.demo.options(), s: window.ptsc.status() }));
+      const swing = await waitFor(page, () => window.ptsc.status().state === 'Kick' && window.ptsc.app.speed === 0.25 && document.querySelector('#lesson-card .lesson-text').textContent, null, { timeout: 20000, interval: 50 });
+      const paused = await waitFor(page, () => window.ptsc.lesson?.waiting && { text: document.querySelector('#lesson-card .lesson-text').textContent, paused: window.ptsc.app.paused, state: window.ptsc.status().state, cont: !document.getElementById('lesson-continue').hidden }, null, { timeout: 30000, interval: 50 });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-lesson-kick.png') });
+      await page.click('#lesson-continue');
+      const ended = await waitFor(page, () => window.ptsc.lesson?.done && window.ptsc.status().state === 'Balance' && { speed: window.ptsc.app.speed, fell: window.ptsc.status().fell }, null, { timeout: 30000 });
+      check('[teach 6] ?lesson=kick: the side view, slowed to 0.25× in the swing (eq. 27), paused after it with Fig. 6; Continue runs it to the end',
+        l0.lesson === 'kick' && l0.refused.length === 0 && Math.abs(l0.yaw - Math.PI / 2) < 1e-9 && l0.o.armsLocked === false && l0.s.behavior === 'kick' &&
+        /eq\. 27/.test(swing || '') && paused && paused.paused && paused.cont && /Fig\. 6/.test(paused.text) && paused.state !== 'Kick' && ended && ended.speed === 1 && !ended.fell,
+        `swing: "${String(swing).slice(0, 60)}…"; paused in ${paused?.state}: "${paused?.text?.slice(0, 50)}…"; end ${JSON.stringify(ended)}`);
+      const all = await page.evaluate(async () => {
+        const { LESSONS } = await import('./js/lessons.js');
+        const out = [];
+        for (const l of LESSONS) {
+          const n = window.ptsc.messages.length;
+          window.ptsc.app.lessons.start(l.id);
+          const o = window.ptsc.demo.options();
+          out.push({ id: l.id, refused: window.ptsc.lesson.refused, errors: window.ptsc.messages.slice(n).map((m) => m.message), set: Object.entries(l.options).every(([k, v]) => o[k] === v) });
+          window.ptsc.app.lessons.stop();
+        }
+        return out;
+      });
+      check('[teach 6] every lesson sets its options through the library without a refusal', all.length >= 5 && all.every((l) => l.refused.length === 0 && l.errors.length === 0 && l.set),
+        all.map((l) => `${l.id}${l.set ? '' : ' (not set)'}${l.errors.length ? `: ${l.errors[0]}` : ''}`).join(', '));
+    }
 
     check('no requests outside the page’s own files', foreign.length === 0, foreign.slice(0, 3).join(', '));
     check('no console errors', consoleErrors.length === 0, consoleErrors.slice(0, 3).join(' | '));

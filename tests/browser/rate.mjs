@@ -22,7 +22,7 @@
 // configuration (conic, dense solver) is below --min-rtf (default 1.0); the other configurations are reported
 // or the page logs a console error.
 
-import { openPage, sleep, waitFor } from './harness.mjs';
+import { openPage, pressAtHalfSecond, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
   const o = { robots: ['humanoid26', 'unitree_g1'], hz: [1000, 200], formulation: ['conic', 'qp'], solver: ['dense'], modes: ['balance', 'kick'], warmup: 2, window: 6, minRtf: 1.0, verbose: false };
@@ -37,8 +37,10 @@ function parseArgs(argv) {
     else if (a === '--window') (o.window = Number(v)), i++;
     else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
     else if (a === '--verbose') o.verbose = true;
+    // The teaching panels open while measuring: equations (KaTeX), live edits, lessons, the planned overlay.
+    else if (a === '--panels') o.panels = true;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/rate.mjs [--robots humanoid26,unitree_g1] [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1]');
+      console.log('usage: node tests/browser/rate.mjs [--robots humanoid26,unitree_g1] [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1] [--panels]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
@@ -52,13 +54,7 @@ async function measure(page, o, hz, formulation, solver, mode) {
   await page.click('#btn-reset');
   if (mode !== 'balance') {
     // Start the behavior at simulated t = 0.5 s (see e2e.mjs), then measure.
-    await page.evaluate(() => {
-      window.ptsc.app.setPaused(true);
-      const demo = window.ptsc.demo;
-      if (demo.time < 0.5) demo.advance(0.5 - demo.time);
-    });
-    await page.click(`#btn-${mode}`);
-    await page.evaluate(() => window.ptsc.app.setPaused(false));
+    await pressAtHalfSecond(page, mode);
   } else {
     await sleep(o.warmup * 1000);
   }
@@ -133,6 +129,12 @@ async function main() {
   for (const robot of o.robots) {
     const { page, consoleErrors, close } = await openPage({ verbose: o.verbose, query: `?robot=${encodeURIComponent(robot)}` });
     try {
+      if (o.panels) {
+        await page.evaluate(() => {
+          for (const id of ['equations', 'live', 'lessons']) document.getElementById(id).open = true;
+        });
+        await page.check('#show-planned');
+      }
       const got = await page.evaluate(() => window.ptsc.robot?.id);
       if (got !== robot) {
         console.log(`robot ${robot}: the page shows '${got}' instead (see www/models/index.json)`);

@@ -18,6 +18,14 @@ import { bindControls, readOptions } from './controls.js';
 import { bindPointer, updateDrag } from './drag.js';
 import { updateHud, updateExplainer, updatePlotSummaries } from './hud.js';
 import { fallReason, solverNames } from './explain.js';
+import { applyUrl } from './url.js';
+import { Help } from './help.js';
+import { Inspector } from './inspect.js';
+import { LivePanel } from './live.js';
+import { EquationsPanel } from './equations.js';
+import { PlotTools } from './plottools.js';
+import { Lessons } from './lessons.js';
+import { PlannedOverlay } from './planned.js';
 import { loadRobotList, requestedRobot, robotOptions, withRobotDefaults, bindRobotPicker, robotSize } from './robots.js';
 
 
@@ -399,9 +407,11 @@ class App {
     const s = this.status;
     if (this.drag && this.paused) updateDrag(this);
     if (this.camera.follow) this.camera.followPoint(s.com, wallDt);
-    this.renderer.draw(this.camera, {
+    const bodyPoses = demo.bodyPoses();
+    if (steps > 0) this.plotTools?.record(s, poses, bodyPoses);
+    const frame = {
       geomPoses: poses,
-      bodyPoses: demo.bodyPoses(),
+      bodyPoses,
       contacts,
       contactCount: contacts.length / this.info.layout.contactStride,
       support,
@@ -412,7 +422,10 @@ class App {
       cop: s.cop,
       drag: this.drag,
       controller: s.controller,
-    });
+    };
+    // Scrubbing (paused): the recorded frame instead of the live one.
+    this.renderer.draw(this.camera, this.plotTools ? this.plotTools.view(frame) : frame);
+    this.planned?.draw();
     for (const p of this.plots) p.draw();
     updateHud(this, now, s);
     if (now - this.lastExplain > 120) {
@@ -540,8 +553,17 @@ function explainStop(msg, o, s) {
 boot()
   .then(({ demo, wasm, robot, problems }) => {
     $('loading').hidden = true;
-    new App(demo, wasm, robot);
+    const app = new App(demo, wasm, robot);
     if (problems.length) showError('Robot', problems.join('\n'), 'warn');
+    // The teaching tools (new modules), then the link's options, speed and behavior.
+    app.help = new Help(app);
+    app.inspector = new Inspector(app);
+    app.equations = new EquationsPanel(app);
+    app.plotTools = new PlotTools(app);
+    app.planned = new PlannedOverlay(app);
+    app.lessons = new Lessons(app);
+    applyUrl(app);
+    app.live = new LivePanel(app);
   })
   .catch((e) => {
     $('loading').textContent = 'The demo could not start (see the message above).';
