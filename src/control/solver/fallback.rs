@@ -116,15 +116,7 @@ impl LevelSolver {
                 self.dense = DenseState::make(&self.problem, settings);
             }
             if let DenseState::Ready(d) = &mut self.dense {
-                let st = DenseIpmSettings {
-                    tol_gap_abs: settings.tol_gap,
-                    tol_gap_rel: settings.tol_gap,
-                    tol_feas: settings.tol_feas,
-                    max_iter: settings.max_iter,
-                    profile: settings.solver_profile,
-                    warm_start: if self.dense_solved_at + 1 == tick { settings.dense_warm_start } else { 0.0 },
-                    ..DenseIpmSettings::default()
-                };
+                let st = dense_settings(settings, self.dense_solved_at + 1 == tick);
                 let status = d.solve(finite, &st);
                 // AlmostSolved (reduced tolerances, after the full ones could not be met) is
                 // accepted as the controller accepts Clarabel's AlmostSolved.
@@ -171,6 +163,21 @@ impl LevelSolver {
             }
             _ => None,
         }
+    }
+}
+
+/// The dense solver's settings for a level of a controller with `settings`: its
+/// tolerances, iteration limit and profiling, and its warm start when `warm` (the
+/// level was solved by the dense solver at the step just before).
+pub fn dense_settings(settings: &ControllerSettings, warm: bool) -> DenseIpmSettings {
+    DenseIpmSettings {
+        tol_gap_abs: settings.tol_gap,
+        tol_gap_rel: settings.tol_gap,
+        tol_feas: settings.tol_feas,
+        max_iter: settings.max_iter,
+        profile: settings.solver_profile,
+        warm_start: if warm { settings.dense_warm_start } else { 0.0 },
+        ..DenseIpmSettings::default()
     }
 }
 

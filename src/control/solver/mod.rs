@@ -25,6 +25,7 @@ mod status;
 
 pub use clarabel::ClarabelFactor;
 pub use dense::{DenseIpmProfile, DenseIpmSettings, DenseMethod, DenseSolver};
+pub use fallback::dense_settings;
 pub use problem::{Cone, Csc, Finite, Problem};
 pub use status::SolveStatus;
 

@@ -8,6 +8,7 @@ use super::linalg::{dot, norm2};
 use super::pattern::{Block, Kind};
 
 /// v ← W² v: nonneg w²v, SOC η²(2w̄(w̄ᵀv) − Jv).
+#[inline(always)]
 pub(super) fn apply_w2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -27,7 +28,7 @@ pub(super) fn apply_w2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
 }
 
 /// ‖v‖_J = sqrt(v₀² − ‖v₁‖²), computed as sqrt((v₀ − ‖v₁‖)(v₀ + ‖v₁‖)); NaN outside the cone.
-#[inline]
+#[inline(always)]
 pub(super) fn soc_jnorm(v: &[f64]) -> f64 {
     let t = norm2(&v[1..]);
     let d = (v[0] - t) * (v[0] + t);
@@ -39,7 +40,7 @@ pub(super) fn soc_jnorm(v: &[f64]) -> f64 {
 }
 
 /// W v for an SOC, W = η [a bᵀ; b I + bbᵀ/(1+a)] with w̄ = (a, b) (so W² = η²(2w̄w̄ᵀ − J)).
-#[inline]
+#[inline(always)]
 pub(super) fn soc_scale(eta: f64, w: &[f64], v: &mut [f64]) {
     let a = w[0];
     let bv = dot(&w[1..], &v[1..]);
@@ -52,7 +53,7 @@ pub(super) fn soc_scale(eta: f64, w: &[f64], v: &mut [f64]) {
 }
 
 /// W⁻¹ v for an SOC: W⁻¹ = η⁻¹ [a −bᵀ; −b I + bbᵀ/(1+a)].
-#[inline]
+#[inline(always)]
 pub(super) fn soc_scale_inv(eta: f64, w: &[f64], v: &mut [f64]) {
     let a = w[0];
     let bv = dot(&w[1..], &v[1..]);
@@ -64,6 +65,7 @@ pub(super) fn soc_scale_inv(eta: f64, w: &[f64], v: &mut [f64]) {
     }
 }
 
+#[inline(always)]
 pub(super) fn scale(blocks: &[Block], w: &[f64], v: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -74,6 +76,7 @@ pub(super) fn scale(blocks: &[Block], w: &[f64], v: &mut [f64]) {
     }
 }
 
+#[inline(always)]
 pub(super) fn scale_inv(blocks: &[Block], w: &[f64], v: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -85,6 +88,7 @@ pub(super) fn scale_inv(blocks: &[Block], w: &[f64], v: &mut [f64]) {
 }
 
 /// v ← W⁻² v: nonneg v/w², SOC η⁻²(2u(uᵀv) − Jv) with u = Jw̄.
+#[inline(always)]
 pub(super) fn apply_winv2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -104,6 +108,7 @@ pub(super) fn apply_winv2(blocks: &[Block], w: &[f64], v: &mut [f64]) {
 }
 
 /// out = u ∘ v (Jordan product per cone).
+#[inline(always)]
 pub(super) fn jordan_product(blocks: &[Block], u: &[f64], v: &[f64], out: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -124,11 +129,13 @@ pub(super) fn jordan_product(blocks: &[Block], u: &[f64], v: &[f64], out: &mut [
     }
 }
 
+#[inline(always)]
 pub(super) fn jordan_square(blocks: &[Block], u: &[f64], out: &mut [f64]) {
     jordan_product(blocks, u, u, out);
 }
 
 /// v ← λ ⋄\ v, the x with λ∘x = v.
+#[inline(always)]
 pub(super) fn jordan_div(blocks: &[Block], l: &[f64], v: &mut [f64]) {
     for blk in blocks {
         let r = blk.start..blk.start + blk.dim;
@@ -149,6 +156,7 @@ pub(super) fn jordan_div(blocks: &[Block], l: &[f64], v: &mut [f64]) {
 }
 
 /// Largest α ≥ 0 (possibly ∞) with v + αd ∈ K, for v in the interior of K.
+#[inline(always)]
 pub(super) fn max_step(blocks: &[Block], v: &[f64], d: &[f64]) -> f64 {
     let mut alpha = f64::INFINITY;
     for blk in blocks {
@@ -213,6 +221,7 @@ pub(super) fn max_step(blocks: &[Block], v: &[f64], d: &[f64]) -> f64 {
 /// friction cones, alike in scale: an unloaded point's cone sits at its apex (zero
 /// force), where its own size would leave it, and every step that loads it is blocked.
 /// `sizes` is scratch of one number per block.
+#[inline(always)]
 pub(super) fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64, sizes: &mut [f64]) {
     // Each SOC's size first (sizes[i] for block i), then the moves.
     for (size, blk) in sizes.iter_mut().zip(blocks) {
@@ -244,6 +253,7 @@ pub(super) fn push_into_cone(blocks: &[Block], v: &mut [f64], kappa: f64, sizes:
 }
 
 /// v ← v + (1 + t)e if v is not safely interior, t = −(smallest "eigenvalue" of v over all cones).
+#[inline(always)]
 pub(super) fn shift_into_cone(blocks: &[Block], v: &mut [f64]) {
     let mut t = f64::NEG_INFINITY;
     for blk in blocks {

@@ -53,7 +53,7 @@
 //! pcost = ½xᵀPx + qᵀx and dcost = −½xᵀPx − bᵀz.
 
 use super::cones::{apply_w2, apply_winv2, jordan_div, jordan_product, jordan_square, max_step, push_into_cone, scale, scale_inv, shift_into_cone, soc_jnorm, soc_scale};
-use super::linalg::{chol_solve, cholesky_upper, dot, norm2, sym_upper_mul};
+use super::linalg::{chol_solve, cholesky_upper, dot, norm2, sym_upper_mul, with_avx2};
 use super::pattern::{Block, Kind, Pattern};
 use super::settings::{Clock, DenseIpmProfile, DenseIpmSettings};
 use crate::control::solver::problem::Cone;
@@ -308,7 +308,7 @@ impl DenseIpm {
     pub(super) fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
         debug_assert!(p_nzval.len() == self.p_rowval.len() && q.len() == self.n && a_nzval.len() == self.a_nnz && b.len() == self.m);
         self.begin_solve();
-        self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
+        self.status = solve_inner(self, p_nzval, q, a_nzval, b, settings);
         self.end_solve()
     }
 
@@ -336,6 +336,7 @@ impl DenseIpm {
         self.status
     }
 
+    #[inline(always)]
     fn solve_inner(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
         let (n, m) = (self.n, self.m);
         let mut clk = Clock::new(st.profile);
@@ -539,6 +540,7 @@ impl DenseIpm {
 
     /// The cold start: [P Aᵀ; A −I][x; z] = [−q; b], s = b − Ax, z = Ax − b (CVXOPT's
     /// coneqp), each shifted into the interior of K. Sets `started` (false: N did not factor).
+    #[inline(always)]
     fn cold_start(&mut self, p: &[f64], q: &[f64], b: &[f64], st: &DenseIpmSettings, clk: &mut Clock) {
         let (n, m) = (self.n, self.m);
         self.set_identity_scaling();
@@ -564,6 +566,7 @@ impl DenseIpm {
 
     /// Copies A's values into the row-ordered and the dense SOC storage, and forms
     /// each SOC's J-Gram G_b = A_bᵀJA_b (upper triangle).
+    #[inline(always)]
     fn load(&mut self, a: &[f64]) {
         for (v, &k) in self.pat.row_val.iter_mut().zip(&self.row_slot) {
             *v = a[k];
@@ -617,6 +620,7 @@ impl DenseIpm {
     }
 
     /// W = I (w̄ = e, η = 1), so that N = P + AᵀA.
+    #[inline(always)]
     fn set_identity_scaling(&mut self) {
         for blk in &mut self.pat.blocks {
             blk.eta = 1.0;
@@ -632,6 +636,7 @@ impl DenseIpm {
     }
 
     /// NT scaling of (s, z) per cone and λ = W z. False if an iterate is not interior.
+    #[inline(always)]
     fn compute_scaling(&mut self) -> bool {
         for blk in &mut self.pat.blocks {
             let r = blk.start..blk.start + blk.dim;
@@ -674,6 +679,7 @@ impl DenseIpm {
     }
 
     /// Assembles N = P + AᵀW⁻²A (upper triangle) with the current scaling and factors it.
+    #[inline(always)]
     fn factor(&mut self, p: &[f64], st: &DenseIpmSettings, clk: &mut Clock) -> bool {
         let n = self.n;
         let nm = &mut self.nmat;
@@ -686,10 +692,37 @@ impl DenseIpm {
         for blk in &self.pat.blocks {
             match blk.kind {
                 Kind::Nonneg => {
-                    for r in blk.start..blk.start + blk.dim {
+                    let end = blk.start + blk.dim;
+                    let mut r = blk.start;
+                    while r < end {
                         let d = 1.0 / (self.w[r] * self.w[r]);
                         let (lo, hi) = (self.pat.row_ptr[r], self.pat.row_ptr[r + 1]);
-                        if self.pat.row_contiguous[r] {
+                        r += 1;
+                        if let Some(c0) = self.pat.dense_quad(r - 1, end) {
+                            // Four dense rows over the same columns (the null-space reduction's
+                            // A_I Z): each entry of N takes their four terms in row order in one
+                            // pass, the roundings of four passes of one row each.
+                            let (len, rows) = (hi - lo, [r - 1, r, r + 1, r + 2]);
+                            let dq = rows.map(|k| 1.0 / (self.w[k] * self.w[k]));
+                            let [v0, v1, v2, v3] = rows.map(|k| &self.pat.row_val[self.pat.row_ptr[k]..self.pat.row_ptr[k] + len]);
+                            for i in 0..len {
+                                let f = [dq[0] * v0[i], dq[1] * v1[i], dq[2] * v2[i], dq[3] * v3[i]];
+                                let c1 = c0 + i;
+                                let o = &mut nm[c1 * n + c1..c1 * n + c0 + len];
+                                let (w0, w1, w2, w3) = (&v0[i..], &v1[i..len], &v2[i..len], &v3[i..len]);
+                                for j in 0..o.len() {
+                                    let mut t = o[j];
+                                    t += f[0] * w0[j];
+                                    t += f[1] * w1[j];
+                                    t += f[2] * w2[j];
+                                    t += f[3] * w3[j];
+                                    o[j] = t;
+                                }
+                            }
+                            r += 3;
+                            continue;
+                        }
+                        if self.pat.row_contiguous[r - 1] {
                             // A dense row: each of its entries adds a contiguous stretch of N's row.
                             let (c0, vals) = (self.pat.row_col[lo], &self.pat.row_val[lo..hi]);
                             for (i, &a1) in vals.iter().enumerate() {
@@ -758,6 +791,7 @@ impl DenseIpm {
 
     /// dx = N⁻¹ tn, refined against the exact operator v ↦ Pv + Aᵀ(W⁻²(Av)).
     /// Uses tm, tn2, tn3 as scratch.
+    #[inline(always)]
     fn solve_normal(&mut self, p: &[f64], st: &DenseIpmSettings) {
         let n = self.n;
         self.dx.copy_from_slice(&self.tn);
@@ -794,6 +828,7 @@ impl DenseIpm {
     /// rounding error is amplified by W⁻² (huge along an active cone's boundary),
     /// and only a residual that contains W²Δz sees it. Finally Δs = −f·rz − AΔx.
     /// `tol`: refine until the residuals are below it (None: no refinement).
+    #[inline(always)]
     fn newton(&mut self, p: &[f64], f: f64, tol: Option<f64>, st: &DenseIpmSettings, clk: &mut Clock) {
         let (n, m) = (self.n, self.m);
         self.tm.copy_from_slice(&self.rhs_s);
@@ -861,6 +896,12 @@ impl DenseIpm {
         }
         self.profile.refinement += clk.lap();
     }
+}
+
+with_avx2! {
+    /// [`DenseIpm::solve_inner`], with everything it calls inlined: on x86-64 with AVX2
+    /// the whole method runs 4 wide, with the same results (see [`with_avx2`]).
+    fn solve_inner(ipm: &mut DenseIpm, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus => DenseIpm::solve_inner
 }
 
 /// The warm start pushes z off the cones' boundaries by this fraction of s's push.

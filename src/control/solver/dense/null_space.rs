@@ -28,7 +28,7 @@
 //! Clarabel. Sized at construction; [`NullSpaceIpm::solve`] allocates nothing.
 
 use super::ipm::DenseIpm;
-use super::linalg::{apply_q, dot4, householder_qr};
+use super::linalg::{apply_q, dot4, householder_qr, with_avx2};
 use super::settings::{DenseIpmProfile, DenseIpmSettings};
 use crate::control::solver::problem::Cone;
 use crate::control::solver::status::SolveStatus;
@@ -316,11 +316,12 @@ impl NullSpaceIpm {
     /// Solves with the given values of P (upper triangle, slot order), q, A (slot
     /// order) and b; as [`DenseIpm::solve`], never panics on the values.
     pub(super) fn solve(&mut self, p_nzval: &[f64], q: &[f64], a_nzval: &[f64], b: &[f64], settings: &DenseIpmSettings) -> SolveStatus {
-        self.status = self.solve_inner(p_nzval, q, a_nzval, b, settings);
+        self.status = solve_inner(self, p_nzval, q, a_nzval, b, settings);
         self.solved = self.status.is_solved();
         self.status
     }
 
+    #[inline(always)]
     fn solve_inner(&mut self, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus {
         let (n, ny) = (self.n, self.ny);
         let (nr, me_r) = (self.rest.len(), self.qr_rows.len());
@@ -487,4 +488,9 @@ impl NullSpaceIpm {
         }
         status
     }
+}
+
+with_avx2! {
+    /// [`NullSpaceIpm::solve_inner`] (the reduction), 4 wide with AVX2 where the CPU has it.
+    fn solve_inner(ns: &mut NullSpaceIpm, p: &[f64], q: &[f64], a: &[f64], b: &[f64], st: &DenseIpmSettings) -> SolveStatus => NullSpaceIpm::solve_inner
 }

@@ -41,7 +41,19 @@ pub(super) struct Pattern {
 }
 
 impl Pattern {
+    /// The first column of rows `r..r + 4` if they are all below `end`, dense and over
+    /// the same columns (the rows of a dense A, as the null-space reduction's), else None.
+    #[inline(always)]
+    pub(super) fn dense_quad(&self, r: usize, end: usize) -> Option<usize> {
+        if r + 4 > end || !self.row_contiguous[r..r + 4].iter().all(|&c| c) {
+            return None;
+        }
+        let (c0, len) = (self.row_col[self.row_ptr[r]], self.row_ptr[r + 1] - self.row_ptr[r]);
+        (1..4).all(|t| self.row_col[self.row_ptr[r + t]] == c0 && self.row_ptr[r + t + 1] - self.row_ptr[r + t] == len).then_some(c0)
+    }
+
     /// y = A x, block by block (dense rows for the SOCs: contiguous dot products).
+    #[inline(always)]
     pub(super) fn a_mul(&self, x: &[f64], y: &mut [f64], loc: &mut [f64]) {
         for blk in &self.blocks {
             match blk.kind {
@@ -76,6 +88,7 @@ impl Pattern {
     }
 
     /// y += α Aᵀ v, block by block.
+    #[inline(always)]
     pub(super) fn a_t_mul_add(&self, v: &[f64], alpha: f64, y: &mut [f64], loc: &mut [f64]) {
         for blk in &self.blocks {
             match blk.kind {
