@@ -34,6 +34,23 @@ pub enum BenchTarget {
         #[arg(long)]
         rebuild_solvers: bool,
     },
+    /// The dense solver over frozen level problems (tests/fixtures/frozen/: a stretch
+    /// of both recorded sequences, conic and QP, as the controller wrote them): median
+    /// and p95 of each step's solves (µs) and the conic/QP ratios.
+    Frozen {
+        /// Directory of the fixtures (kick_conic.json, kick_qp.json, balance_conic.json, balance_qp.json).
+        #[arg(long, default_value = "tests/fixtures/frozen")]
+        fixtures: PathBuf,
+        /// Passes over each file (the first one, which builds the solvers, is not timed).
+        #[arg(long, default_value_t = 20)]
+        passes: usize,
+        /// Instead of timing: step the controller over the sequences and write the fixtures to this directory.
+        #[arg(long)]
+        record: Option<PathBuf>,
+        /// The model (only for --record).
+        #[arg(long, default_value = "models/humanoid26.xml")]
+        model: PathBuf,
+    },
     /// The control step inside closed-loop kick, jump and balance runs: conic
     /// drives, QP solves the same commands on the same states in the shadow.
     ClosedLoop {
@@ -72,6 +89,10 @@ pub fn run(target: BenchTarget) -> Result<(), Box<dyn std::error::Error>> {
             };
             crate::control_cmd::bench(&model, passes, &settings)?;
         }
+        BenchTarget::Frozen { fixtures, passes, record, model } => match record {
+            Some(dir) => crate::bench_frozen::record(&ptsc::mjcf::load_file(&model)?, &dir)?,
+            None => crate::bench_frozen::bench(&fixtures, passes)?,
+        },
         BenchTarget::ClosedLoop { control_hz, solver } => {
             crate::closed_loop::bench(control_hz, solver)?
         }

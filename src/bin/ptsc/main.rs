@@ -2,6 +2,7 @@
 
 mod args;
 mod bench;
+mod bench_frozen;
 mod closed_loop;
 mod control_cmd;
 mod dynamics_dump;
