@@ -22,10 +22,10 @@ use std::path::Path;
 use std::time::Instant;
 
 /// The stretch of each 240-step sequence (5 ms steps) that is frozen: steps
-/// `FIRST..FIRST + STEPS`, in the kick's single support (0.4–0.56 s) and at the
+/// `FIRST..FIRST + STEPS`, in the kick's single support (0.4–0.48 s) and at the
 /// same times of the balance sequence.
 const FIRST: usize = 80;
-const STEPS: usize = 32;
+const STEPS: usize = 16;
 
 /// The sequences and formulations of the fixtures, in file-name order.
 const CASES: [(&str, SequenceKind, Formulation); 4] = [

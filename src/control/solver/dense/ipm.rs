@@ -759,6 +759,18 @@ impl DenseIpm {
                     let inv = 1.0 / (blk.eta * blk.eta);
                     let g = &self.soc_g[blk.g_off..blk.g_off + c * c];
                     let cols = &self.pat.soc_cols[blk.cols_start..blk.cols_start + c];
+                    if c > 0 && cols[c - 1] - cols[0] == c - 1 {
+                        // Columns c0..c0 + c (the error cone's, over every variable): slices.
+                        let c0 = cols[0];
+                        for i in 0..c {
+                            let ai = 2.0 * au[i];
+                            let row = &mut nm[(c0 + i) * n + c0 + i..(c0 + i) * n + c0 + c];
+                            for ((o, &aj), &gij) in row.iter_mut().zip(&au[i..]).zip(&g[i * c + i..(i + 1) * c]) {
+                                *o += inv * (ai * aj - gij);
+                            }
+                        }
+                        continue;
+                    }
                     for i in 0..c {
                         let row = cols[i] * n;
                         let ai = 2.0 * au[i];
