@@ -15,6 +15,9 @@ mod linalg;
 mod null_space;
 mod pattern;
 mod settings;
+/// The kernels before the panels, the reference of `linalg`'s bit tests.
+#[cfg(test)]
+mod textbook;
 
 pub(crate) use linalg::dot4;
 pub use settings::{DenseIpmProfile, DenseIpmSettings};
