@@ -1,6 +1,6 @@
 //! `cargo run --release --manifest-path scripts/bench-kernels/Cargo.toml`: the
-//! dense solver's Cholesky of N and its two triangular solves, as the textbook
-//! loops (one row of U at a time, the kernels before the panels), as the panel
+//! dense solver's Cholesky of N and its two triangular solves as they were before
+//! the panels (one row of U at a time, `dense/textbook.rs`), as the panel
 //! kernels of `src/control/solver/dense/linalg.rs` (AVX2 where the CPU has it) and
 //! as faer's (`llt` in place, lower and upper triangular solves, sequential), on
 //! seeded SPD matrices of the level problems' sizes. Median ns per call.
@@ -39,7 +39,7 @@ fn main() {
         ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
     };
     println!("cpu: {}", std::fs::read_to_string("/proc/cpuinfo").unwrap().lines().find(|l| l.starts_with("model name")).unwrap_or(""));
-    println!("n chol_textbook chol_panel chol_faer solve_textbook solve_panel solve_faer (ns per call, median of 101 batches of 200)");
+    println!("n chol_before chol_panel chol_faer solve_before solve_panel solve_faer (ns per call, median of 101 batches of 200)");
     for n in [30usize, 45, 50] {
         let b: Vec<f64> = (0..n * (n + 5)).map(|_| uniform()).collect();
         let mut a = vec![0.0; n * n];
