@@ -62,6 +62,19 @@ fn booster_t1_and_berkeley_humanoid_balance() {
     balances("berkeley_humanoid/berkeley_humanoid.xml", InitialStance::Neutral, 6.0, 0.03);
 }
 
+/// Three robots balanced through their side files only: PAL Talos (feet named
+/// by number, sole corners from PAL's foot geometry), Fourier N1 (mesh feet,
+/// sole corners from the mesh's bounding box) and Apptronik Apollo (its own
+/// sole-corner sites, where the inferred corners at its tilted `stand` were a line).
+#[test]
+fn talos_n1_and_apollo_balance_with_their_side_files() {
+    // Its arms swing through ~90° at the shoulders in the first 2 s from the
+    // neutral pose and it is still about 3 s after the warm-up: 6 s.
+    balances("pal_talos/talos_motor.xml", InitialStance::Neutral, 6.0, 0.02);
+    balances("fourier_n1/n1.xml", InitialStance::Neutral, 3.0, 0.02);
+    balances("apptronik_apollo/apptronik_apollo.xml", InitialStance::Neutral, 3.0, 0.04);
+}
+
 #[test]
 fn dm_control_humanoid_balances() {
     balances("dm_control_humanoid/humanoid.xml", InitialStance::Neutral, 3.0, 0.02);
