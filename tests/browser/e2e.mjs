@@ -29,7 +29,8 @@
 // level_k.json download), planned beside simulated, live edits (a slider, a
 // task moved a level, Restore), the equations with KaTeX, the plot tools
 // (previous run, scrubbing with the 3D view following, hover readout, CSV,
-// PNG), lessons, the ? overlay and shareable links (good and bad parameters).
+// PNG), the ground shadow in flight and the camera presets, lessons, the ?
+// overlay and shareable links (good and bad parameters).
 // Prints one line per check and "N passed, M failed".
 
 import { chromium } from 'playwright-core';
@@ -916,6 +917,86 @@ async function main() {
       check('[teach 2] planned vs simulated: the controller’s forces at its support points carry the weight on the ground, drawn with the desired CoM',
         pl.n === 8 && Math.abs(pl.fz - pl.weight) < 0.1 * pl.weight && pl.zmax < 0.02 && pl.drawn.forces === pl.n && !!pl.drawn.com && pl.drawn.trail > 3 && Math.hypot(pl.com[0] - pl.s.com[0], pl.com[1] - pl.s.com[1]) < 0.05,
         `${pl.n} points, Σ f_z ${pl.fz.toFixed(0)} N (m g ${pl.weight.toFixed(0)} N), highest point ${(pl.zmax * 100).toFixed(1)} cm; desired CoM ${pl.com.map((x) => x.toFixed(3)).join(', ')}`);
+    }
+
+    // The ground shadow and the camera presets (feature 2): the shadow is on by
+    // default, one piece per geom and bone, and its toggle changes the drawing;
+    // at the apex of the jump's flight the simulator's sole points are above
+    // the terrain height the shadow lies at (the gap shows); keys 1–3 and the
+    // buttons set the side, front and follow views, framed to the robot.
+    if (caps.controller) {
+      await page.evaluate(() => window.ptsc.app.reset());
+      await sleep(1500);
+      const shadowNow = () => page.evaluate(() => {
+        const app = window.ptsc.app, r = app.renderer;
+        const expected = app.info.model.geoms.filter((g) => ['capsule', 'cylinder', 'sphere', 'box'].includes(g.shape)).length + r.bones.length;
+        return { on: document.getElementById('show-shadow').checked, n: r.shadowDrawn, gap: r.shadowGap, expected };
+      });
+      const sh0 = await shadowNow();
+      await page.uncheck('#show-shadow');
+      await sleep(200);
+      const sh1 = await shadowNow();
+      await page.check('#show-shadow');
+      await sleep(200);
+      const sh2 = await shadowNow();
+      check('[teach 2] the ground shadow is on by default (one piece per geom and bone), its toggle takes it off and back; standing, the soles touch it',
+        sh0.on && sh0.n === sh0.expected && sh0.n > 0 && !sh1.on && sh1.n === 0 && sh2.n === sh0.n && Math.abs(sh0.gap) < 0.01,
+        `${sh0.n} pieces of ${sh0.expected}, off ${sh1.n}, on again ${sh2.n}; lowest piece ${(sh0.gap * 1000).toFixed(1)} mm over its shadow`);
+
+      // The presets, by key (page keys: not while a checkbox has the focus) and by button.
+      await page.focus('#scene');
+      const camNow = () => page.evaluate(() => {
+        const c = window.ptsc.app.camera, com = window.ptsc.status().com;
+        return { yaw: c.yaw, pitch: c.pitch, follow: c.follow, box: document.getElementById('show-follow').checked, d: c.distance, vd: c.viewDistance, scale: c.scale, dxy: Math.hypot(c.target[0] - com[0], c.target[1] - com[1]), z: c.target[2] };
+      });
+      const { CAMERA_VIEWS, help } = await page.evaluate(async () => {
+        const { CAMERA_VIEWS } = await import('./js/camera.js');
+        return { CAMERA_VIEWS, help: [...document.querySelectorAll('#help-page-keys tr')].map((r) => r.textContent) };
+      });
+      // (The follow camera eases its target towards the CoM from the next frame on: its height within its band.)
+      const framed = (c, view, follow) => Math.abs(c.yaw - CAMERA_VIEWS[view].yaw) < 1e-9 && Math.abs(c.pitch - CAMERA_VIEWS[view].pitch) < 1e-9 && c.follow === follow && c.box === follow &&
+        Math.abs(c.d - c.vd) < 1e-9 && Math.abs(c.vd - 3 * c.scale) < 1e-9 && (follow ? c.z >= 0.4 * c.scale && c.z <= 1.4 * c.scale : Math.abs(c.z - 0.8 * c.scale) < 1e-9) && c.dxy < 0.05;
+      await page.keyboard.press('2');
+      const pFront = await camNow();
+      await page.click('#camera-follow');
+      const pFollow = await camNow();
+      await page.focus('#scene');
+      await page.keyboard.press('1');
+      const pSide = await camNow();
+      check('[teach 2] camera presets: 1 side (Fig. 6, 9), 2 front (fixed), 3 or the button the follow camera; each frames the robot; listed in the ? overlay',
+        framed(pSide, 'side', false) && framed(pFront, 'front', false) && framed(pFollow, 'three', true) && ['1', '2', '3'].every((k) => help.some((t) => t.startsWith(k) && /camera/.test(t))),
+        [['side', pSide], ['front', pFront], ['follow', pFollow]].map(([n, c]) => `${n}: yaw ${(c.yaw * 180 / Math.PI).toFixed(0)}°, pitch ${(c.pitch * 180 / Math.PI).toFixed(0)}°, ${c.d.toFixed(2)} m, follow ${c.follow}`).join('; '));
+
+      // The jump in the side view, slowed down, paused at the flight's apex (the CoM's vertical velocity turning negative).
+      await page.selectOption('#opt-speed', '0.1');
+      await page.evaluate(() => window.ptsc.app.trigger('jump'));
+      const apex = await waitFor(page, () => {
+        const s = window.ptsc.status();
+        if (s.fell) return { fell: true };
+        if (s.state !== 'Flight' || s.comVelocity[2] > 0) return null;
+        window.ptsc.app.setPaused(true);
+        return { fell: false, t: s.time, vz: s.comVelocity[2] };
+      }, null, { timeout: 60000, interval: 10 });
+      await sleep(250); // a frame drawn paused
+      const fl = await page.evaluate(() => {
+        const app = window.ptsc.app, r = app.renderer, lay = app.info.layout;
+        const f = Object.fromEntries(lay.contactFields.map((n, i) => [n, i]));
+        const c = window.ptsc.demo.contacts();
+        let lowest = Infinity, active = 0;
+        for (let o = 0; o < c.length; o += lay.contactStride) {
+          lowest = Math.min(lowest, c[o + f.z] - r.groundHeight(c[o + f.x], c[o + f.y]));
+          if (c[o + f.active] > 0.5) active++;
+        }
+        return { s: window.ptsc.status(), lowest, active, n: r.shadowDrawn, gap: r.shadowGap };
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'demo-shadow-flight.png') });
+      check('[teach 2] in the jump’s flight the feet are above their shadow: at the apex the sole points are > 1 cm over the ground the shadow lies on',
+        !!apex && !apex.fell && fl.s.state === 'Flight' && fl.active === 0 && fl.lowest > 0.01 && fl.gap > 0.01 && fl.n === sh0.n,
+        `apex t = ${apex?.t?.toFixed(3)} s (v_z ${apex?.vz?.toFixed(3)} m/s): lowest sole point ${(fl.lowest * 100).toFixed(1)} cm up, the lowest piece ${(fl.gap * 100).toFixed(1)} cm over its shadow, ${fl.active} contacts active; demo-shadow-flight.png`);
+      await page.selectOption('#opt-speed', '1');
+      await page.evaluate(() => window.ptsc.app.setPaused(false));
+      await waitFor(page, () => { const x = window.ptsc.status(); return x.fell || (x.state === 'Balance' && x.stateTime > 0.5); }, null, { timeout: 15000 });
+      await page.click('#camera-follow');
     }
 
     // Help: ? lists the keyboard shortcuts (the table the page dispatches) and the link to this view.

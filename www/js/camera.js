@@ -4,6 +4,17 @@
 // robot's left. The camera orbits a target point: `yaw` about z (0 = looking
 // along -x from the +x side), `pitch` above the horizon, `distance` in metres.
 
+/**
+ * Camera views: yaw about z (0: from the front, +x), pitch above the horizon.
+ * Set with `OrbitCamera.setView`, which also frames the robot (distance and
+ * target scaled to it); the page's presets (shortcuts.js) and lessons use them.
+ */
+export const CAMERA_VIEWS = {
+  side: { yaw: Math.PI / 2, pitch: 0.12, what: 'from the robot’s left: the sagittal plane of Figs. 6 and 9' },
+  front: { yaw: 0, pitch: 0.15, what: 'from the front' },
+  three: { yaw: (-62 * Math.PI) / 180, pitch: (14 * Math.PI) / 180, what: 'three-quarter view (the start)' },
+};
+
 export class OrbitCamera {
   constructor() {
     this.target = [0.1, 0, 0.8];
@@ -17,6 +28,7 @@ export class OrbitCamera {
     this.height = 1;
     // The robot's size relative to humanoid26's (`frameRobot`): distances, zoom and follow band scale with it.
     this.scale = 1;
+    this.viewDistance = this.distance;
     this.update();
   }
 
@@ -25,7 +37,25 @@ export class OrbitCamera {
     this.scale = scale;
     this.target = [0.1 * scale, 0, 0.8 * scale];
     this.distance = 3.0 * scale;
+    // The distance the views (`setView`) frame the robot at (a phone's tall view sets it further).
+    this.viewDistance = this.distance;
     this.update();
+  }
+
+  /**
+   * One of CAMERA_VIEWS, framed as `frameRobot` frames the robot (`viewDistance`
+   * and the target height scaled to it), aimed over `point` (the CoM) in x and y;
+   * without a point the target stays where it is in x and y.
+   */
+  setView(name, point) {
+    const v = CAMERA_VIEWS[name];
+    if (!v) return false;
+    this.yaw = v.yaw;
+    this.pitch = v.pitch;
+    this.distance = this.viewDistance;
+    this.target = [point ? point[0] : this.target[0], point ? point[1] : this.target[1], 0.8 * this.scale];
+    this.update();
+    return true;
   }
 
   resize(width, height) {

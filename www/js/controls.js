@@ -2,7 +2,7 @@
 // the buttons, the view toggles and the keyboard.
 
 import { $, guarded, showError } from './errors.js';
-import { PAGE_KEYS, VIEW_KEYS, dispatchKey } from './shortcuts.js';
+import { PAGE_KEYS, VIEW_KEYS, CAMERA_PRESETS, cameraPreset, dispatchKey } from './shortcuts.js';
 
 // Every control with a data-option attribute is bound to the Demo option of
 // that name (`DemoOptions` in pkg/ptsc.d.ts): a checkbox gives a boolean, a
@@ -63,7 +63,17 @@ export function bindControls(app) {
   toggle('show-support', 'support');
   toggle('show-com', 'com');
   toggle('show-cop', 'cop');
+  toggle('show-shadow', 'shadow');
   $('show-follow').addEventListener('change', (e) => (app.camera.follow = e.target.checked));
+  // The camera presets' buttons, from the table the keys 1–3 use.
+  Object.entries(CAMERA_PRESETS).forEach(([name, p], k) => {
+    const b = document.createElement('button');
+    b.id = `camera-${name}`;
+    b.textContent = name;
+    b.title = `${p.what} (key ${k + 1})`;
+    b.addEventListener('click', () => cameraPreset(app, name));
+    $('camera-presets').append(' ', b);
+  });
   $('solve-log').addEventListener('change', (e) => app.solvePlot.setLog(e.target.checked));
   // Keyboard: the camera keys on the focused 3D view, the page keys anywhere
   // but in a field (the table in shortcuts.js, which the help overlay lists).

@@ -2,24 +2,14 @@
 // (through the same path as a link: url.js), starts from a reset, starts its
 // behavior at 0.5 s of simulated time, slows down at the key moments and
 // pauses with a callout, step by step; Continue goes on. `?lesson=NAME` in a
-// link starts one. Camera presets (side, front) for the sagittal figures.
+// link starts one. Each sets a camera view (side for the sagittal figures).
 
 import { $, escapeHtml, everyFrame, guarded } from './errors.js';
 import { setLinkOption, setSpeed, LINK_BEHAVIOR_TIME } from './url.js';
 
-/** Camera presets: yaw about z (0: from the front, +x), pitch. */
-export const CAMERA_VIEWS = {
-  side: { yaw: Math.PI / 2, pitch: 0.12, what: 'from the robot’s left: the sagittal plane of Figs. 6 and 9' },
-  front: { yaw: 0, pitch: 0.15, what: 'from the front' },
-  three: { yaw: (-62 * Math.PI) / 180, pitch: (14 * Math.PI) / 180, what: 'three-quarter view (the start)' },
-};
-
+/** A lesson's camera view (camera.js: CAMERA_VIEWS), framed over the robot; the follow camera is left as it is. */
 export function setView(app, name) {
-  const v = CAMERA_VIEWS[name];
-  if (!v) return;
-  app.camera.yaw = v.yaw;
-  app.camera.pitch = v.pitch;
-  app.camera.update();
+  app.camera.setView(name, app.status?.com);
 }
 
 const state = (name) => (s) => s.state === name;
@@ -105,17 +95,11 @@ export class Lessons {
     panel.id = 'lessons';
     panel.innerHTML = `<summary>Lessons</summary><div class="lessons">
       <p class="hint">Guided runs tied to the paper: each sets the options, slows down at the key moments and pauses with a note.</p>
-      <ol>${LESSONS.map((l) => `<li><button data-lesson="${l.id}">${escapeHtml(l.title)}</button></li>`).join('')}</ol>
-      <div class="views">view: ${Object.entries(CAMERA_VIEWS).map(([k, v]) => `<button data-view="${k}" title="${escapeHtml(v.what)}">${k}</button>`).join(' ')}</div></div>`;
+      <ol>${LESSONS.map((l) => `<li><button data-lesson="${l.id}">${escapeHtml(l.title)}</button></li>`).join('')}</ol></div>`;
     document.querySelector('.sidebar .panel').after(panel);
     panel.addEventListener('click', (e) => {
       const b = e.target.closest('button');
       if (b?.dataset.lesson) this.start(b.dataset.lesson);
-      if (b?.dataset.view) {
-        app.camera.follow = false;
-        $('show-follow').checked = false;
-        setView(app, b.dataset.view);
-      }
     });
     const card = document.createElement('div');
     card.id = 'lesson-card';

@@ -195,6 +195,8 @@ class App {
       this.camera.distance = Math.max(this.camera.distance, 4.4 * this.camera.scale);
       this.camera.update();
     }
+    // The distance the camera presets frame the robot from: further while the view is tall.
+    if (width > 0) this.camera.viewDistance = (width / height < 0.9 ? 4.4 : 3.0) * this.camera.scale;
   }
 
   // --- controls ------------------------------------------------------------

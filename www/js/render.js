@@ -5,8 +5,9 @@
 // the simulator and controller are doing (contact forces, friction cones,
 // CoM and its ground projection, support polygon, centre of pressure).
 //
-// Everything is depth-sorted back to front (painter's algorithm); overlays are
-// drawn last, on top, because they are annotations.
+// The terrain is depth-sorted back to front (painter's algorithm) and drawn
+// first, then the robot's ground shadow over it, then the robot, depth-sorted;
+// overlays are drawn last, on top, because they are annotations.
 
 const LIGHT = normalize([-0.35, -0.55, 0.76]);
 // Sizes for humanoid26; `setRobotSize` scales them to the robot shown.
@@ -18,6 +19,12 @@ const BONE_RADIUS = 0.025; // metres, the skeleton's bones
 // 1.43 m of its 1.75 m), and its mass: the scale is exactly 1 for it.
 export const REFERENCE = { height: 1.4315, mass: 75 };
 const GRID_EXTENT = 7; // metres around the camera target
+// The ground shadow: points of the disc a round footprint is drawn with, and
+// its penumbra (the faint widened pass), metres at humanoid26's size plus a
+// share of the piece's height over the ground (higher: softer, as under a sun).
+const SHADOW_DISC = 12;
+const SHADOW_SOFT = 0.012;
+const SHADOW_SOFT_PER_HEIGHT = 0.05;
 const TMP = [0, 0, 0];
 
 function normalize(v) {
@@ -52,6 +59,24 @@ function clipNear(points, near) {
   return out;
 }
 
+/** Convex hull of 2D points [x, y] (Andrew's monotone chain), counter-clockwise. */
+function convexHull(points) {
+  const p = points.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  if (p.length < 3) return p;
+  const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  const lower = [], upper = [];
+  for (const q of p) {
+    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop();
+    lower.push(q);
+  }
+  for (let i = p.length - 1; i >= 0; i--) {
+    const q = p[i];
+    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop();
+    upper.push(q);
+  }
+  return lower.slice(0, -1).concat(upper.slice(0, -1));
+}
+
 export class Renderer {
   /**
    * @param {HTMLCanvasElement} canvas
@@ -62,7 +87,11 @@ export class Renderer {
     this.ctx = canvas.getContext('2d');
     this.info = info;
     this.dpr = 1;
-    this.show = { cones: true, forces: true, support: true, com: true, cop: true };
+    this.show = { cones: true, forces: true, support: true, com: true, cop: true, shadow: true };
+    // The last frame's ground shadow, for the tests: pieces drawn (0 when hidden)
+    // and the smallest height of a piece's lowest point over the ground under it (m).
+    this.shadowDrawn = 0;
+    this.shadowGap = NaN;
     // The friction the cones are drawn with: the controller's μ (not the
     // simulator's), and in QP mode its N-sided pyramid (0: the cone).
     this.coneMu = 0.6;
@@ -189,8 +218,15 @@ export class Renderer {
     ctx.fillRect(0, 0, w, h);
 
     this.drawFloor(cam);
+    // The terrain first (its bumps are a few centimetres: the robot is in front
+    // of them), so that the shadow can lie on it and the robot over both.
+    const ground = [];
+    this.collectTerrain(cam, ground);
+    ground.sort((a, b) => b.depth - a.depth);
+    for (const p of ground) p.draw(ctx);
+    if (this.show.shadow) this.drawShadow(cam, f.geomPoses, f.bodyPoses);
+    else this.shadowDrawn = 0;
     const prims = [];
-    this.collectTerrain(cam, prims);
     this.collectGeoms(cam, f.geomPoses, prims);
     this.collectBones(cam, f.bodyPoses, prims);
     prims.sort((a, b) => b.depth - a.depth);
@@ -293,6 +329,138 @@ export class Renderer {
         },
       });
     }
+  }
+
+  // --- the ground shadow ----------------------------------------------------
+
+  /** The terrain's height at (x, y): bilinear on the sampled grid, 0 off it (flat ground). */
+  groundHeight(x, y) {
+    const t = this.terrain;
+    if (!t) return 0;
+    const u = (x - t.x0) / t.dx, v = (y - t.y0) / t.dx;
+    if (!(u >= 0 && v >= 0 && u <= t.nx - 1 && v <= t.ny - 1)) return 0;
+    const i = Math.min(t.nx - 2, Math.floor(u)), j = Math.min(t.ny - 2, Math.floor(v));
+    const a = u - i, b = v - j, h = t.heights, n = t.nx;
+    const z0 = h[j * n + i] * (1 - a) + h[j * n + i + 1] * a;
+    const z1 = h[(j + 1) * n + i] * (1 - a) + h[(j + 1) * n + i + 1] * a;
+    return z0 * (1 - b) + z1 * b;
+  }
+
+  /**
+   * Each piece's footprint straight down (a light from above): the xy points
+   * whose hull, widened by `r`, is its shadow — a capsule's (or bone's) two
+   * ends, a sphere's centre, a box's eight corners — and its lowest point.
+   */
+  shadowFootprints(geomPoses, bodyPoses) {
+    const out = [];
+    const lowest = (pts, zs, r) => {
+      let k = 0;
+      for (let i = 1; i < zs.length; i++) if (zs[i] < zs[k]) k = i;
+      return { x: pts[2 * k], y: pts[2 * k + 1], z: zs[k] - r };
+    };
+    if (geomPoses) {
+      for (let g = 0; g < this.geoms.length; g++) {
+        const geom = this.geoms[g];
+        const o = g * 12;
+        const R = geomPoses.subarray(o, o + 9);
+        const px = geomPoses[o + 9], py = geomPoses[o + 10], pz = geomPoses[o + 11];
+        if (geom.shape === 'capsule' || geom.shape === 'cylinder') {
+          const [r, hl] = geom.size;
+          const pts = [px - R[6] * hl, py - R[7] * hl, px + R[6] * hl, py + R[7] * hl];
+          out.push({ pts, r, low: lowest(pts, [pz - R[8] * hl, pz + R[8] * hl], r) });
+        } else if (geom.shape === 'sphere') {
+          const pts = [px, py];
+          out.push({ pts, r: geom.size[0], low: lowest(pts, [pz], geom.size[0]) });
+        } else if (geom.shape === 'box') {
+          const [hx, hy, hz] = geom.size;
+          const pts = [], zs = [];
+          for (const sx of [-1, 1]) for (const sy of [-1, 1]) for (const sz of [-1, 1]) {
+            pts.push(px + sx * hx * R[0] + sy * hy * R[3] + sz * hz * R[6], py + sx * hx * R[1] + sy * hy * R[4] + sz * hz * R[7]);
+            zs.push(pz + sx * hx * R[2] + sy * hy * R[5] + sz * hz * R[8]);
+          }
+          out.push({ pts, r: 0, low: lowest(pts, zs, 0) });
+        }
+      }
+    }
+    if (bodyPoses) {
+      for (const { body, parent } of this.bones) {
+        const a = 12 * parent + 9, b = 12 * body + 9;
+        const pts = [bodyPoses[a], bodyPoses[a + 1], bodyPoses[b], bodyPoses[b + 1]];
+        out.push({ pts, r: this.boneRadius, low: lowest(pts, [bodyPoses[a + 2], bodyPoses[b + 2]], this.boneRadius) });
+      }
+    }
+    return out;
+  }
+
+  /**
+   * The ground shadow: every piece's footprint laid on the terrain under it,
+   * filled as one path (overlapping pieces do not darken), twice: widened and
+   * faint (the penumbra, wider the higher the piece), then at its size. Two
+   * fills of a few dozen small polygons a frame, no per-pixel work.
+   */
+  drawShadow(cam, geomPoses, bodyPoses) {
+    const ctx = this.ctx;
+    const pieces = this.shadowFootprints(geomPoses, bodyPoses);
+    let gap = Infinity;
+    const outlines = [];
+    for (const p of pieces) {
+      const above = p.low.z - this.groundHeight(p.low.x, p.low.y);
+      gap = Math.min(gap, above);
+      const soft = this.scale * SHADOW_SOFT + SHADOW_SOFT_PER_HEIGHT * Math.max(0, above);
+      const xy = [];
+      for (let k = 0; k < p.pts.length; k += 2) xy.push([p.pts[k], p.pts[k + 1]]);
+      const hull = convexHull(xy);
+      outlines.push([this.shadowOutline(cam, hull, p.r + soft), this.shadowOutline(cam, hull, p.r)]);
+    }
+    let drawn = 0;
+    for (const [pass, fill] of [[0, 'rgba(6,9,14,0.22)'], [1, 'rgba(6,9,14,0.42)']]) {
+      ctx.beginPath();
+      for (const o of outlines) {
+        const s = o[pass];
+        if (!s) continue;
+        s.forEach((q, i) => (i ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1])));
+        ctx.closePath();
+        if (pass === 1) drawn++;
+      }
+      ctx.fillStyle = fill;
+      ctx.fill();
+    }
+    this.shadowDrawn = drawn;
+    this.shadowGap = pieces.length ? gap : NaN;
+  }
+
+  /**
+   * Screen outline of the convex polygon `hull` (xy, counter-clockwise; one or
+   * two points too) widened by `r` — an arc around each corner between its
+   * edges' outward normals — laid on the terrain (2 mm above it); null if
+   * clipped away.
+   */
+  shadowOutline(cam, hull, r) {
+    const n = hull.length;
+    const world = [];
+    const step = (2 * Math.PI) / SHADOW_DISC;
+    for (let i = 0; i < n; i++) {
+      const p = hull[i], prev = hull[(i + n - 1) % n], next = hull[(i + 1) % n];
+      if (r <= 0) {
+        world.push([p[0], p[1], this.groundHeight(p[0], p[1]) + 0.002]);
+        continue;
+      }
+      // Outward normals of the edge into this corner and the edge out of it (a lone point: all round).
+      const a0 = n === 1 ? 0 : Math.atan2(-(p[0] - prev[0]), p[1] - prev[1]);
+      let a1 = n === 1 ? 2 * Math.PI : Math.atan2(-(next[0] - p[0]), next[1] - p[1]);
+      while (a1 < a0) a1 += 2 * Math.PI;
+      if (n === 2 && a1 - a0 < 1e-9) a1 += Math.PI; // two points: a half circle at each end
+      const k = Math.max(1, Math.ceil((a1 - a0) / step));
+      for (let j = 0; j <= k; j++) {
+        if (n === 1 && j === k) break;
+        const t = a0 + ((a1 - a0) * j) / k;
+        const x = p[0] + r * Math.cos(t), y = p[1] + r * Math.sin(t);
+        world.push([x, y, this.groundHeight(x, y) + 0.002]);
+      }
+    }
+    if (world.length < 3) return null;
+    const sp = this.screenPolygon(cam, world);
+    return sp ? sp.screen : null;
   }
 
   // --- the humanoid ---------------------------------------------------------

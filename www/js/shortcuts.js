@@ -3,11 +3,33 @@
 // field or a menu; `view` keys when the 3D view has the focus.
 
 import { $ } from './errors.js';
+import { CAMERA_VIEWS } from './camera.js';
 
 const followToggle = (app) => {
   app.camera.follow = !app.camera.follow;
   $('show-follow').checked = app.camera.follow;
 };
+
+/**
+ * Camera presets (keys 1–3 and the camera buttons): side and front are fixed
+ * views (the follow camera off, so that a jump is seen travelling, as in the
+ * paper's figures), follow is the follow camera from the three-quarter start
+ * view. Each frames the robot over its CoM (the distance scaled to the robot).
+ */
+export const CAMERA_PRESETS = {
+  side: { view: 'side', follow: false, what: `side view, ${CAMERA_VIEWS.side.what} (fixed)` },
+  front: { view: 'front', follow: false, what: 'front view (fixed)' },
+  follow: { view: 'three', follow: true, what: 'follow camera, three-quarter view (the start)' },
+};
+
+export function cameraPreset(app, name) {
+  const p = CAMERA_PRESETS[name];
+  if (!p) return false;
+  app.camera.follow = p.follow;
+  $('show-follow').checked = p.follow;
+  app.camera.setView(p.view, app.status?.com);
+  return true;
+}
 
 // A view key that pans turns the follow camera off (it would pull the view back).
 const pan = (dx, dy) => (app) => {
@@ -25,6 +47,8 @@ export const PAGE_KEYS = [
   { label: 'J', match: (e) => e.key.toLowerCase() === 'j', what: 'Jump (Fig. 8)', run: (app) => app.trigger('jump') },
   { label: 'P', match: (e) => e.key.toLowerCase() === 'p', what: 'push the torso forward (0.1 s, the force in the N field)', run: (app) => app.pushTorso() },
   { label: 'F', match: (e) => e.key.toLowerCase() === 'f', what: 'follow camera on / off', run: followToggle },
+  // 1, 2, 3: the camera presets, in their table's order.
+  ...Object.entries(CAMERA_PRESETS).map(([name, p], k) => ({ label: String(k + 1), match: (e) => e.key === String(k + 1), what: `camera: ${p.what}`, run: (app) => cameraPreset(app, name) })),
   { label: 'I', match: (e) => e.key.toLowerCase() === 'i', what: 'inspect this step (pauses; the drawer with every priority level)', run: (app) => app.inspector?.toggle() },
   { label: '?', match: (e) => e.key === '?', what: 'this help', run: (app) => app.help?.toggle() },
   { label: 'Esc', match: (e) => e.key === 'Escape', what: 'close the help or the inspector', run: (app) => (app.help?.close() || app.inspector?.close()) },
