@@ -781,6 +781,20 @@ async function main() {
       const e3 = await page.evaluate(() => ({ o: window.ptsc.demo.options(), ex: document.getElementById('ex-edits') }));
       check('[teach 5] Restore puts every live edit back', e3.o.comGain === 1 && Object.keys(e3.o.stackLevels).length === 0 && Object.keys(e3.o.taskWeights).length === 0,
         JSON.stringify({ comGain: e3.o.comGain, stackLevels: e3.o.stackLevels }));
+      // The kick's text names the γ in force: the library's default, then a live edit.
+      const g = await page.evaluate(async () => {
+        const { explainState } = await import('./js/explain.js');
+        const app = window.ptsc.app;
+        const before = explainState('Kick', { gamma: app.options.gamma });
+        app.demo.setOption('gamma', 1.25);
+        app.onOptionChanged('gamma');
+        const after = explainState('Kick', { gamma: app.options.gamma });
+        app.demo.setOption('gamma', app.demo.options().gamma === 1.25 ? app.live.defaults.gamma : app.demo.options().gamma);
+        app.onOptionChanged('gamma');
+        return { before, after, restored: app.demo.options().gamma, dflt: app.live.defaults.gamma };
+      });
+      check('[teach 5] the explainer\'s γ follows a live edit of gamma', g.before.includes(`γ = ${g.dflt},`) && g.after.includes('γ = 1.25,') && g.restored === g.dflt,
+        `${g.before.match(/γ = [^,]*/)} → ${g.after.match(/γ = [^,]*/)}, restored ${g.restored}`);
 
       // Equations: the ones the explainer names for the state, rendered by the
       // vendored KaTeX, the state's terms highlighted (the kick's γ in eq. 27).

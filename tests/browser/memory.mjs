@@ -2,8 +2,10 @@
 // Memory-growth run of the demo page in headless Chromium (not part of
 // `make test`: it takes 10 minutes). Serves www/ itself (build it first with
 // scripts/build-wasm.sh), lets the page run in real time and, the whole time,
-// kicks, jumps, pushes (the Push button and mouse drags on the chest) and
-// resets (whenever the robot has fallen, and every tenth action anyway).
+// kicks, jumps, pushes (the Push button and mouse drags on the chest), the
+// teaching tools (a lesson started, in turn each of them, its pauses
+// continued; the plots scrubbed back while paused) and resets (whenever the
+// robot has fallen, and every tenth action anyway).
 // Every --sample seconds it forces a full GC through CDP
 // (HeapProfiler.collectGarbage) and records the wasm module's memory
 // (memory.buffer.byteLength), the JS heap in use (Performance.getMetrics
@@ -12,11 +14,15 @@
 //   node tests/browser/memory.mjs                     # 10 minutes (make bench-memory)
 //   node tests/browser/memory.mjs --duration 30       # smoke run (under 2 min without --warmup:
 //                                                     # wasm growth reported, not judged)
-//   options: --duration S (600) --sample S (10) --warmup S (60) --action S (3)
+//   options: --duration S (600) --sample S (10) --warmup S (120) --action S (3)
 //            --control-hz HZ (the page's default, 200) --formulation conic|qp
 //            --json FILE (write the samples)
 //
-// Verdict (after the warm-up, default the first minute):
+// Verdict (after the warm-up, default the first two minutes: 40 actions, so
+// that every kind of action and every lesson has run once — the controller
+// builds its cached structures the first time it meets a stack and support,
+// e.g. the QP on the dense solver in the conic-vs-QP lesson, and wasm memory
+// never shrinks, so a first use may grow it once):
 //   wasm memory: no growth at all: every sample equals the first one after the warm-up.
 //   JS heap:     no upward trend: the least-squares line through the samples after
 //                the warm-up rises by less than max(256 KiB, 2 % of their mean)
@@ -30,7 +36,7 @@ import path from 'node:path';
 import { openPage, heapAfterGc, sleep, slope } from './harness.mjs';
 
 function parseArgs(argv) {
-  const o = { duration: 600, sample: 10, warmup: 60, action: 3, controlHz: null, formulation: null, json: null, verbose: false };
+  const o = { duration: 600, sample: 10, warmup: 120, action: 3, controlHz: null, formulation: null, json: null, verbose: false };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     const num = () => {
@@ -65,12 +71,35 @@ const fmtBytes = (b) => (Math.abs(b) >= MiB ? `${(b / MiB).toFixed(2)} MiB` : `$
 
 /** One action on the page. Returns a short label for the log. */
 async function act(page, k) {
+  // A lesson waiting at one of its pauses: Continue, as a student would.
+  if (await page.evaluate(() => !!window.ptsc.lesson?.waiting && !window.ptsc.lesson?.done)) {
+    await page.click('#lesson-continue');
+    return 'continue (a lesson)';
+  }
   const s = await page.evaluate(() => window.ptsc.status());
   if (s.fell || k % 10 === 9) {
     await page.click('#btn-reset');
     return s.fell ? 'reset (fallen)' : 'reset';
   }
-  const kind = ['kick', 'push', 'jump', 'drag'][k % 4];
+  const kind = ['kick', 'push', 'jump', 'drag', 'lesson', 'scrub'][k % 6];
+  if (kind === 'lesson') {
+    const id = await page.evaluate((n) => {
+      const ids = [...document.querySelectorAll('[data-lesson]')].map((b) => b.dataset.lesson);
+      const id = ids[n % ids.length];
+      return window.ptsc.app.lessons.start(id) ? id : null;
+    }, Math.floor(k / 6));
+    return id ? `lesson ${id}` : 'lesson (none started)';
+  }
+  if (kind === 'scrub') {
+    // Pause, drag the scrub back over the last seconds (the 3D view follows), resume.
+    await page.evaluate(() => window.ptsc.app.setPaused(true));
+    for (const back of [2.5, 1.5, 0.5]) {
+      await page.evaluate((b) => window.ptsc.app.plotTools.scrubTo(window.ptsc.app.status.time - b), back);
+      await sleep(150);
+    }
+    await page.evaluate(() => window.ptsc.app.setPaused(false));
+    return 'scrub';
+  }
   const busy = s.state.toLowerCase() !== 'balance';
   if ((kind === 'kick' || kind === 'jump') && !busy) {
     await page.click(`#btn-${kind}`);
@@ -175,7 +204,7 @@ async function main() {
     console.log(`wasm memory: ${fmtBytes(samples[0].wasmBytes)} at start, ${fmtBytes(w0)} at ${after[0]?.wall.toFixed(0)} s, max ${fmtBytes(wmax)} after, ${fmtBytes(samples.at(-1).wasmBytes)} at the end`);
     const checks = [
       o.smoke
-        ? { ok: true, line: `info - smoke run: wasm memory growth after ${o.warmup} s not judged (${wmax - w0} bytes over ${after.length} samples; it settles in the first ~30 s)` }
+        ? { ok: true, line: `info - smoke run: wasm memory growth after ${o.warmup} s not judged (${wmax - w0} bytes over ${after.length} samples; it grows at the first use of each feature, in the first two minutes)` }
         : { ok: wasmOk, line: `${wasmOk ? 'ok  ' : 'FAIL'} - wasm memory does not grow after ${o.warmup} s (growth ${wmax - w0} bytes over ${after.length} samples)` },
       trendCheck('JS heap used (after GC)', ts, after.map((s) => s.jsHeapUsed), 256 * KiB, 0.02, fmtBytes),
       trendCheck('DOM nodes (after GC)', ts, after.map((s) => s.nodes), 50, 0.02, (x) => x.toFixed(0)),

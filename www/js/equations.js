@@ -142,7 +142,8 @@ export class EquationsPanel {
     const s = this.app.status;
     const name = s ? (s.fell ? 'fallen' : s.state) : 'balance';
     const armsLocked = !!this.app.options?.armsLocked;
-    return { key: `${name}|${armsLocked}`, state: name.toLowerCase(), text: explainState(name, { armsLocked }) };
+    const gamma = this.app.options?.gamma;
+    return { key: `${name}|${armsLocked}|${gamma}`, state: name.toLowerCase(), text: explainState(name, { armsLocked, gamma }) };
   }
 
   async update(force) {

@@ -22,7 +22,7 @@ const TEXT = {
     'may push now, so the support set shrinks and the CoM must stay over one foot.',
   kick:
     'Kick, step 3: the foot swings on an arc about the initial hip position, driven by splines of the leg angle θ_d. The desired angular momentum of eq. (27) is ' +
-    'k_G,d = [0, γ I_yy,0 θ̇_d, 0] with γ = 0.8, so the whole body rotates with the leg; the arms swing without being told to, as in Fig. 6.',
+    'k_G,d = [0, γ I_yy,0 θ̇_d, 0]{gamma}, so the whole body rotates with the leg; the arms swing without being told to, as in Fig. 6.',
   retract:
     'Kick, step 4: the foot returns along a spline to its place beside the stance foot, under eqs. (24)–(25), before both feet carry the body again.',
   return:
@@ -48,14 +48,19 @@ const TEXT = {
     'The page then switches the controller off (a passive robot), so that it does not flail on the ground. Press Reset to stand it up again.',
 };
 
-// `armsLocked`: the states that read differently with the arms pinned (Fig. 9).
-export function explainState(name, { armsLocked = false } = {}) {
+// `armsLocked`: the states that read differently with the arms pinned (Fig. 9);
+// `gamma`: the kick's γ in force (the `gamma` option: the setting or a live edit).
+export function explainState(name, { armsLocked = false, gamma = null } = {}) {
   if (!name) return '';
   const key = name.toLowerCase();
-  if (armsLocked && TEXT[`${key}_locked`]) return TEXT[`${key}_locked`];
-  if (TEXT[key]) return TEXT[key];
-  for (const k of Object.keys(TEXT)) if (key.includes(k)) return TEXT[k];
-  return `State “${name}”.`;
+  let text = `State “${name}”.`;
+  if (armsLocked && TEXT[`${key}_locked`]) text = TEXT[`${key}_locked`];
+  else if (TEXT[key]) text = TEXT[key];
+  else {
+    const k = Object.keys(TEXT).find((k) => key.includes(k));
+    if (k) text = TEXT[k];
+  }
+  return text.replace('{gamma}', Number.isFinite(gamma) ? ` with γ = ${gamma}` : '');
 }
 
 /** Why the robot fell, in a sentence for the page, from what the page knows of the run. */

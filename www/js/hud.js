@@ -65,7 +65,7 @@ export function updateHud(app, now, s) {
 export function updateExplainer(app, s, contacts) {
   $('ex-state').textContent = s.state;
   $('ex-state-time').textContent = `${s.stateTime.toFixed(2)} s`;
-  let text = explainState(s.fell ? 'fallen' : s.state, { armsLocked: app.options?.armsLocked ?? $('opt-arms-locked').checked });
+  let text = explainState(s.fell ? 'fallen' : s.state, { armsLocked: app.options?.armsLocked ?? $('opt-arms-locked').checked, gamma: app.options?.gamma });
   if (s.fell && app.fellWhy) text = `${app.fellWhy} ${text}`;
   // (After a fall the page switched the controller off itself: the library's "the controller is off" sentence would only repeat it.)
   if (s.message && !(app.fallHandled && !s.controller)) text = `${text} ${s.message}`;
