@@ -17,7 +17,7 @@ pub mod measure;
 use measure::{check_balance_with_fall, BalanceCriteria};
 use crate::behavior::{Behavior, State};
 use crate::dynamics::{ccrba, center_of_mass, forward_kinematics};
-use crate::error::Error;
+use crate::error::{Error, SimError};
 use crate::model::Data;
 use crate::world::{TelemetryRow, World, WorldSettings, TELEMETRY_STRIDE};
 
@@ -437,6 +437,18 @@ pub fn push_run(sweep: &PushSweepSettings, direction: [f64; 3], impulse: f64) ->
     Ok(run(&s)?.0)
 }
 
+/// One run of a sweep: (success, fell). A run whose simulation blew up (a
+/// push big enough to throw the robot, e.g. a light unactuated finger past the
+/// simulator's `max_speed`) is a failure that fell, not the end of the sweep;
+/// any other error (bad settings) still ends it.
+fn push_outcome(sweep: &PushSweepSettings, direction: [f64; 3], impulse: f64) -> Result<(bool, bool), Error> {
+    match push_run(sweep, direction, impulse) {
+        Ok(r) => Ok((r.success, r.fell)),
+        Err(Error::Sim(SimError::BlewUp { .. })) => Ok((false, true)),
+        Err(e) => Err(e),
+    }
+}
+
 /// Bisection for the largest impulse (N·s) along `direction` after which the
 /// robot, balancing, does not fall (no extra contact point touches) and ends
 /// balanced (judged from the simulator, see [`run`]). Assumes a bigger push
@@ -444,22 +456,22 @@ pub fn push_run(sweep: &PushSweepSettings, direction: [f64; 3], impulse: f64) ->
 pub fn push_sweep(sweep: &PushSweepSettings, direction: [f64; 3]) -> Result<PushSweep, Error> {
     let (mut lo, mut hi) = (sweep.min_ns, sweep.max_ns);
     let mut out = PushSweep { direction, ..PushSweep::default() };
-    let top = push_run(sweep, direction, hi)?;
+    let (top_success, top_fell) = push_outcome(sweep, direction, hi)?;
     out.runs += 1;
-    if top.success {
+    if top_success {
         out.recovered_ns = hi;
         out.failed_ns = f64::INFINITY;
         return Ok(out);
     }
-    out.failures_fell.push(top.fell);
+    out.failures_fell.push(top_fell);
     for _ in 0..sweep.steps {
         let mid = 0.5 * (lo + hi);
-        let r = push_run(sweep, direction, mid)?;
+        let (success, fell) = push_outcome(sweep, direction, mid)?;
         out.runs += 1;
-        if r.success {
+        if success {
             lo = mid;
         } else {
-            out.failures_fell.push(r.fell);
+            out.failures_fell.push(fell);
             hi = mid;
         }
     }
