@@ -339,6 +339,26 @@ fn demo_refuses_wrong_types_and_keeps_working() {
     let opts = js_sys::Object::new();
     js_sys::Reflect::set(&opts, &"mjcf".into(), &xml.into()).unwrap();
     let _ = Demo::new(opts.into());
+    // `files`: an object of file texts, and only with `mjcf`; then an include is followed in memory.
+    let with = |mjcf: Option<&str>, files: JsValue| {
+        let opts = js_sys::Object::new();
+        if let Some(m) = mjcf {
+            js_sys::Reflect::set(&opts, &"mjcf".into(), &m.into()).unwrap();
+        }
+        js_sys::Reflect::set(&opts, &"files".into(), &files).unwrap();
+        Demo::new(opts.into())
+    };
+    let include = r#"<mujoco><include file="robot/h26.xml"/></mujoco>"#;
+    let files = js_sys::Object::new();
+    js_sys::Reflect::set(&files, &"robot/h26.xml".into(), &ptsc::HUMANOID26_MJCF.into()).unwrap();
+    assert!(with(Some(include), files.clone().into()).is_ok(), "an include given in 'files' loads");
+    assert!(with(None, files.into()).is_err(), "'files' without 'mjcf'");
+    assert!(with(Some(include), js_sys::Object::new().into()).is_err(), "an include missing from 'files'");
+    assert!(with(Some(include), JsValue::from("h26.xml")).is_err(), "'files' must be an object");
+    let numbers = js_sys::Object::new();
+    js_sys::Reflect::set(&numbers, &"robot/h26.xml".into(), &JsValue::from(5)).unwrap();
+    assert!(with(Some(include), numbers.into()).is_err(), "a file's text must be a string");
+    assert!(demo.set_option("files".into(), js_sys::Object::new().into()).is_err(), "files are for the constructor");
     // After all of it, the same demo and the module still work.
     assert_eq!(demo.step(JsValue::from(200)).expect("step after rejected calls"), 200);
     assert!(Demo::new(JsValue::UNDEFINED).is_ok(), "a new Demo in the same module");

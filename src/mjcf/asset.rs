@@ -7,6 +7,7 @@
 //! `mesh.rs`), once per mesh; a missing or unreadable file is an error only then.
 
 use super::attrs::{parse_numbers, Elem};
+use super::files::ModelFiles;
 use super::mesh::{self, MeshInertia, MeshMass, TriangleMesh};
 use super::schema::element_name;
 use super::source::Source;
@@ -30,7 +31,9 @@ pub(super) struct Mesh {
     inertia: MeshInertia,
 }
 
-pub(super) struct Assets {
+pub(super) struct Assets<'f> {
+    /// Where mesh files are read from.
+    files: &'f dyn ModelFiles,
     meshes: HashMap<String, Mesh>,
     /// Where mesh files are: the model's directory joined with `meshdir` (or `assetdir`).
     mesh_dir: PathBuf,
@@ -41,9 +44,10 @@ pub(super) struct Assets {
     masses: RefCell<HashMap<String, Result<MeshMass, String>>>,
 }
 
-impl Assets {
-    pub fn new(model_dir: &Path, meshdir: Option<&str>, mesh_defaults: bool) -> Self {
+impl<'f> Assets<'f> {
+    pub fn new(files: &'f dyn ModelFiles, model_dir: &Path, meshdir: Option<&str>, mesh_defaults: bool) -> Self {
         Assets {
+            files,
             meshes: HashMap::new(),
             mesh_dir: model_dir.join(meshdir.unwrap_or("")),
             mesh_defaults,
@@ -70,7 +74,7 @@ impl Assets {
                 .into());
         }
         let mut triangles = match (&mesh.file, &mesh.lists) {
-            (Some(file), _) => mesh::read_file(&self.mesh_path(file))?,
+            (Some(file), _) => mesh::read_file(self.files, &self.mesh_path(file))?,
             (None, Some((vertex, face))) => {
                 let v = parse_numbers(vertex).map_err(|e| format!("vertex: {e}"))?;
                 let f = parse_numbers(face).map_err(|e| format!("face: {e}"))?;

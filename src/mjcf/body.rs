@@ -102,7 +102,7 @@ struct Walk<'s, 'a, 'input> {
     src: &'s Source<'a, 'input>,
     defaults: &'s Defaults<'a>,
     compiler: &'s Compiler,
-    assets: &'s Assets,
+    assets: &'s Assets<'s>,
     names: Names<'a>,
     /// Mesh geoms seen (not kept in the model).
     mesh_geoms: usize,

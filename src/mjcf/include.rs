@@ -9,6 +9,7 @@
 //! regular file of at most [`MAX_FILE_BYTES`], and at most [`MAX_TOTAL_BYTES`]
 //! of text in all (so that including one file many times cannot blow up).
 
+use super::files::{ModelFiles, ReadFailure};
 use super::source::{FileText, Segment};
 use crate::error::{clip, clip_long_runs, ModelError};
 use std::path::{Path, PathBuf};
@@ -33,13 +34,13 @@ pub(super) fn has_include(xml: &str) -> bool {
 }
 
 /// Expands every `<include>` of `xml` (the text of `file_name`, whose includes
-/// are looked up relative to `dir`). Problems are returned all together.
-pub(super) fn expand(xml: &str, file_name: &str, dir: &Path) -> Result<Expanded, ModelError> {
+/// are looked up relative to `dir` in `source`). Problems are returned all together.
+pub(super) fn expand(xml: &str, file_name: &str, dir: &Path, source: &dyn ModelFiles) -> Result<Expanded, ModelError> {
     let mut ex = Expanded { text: String::with_capacity(xml.len()), files: Vec::new(), segments: Vec::new() };
     let mut errors = Vec::new();
-    let mut chain = vec![canonical(&dir.join(file_name_only(file_name)))];
+    let mut chain = vec![source.identity(&dir.join(file_name_only(file_name)))];
     ex.files.push(FileText { name: file_name.to_string(), text: xml.to_string() });
-    splice(&mut ex, 0, None, dir, &mut chain, &mut errors);
+    splice(&mut ex, 0, None, dir, source, &mut chain, &mut errors);
     match errors.len() {
         0 => Ok(ex),
         1 => Err(errors.remove(0)),
@@ -49,10 +50,6 @@ pub(super) fn expand(xml: &str, file_name: &str, dir: &Path) -> Result<Expanded,
 
 fn file_name_only(name: &str) -> &str {
     Path::new(name).file_name().and_then(|n| n.to_str()).unwrap_or(name)
-}
-
-fn canonical(p: &Path) -> PathBuf {
-    p.canonicalize().unwrap_or_else(|_| p.to_path_buf())
 }
 
 /// A 1-based line of `pos` in `text`.
@@ -68,6 +65,7 @@ fn splice(
     index: usize,
     inner: Option<()>,
     dir: &Path,
+    source: &dyn ModelFiles,
     chain: &mut Vec<PathBuf>,
     errors: &mut Vec<ModelError>,
 ) {
@@ -127,13 +125,13 @@ fn splice(
             continue;
         }
         let path = dir.join(file);
-        let key = canonical(&path);
+        let key = source.identity(&path);
         if chain.contains(&key) {
             let names: Vec<String> = chain.iter().chain(std::iter::once(&key)).map(|p| p.display().to_string()).collect();
             errors.push(at(format!("include cycle: {}", clip_long_runs(&names.join(" -> ")))));
             continue;
         }
-        let included = match read_limited(&path) {
+        let included = match read_limited(source, &path) {
             Ok(t) => t,
             Err(why) => {
                 errors.push(at(format!("cannot include '{}': {why}", clip(&path.display().to_string()))));
@@ -148,7 +146,7 @@ fn splice(
         let child = ex.files.len() - 1;
         let child_dir = path.parent().map(Path::to_path_buf).unwrap_or_else(|| dir.to_path_buf());
         chain.push(key);
-        splice(ex, child, Some(()), &child_dir, chain, errors);
+        splice(ex, child, Some(()), &child_dir, source, chain, errors);
         chain.pop();
     }
     push_segment(ex, index, &text, cursor, end);
@@ -188,21 +186,10 @@ fn inner_range(text: &str, range: std::ops::Range<usize>) -> (usize, usize) {
 }
 
 /// A regular file's text, refused above [`MAX_FILE_BYTES`].
-fn read_limited(path: &Path) -> Result<String, String> {
-    use std::io::Read;
-    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
-    if !meta.is_file() {
-        return Err("not a regular file".into());
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(format!("larger than {MAX_FILE_BYTES} bytes"));
-    }
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text))
-        .map_err(|e| e.to_string())?;
-    if text.len() as u64 > MAX_FILE_BYTES {
-        return Err(format!("larger than {MAX_FILE_BYTES} bytes"));
-    }
-    Ok(text)
+fn read_limited(source: &dyn ModelFiles, path: &Path) -> Result<String, String> {
+    let bytes = source.read(path, MAX_FILE_BYTES).map_err(|e| match e {
+        ReadFailure::TooLarge => format!("larger than {MAX_FILE_BYTES} bytes"),
+        other => other.to_string(),
+    })?;
+    String::from_utf8(bytes).map_err(|_| "not UTF-8 text".to_string())
 }

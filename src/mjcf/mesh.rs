@@ -20,6 +20,7 @@
 //!   mode is accepted for a mesh that is its own hull (convex) and is an
 //!   error otherwise.
 
+use super::files::{ModelFiles, ReadFailure};
 use crate::spatial::{Matrix3, Vector3};
 use std::io::{BufReader, Cursor};
 use std::path::Path;
@@ -60,16 +61,15 @@ pub(super) struct TriangleMesh {
     pub triangles: Vec<[usize; 3]>,
 }
 
-/// Reads a mesh file by its extension (`.stl`, `.obj`, any case).
-pub(super) fn read_file(path: &Path) -> Result<TriangleMesh, String> {
-    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => format!("its file '{}' is not found", path.display()),
-        _ => format!("its file '{}' cannot be read ({e})", path.display()),
+/// Reads a mesh file from `source` by its extension (`.stl`, `.obj`, any case).
+pub(super) fn read_file(source: &dyn ModelFiles, path: &Path) -> Result<TriangleMesh, String> {
+    let bytes = source.read(path, MAX_MESH_BYTES).map_err(|e| match e {
+        ReadFailure::NotFound => format!("its file '{}' is not found", path.display()),
+        ReadFailure::NotRegular | ReadFailure::TooLarge => {
+            format!("its file '{}' is not a regular file of at most {} MiB", path.display(), MAX_MESH_BYTES >> 20)
+        }
+        ReadFailure::Other(e) => format!("its file '{}' cannot be read ({e})", path.display()),
     })?;
-    if !meta.is_file() || meta.len() > MAX_MESH_BYTES {
-        return Err(format!("its file '{}' is not a regular file of at most {} MiB", path.display(), MAX_MESH_BYTES >> 20));
-    }
-    let bytes = std::fs::read(path).map_err(|e| format!("its file '{}' cannot be read ({e})", path.display()))?;
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     let mesh = match ext.as_deref() {
         Some("stl") => read_stl(&bytes),

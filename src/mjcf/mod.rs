@@ -27,6 +27,7 @@ mod compiler;
 mod defaults;
 mod equality;
 mod geom;
+mod files;
 mod include;
 mod inertia;
 mod joint;
@@ -44,6 +45,7 @@ use compiler::{Compiler, Options};
 use defaults::Defaults;
 use schema::{check_attributes, element_name};
 use source::Source;
+pub use files::{FileMap, FileSystem, ModelFiles, ReadFailure};
 pub use stats::LoadStats;
 use std::path::Path;
 
@@ -60,17 +62,32 @@ const SECTIONS: [&str; 9] = ["compiler", "option", "default", "asset", "worldbod
 /// `Invalid`), several a [`ModelError::Several`] listing up to
 /// [`crate::error::MAX_REPORTED_PROBLEMS`] of them.
 pub fn load_str(xml: &str, file_name: &str) -> Result<Model, ModelError> {
+    load_str_with_files(xml, file_name, &FileSystem)
+}
+
+/// [`load_str`], with the `<include>`d and mesh files read from `files`
+/// instead of the file system (a [`FileMap`] in the browser): paths are
+/// `file_name`'s directory joined with the file attributes, as MuJoCo has them.
+///
+/// ```
+/// use ptsc::mjcf::{load_str_with_files, FileMap};
+/// let mut files = FileMap::new();
+/// files.insert("robot/legs.xml", r#"<mujoco><worldbody><body name="leg"><joint/><geom size="0.1"/></body></worldbody></mujoco>"#);
+/// let model = load_str_with_files(r#"<mujoco><include file="legs.xml"/></mujoco>"#, "robot/main.xml", &files).unwrap();
+/// assert_eq!(model.nv, 1);
+/// ```
+pub fn load_str_with_files(xml: &str, file_name: &str, files: &dyn ModelFiles) -> Result<Model, ModelError> {
     let dir = Path::new(file_name).parent().unwrap_or(Path::new(""));
-    let expanded = if include::has_include(xml) { Some(include::expand(xml, file_name, dir)?) } else { None };
+    let expanded = if include::has_include(xml) { Some(include::expand(xml, file_name, dir, files)?) } else { None };
     let text = expanded.as_ref().map_or(xml, |e| e.text.as_str());
     let doc = roxmltree::Document::parse(text)
         .map_err(|e| ModelError::Xml { file: file_name.to_string(), message: clip_long_runs(&e.to_string()) })?;
-    let (files, segments) = match &expanded {
+    let (texts, segments) = match &expanded {
         Some(e) => (e.files.as_slice(), e.segments.as_slice()),
         None => (&[][..], &[][..]),
     };
-    let src = Source::new(file_name, &doc, files, segments);
-    let result = read_model(&src, dir);
+    let src = Source::new(file_name, &doc, texts, segments);
+    let result = read_model(&src, dir, files);
     if let (Ok(_), false) = (&result, src.has_errors()) {
         return result;
     }
@@ -85,7 +102,7 @@ pub fn load_str(xml: &str, file_name: &str) -> Result<Model, ModelError> {
 
 /// Reads the document; problems go to `src` (the caller reports them), and
 /// the model is only built if there were none.
-fn read_model(src: &Source<'_, '_>, dir: &Path) -> Result<Model, ModelError> {
+fn read_model(src: &Source<'_, '_>, dir: &Path, files: &dyn ModelFiles) -> Result<Model, ModelError> {
     let doc = src.doc;
     let root = doc.root_element();
     if element_name(src, root)? != "mujoco" {
@@ -123,7 +140,7 @@ fn read_model(src: &Source<'_, '_>, dir: &Path) -> Result<Model, ModelError> {
     let mesh_defaults = named("default").flat_map(|d| d.descendants()).any(|n| {
         n.tag_name().name() == "mesh" && (n.attribute("scale").is_some() || n.attribute("inertia").is_some())
     });
-    let mut assets = asset::Assets::new(dir, compiler_attr("meshdir").or(compiler_attr("assetdir")), mesh_defaults);
+    let mut assets = asset::Assets::new(files, dir, compiler_attr("meshdir").or(compiler_attr("assetdir")), mesh_defaults);
     for node in named("asset") {
         assets.read(src, node);
     }

@@ -36,12 +36,14 @@ struct DemoOptions {
     mjcf: Option<String>,
     /// The side file's TOML text (`<model>.robot.toml`) for `mjcf`.
     robot_toml: Option<String>,
+    /// The files `mjcf` includes, by path relative to it.
+    files: crate::mjcf::FileMap,
     behavior: Option<Behavior>,
 }
 
 impl DemoOptions {
     fn parse(value: &JsValue) -> Result<DemoOptions, JsError> {
-        let mut out = DemoOptions { settings: Vec::new(), mjcf: None, robot_toml: None, behavior: None };
+        let mut out = DemoOptions { settings: Vec::new(), mjcf: None, robot_toml: None, files: crate::mjcf::FileMap::new(), behavior: None };
         if value.is_undefined() || value.is_null() {
             return Ok(out);
         }
@@ -60,6 +62,7 @@ impl DemoOptions {
                         )))
                     }
                 },
+                "files" => out.files = file_map(v)?,
                 "behavior" => out.behavior = Some(options::behavior(v).map_err(|e| js_err(format!("Demo options: {e}")))?),
                 _ => out.settings.push((name, v)),
             }
@@ -74,6 +77,30 @@ impl DemoOptions {
         }
         Ok(base)
     }
+}
+
+/// The `files` option: an object whose every value is a file's text.
+fn file_map(v: serde_json::Value) -> Result<crate::mjcf::FileMap, JsError> {
+    let serde_json::Value::Object(entries) = v else {
+        return Err(JsError::new(&format!(
+            "Demo options: option 'files' must be an object of file texts by name ({{ \"talos.xml\": text }}), got {}",
+            json_kind(&v)
+        )));
+    };
+    let mut files = crate::mjcf::FileMap::new();
+    for (name, text) in entries {
+        match text {
+            serde_json::Value::String(t) => files.insert(&name, t),
+            other => {
+                return Err(JsError::new(&format!(
+                    "Demo options: files['{}'] must be the file's text (a string), got {}",
+                    crate::error::clip(&name),
+                    json_kind(&other)
+                )))
+            }
+        }
+    }
+    Ok(files)
 }
 
 /// The simulate-control loop of one humanoid, for a web page or Node.
@@ -91,11 +118,14 @@ impl Demo {
         if opts.robot_toml.is_some() && opts.mjcf.is_none() {
             return Err(JsError::new("Demo options: 'robotToml' describes the robot of 'mjcf'; give both"));
         }
+        if opts.files.names().next().is_some() && opts.mjcf.is_none() {
+            return Err(JsError::new("Demo options: 'files' are the files the 'mjcf' model includes; give both"));
+        }
         let world = match &opts.mjcf {
             None => World::humanoid(opts.settings(WorldSettings::default())?),
             Some(xml) => {
                 let robot = (|| -> Result<crate::robot::Robot, Error> {
-                    let model = crate::mjcf::load_str(xml, "options.mjcf")?;
+                    let model = crate::mjcf::load_str_with_files(xml, "options.mjcf", &opts.files)?;
                     let side = opts.robot_toml.as_deref().map(|t| crate::robot::SideFile::parse(t, "options.robotToml")).transpose()?;
                     Ok(crate::robot::Robot::new(model, side.as_ref())?)
                 })()
@@ -161,7 +191,7 @@ impl Demo {
         value: JsValue,
     ) -> Result<bool, JsError> {
         let name = string_param(&name, "setOption: the option name")?;
-        if name == "mjcf" || name == "robotToml" {
+        if name == "mjcf" || name == "robotToml" || name == "files" {
             return Err(JsError::new(&format!("setOption: '{name}' can only be given to the constructor (make a new Demo)")));
         }
         if !OPTION_NAMES.contains(&name.as_str()) {

@@ -8,8 +8,8 @@
 //! Values travel as [`serde_json::Value`] so that this module knows nothing of
 //! JavaScript; `wasm.rs` converts.
 //!
-//! Three entries are not settings: `mjcf` and `robotToml` (the robot and its
-//! side file, constructor only) and
+//! Four entries are not settings: `mjcf`, `robotToml` and `files` (the robot,
+//! its side file and the files it includes, constructor only) and
 //! `behavior` (the behavior to start); [`set`] refuses them and the wasm
 //! layer handles them.
 
@@ -115,6 +115,8 @@ options! {
     mjcf: "string", special: "the robot is given to the constructor";
     /// The robot's side file (the TOML text of `<model>.robot.toml`, docs/robots.md) for `mjcf` (constructor only). Default: none, everything inferred.
     robotToml: "string", special: "the robot is given to the constructor";
+    /// The files `mjcf` `<include>`s (and mesh files it needs), by path relative to it: `{ "talos.xml": text }` (constructor only). Default: none.
+    files: "Record<string, string>", special: "the robot is given to the constructor";
     /// Run the PTSC controller (false: a passive robot, zero torques). Default true.
     controller: "boolean", type bool, get |s| s.run_controller, set |s, v| s.run_controller = v;
     /// Terrain preset. Default "flat".
@@ -191,7 +193,7 @@ mod tests {
         let defaults = WorldSettings::default();
         for name in OPTION_NAMES {
             let Some(v) = get(&defaults, name) else {
-                assert!(matches!(*name, "mjcf" | "robotToml" | "behavior"), "{name} has no getter");
+                assert!(matches!(*name, "mjcf" | "robotToml" | "files" | "behavior"), "{name} has no getter");
                 assert!(matches!(set(&mut defaults.clone(), name, Value::Null), Err(OptionError::NotASetting { .. })));
                 continue;
             };

@@ -3,6 +3,7 @@
 // models/robots.json), in headless Chromium:
 //
 //   node tests/browser/robots.mjs        (after scripts/build-wasm.sh)
+//   ROBOTS=pal_talos,unitree_g1 node tests/browser/robots.mjs   (only those)
 //
 // For each robot: the page opened with ?robot=ID loads it (the picker shows
 // it, no banner, no console error, no outside request); it is drawn (geoms or
@@ -45,7 +46,8 @@ async function simulate(page, seconds) {
 
 const index = JSON.parse(fs.readFileSync(path.join(ROOT, 'www', 'models', 'index.json'), 'utf8'));
 fs.mkdirSync(SHOTS, { recursive: true });
-for (const robot of index.robots) {
+const only = process.env.ROBOTS ? new Set(process.env.ROBOTS.split(',')) : null;
+for (const robot of index.robots.filter((r) => !only || only.has(r.id))) {
   const tag = `[${robot.id}]`;
   let session;
   try {

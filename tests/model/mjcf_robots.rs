@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 use ptsc::error::{ModelError, MAX_REPORTED_PROBLEMS};
-use ptsc::mjcf::{load_file, load_str};
+use ptsc::mjcf::{load_file, load_str, load_str_with_files, FileMap};
 use ptsc::model::{ActuatorKind, EqualityKind, JointKind, Model};
 use ptsc::sim::{SimSettings, Simulator, Terrain};
 use std::path::PathBuf;
@@ -431,6 +431,51 @@ fn include_splices_files_relative_to_the_including_file() {
     assert!(e.contains("not a regular file"), "{e}");
     let e = err(r#"<mujoco><include/></mujoco>"#).to_string();
     assert!(e.contains("'file' is required"), "{e}");
+}
+
+/// The fixture files under `dir`, by path relative to it, as a page would hand them over.
+fn file_map(dir: &std::path::Path, prefix: &str, files: &mut FileMap) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        let name = format!("{prefix}{}", p.file_name().unwrap().to_string_lossy());
+        if p.is_dir() {
+            file_map(&p, &format!("{name}/"), files);
+        } else {
+            files.insert(&name, std::fs::read(&p).unwrap());
+        }
+    }
+}
+
+#[test]
+fn includes_from_a_file_map_load_as_from_the_file_system() {
+    // The fixtures: main.xml includes arm.xml from parts/, which includes hand.xml from its own directory.
+    let dir = fixture("tests/model/fixtures/include");
+    let mut files = FileMap::new();
+    file_map(&dir, "", &mut files);
+    let main = std::fs::read_to_string(dir.join("main.xml")).unwrap();
+    let from_map = load_str_with_files(&main, "main.xml", &files).unwrap();
+    let from_disk = load_file(&dir.join("main.xml")).unwrap();
+    assert_eq!(format!("{from_map:?}"), format!("{from_disk:?}"));
+    // Talos as the page gets it: talos_motor.xml, and talos.xml by its relative name.
+    let talos = fixture("models/third_party/pal_talos");
+    let mut files = FileMap::new();
+    files.insert("talos.xml", std::fs::read(talos.join("talos.xml")).unwrap());
+    let motor = std::fs::read_to_string(talos.join("talos_motor.xml")).unwrap();
+    let from_map = load_str_with_files(&motor, "options.mjcf", &files).unwrap();
+    let from_disk = load_file(&talos.join("talos_motor.xml")).unwrap();
+    assert_eq!(format!("{from_map:?}"), format!("{from_disk:?}"));
+    // Missing from the map: named, with the including file and line.
+    let e = load_str_with_files(&motor, "options.mjcf", &FileMap::new()).unwrap_err().to_string();
+    assert!(e.contains("options.mjcf") && e.contains("talos.xml") && e.contains("no such file"), "{e}");
+    // A cycle through the map is found, not followed.
+    let mut files = FileMap::new();
+    files.insert("a.xml", r#"<mujoco><include file="./b.xml"/></mujoco>"#);
+    files.insert("b.xml", r#"<mujoco><include file="sub/../a.xml"/></mujoco>"#);
+    let e = load_str_with_files(r#"<mujoco><include file="a.xml"/></mujoco>"#, "main.xml", &files).unwrap_err().to_string();
+    assert!(e.contains("include cycle"), "{e}");
+    // The map is the only source: a file on disk is not read through it.
+    let e = load_str_with_files(r#"<mujoco><include file="/etc/hostname"/></mujoco>"#, "m.xml", &FileMap::new()).unwrap_err();
+    assert!(e.to_string().contains("no such file"), "{e}");
 }
 
 #[test]

@@ -39,7 +39,7 @@ export function requestedRobot(robots) {
   };
 }
 
-/** The Demo options that load `robot`: its MJCF text and side file ({} for the built-in one). */
+/** The Demo options that load `robot`: its MJCF text, side file and the files it includes ({} for the built-in one). */
 export async function robotOptions(robot) {
   if (robot.builtin) return {};
   const text = async (url) => {
@@ -49,6 +49,11 @@ export async function robotOptions(robot) {
   };
   const out = { mjcf: await text(robot.file) };
   if (robot.robotToml) out.robotToml = await text(robot.robotToml);
+  if (robot.includes) {
+    const names = Object.keys(robot.includes);
+    const texts = await Promise.all(names.map((name) => text(robot.includes[name])));
+    out.files = Object.fromEntries(names.map((name, i) => [name, texts[i]]));
+  }
   return out;
 }
 
