@@ -145,3 +145,30 @@ fn shard_threads_and_only_are_checked() {
     let (ok, _, err) = ptsc(&["run", "--behavior", "balance", "--push-sweep", "--threads", "0"]);
     assert!(!ok && err.contains("--threads must be at least 1"), "{err}");
 }
+
+/// A run whose simulation blows up is a failure that fell, and the sweep goes
+/// on (as a push sweep does): humanoid26 with a 1 mg finger on a 10⁶ N·m/rad
+/// spring, which explicit integration cannot hold at any time step.
+#[test]
+fn a_robustness_run_that_blows_up_is_a_failure_not_the_end() {
+    let dir = scratch("blowup");
+    let hand = "<site name=\"left_hand\"";
+    let at = ptsc::HUMANOID26_MJCF.find(hand).expect("humanoid26 has a left_hand site");
+    let end = at + ptsc::HUMANOID26_MJCF[at..].find('\n').unwrap();
+    let finger = r#"<body name="left_finger" pos="0 0 -0.45"><joint name="left_finger" axis="0 1 0" stiffness="1e6"/><geom type="sphere" size="0.01" mass="1e-6"/></body>"#;
+    let xml = format!("{}\n{finger}{}", &ptsc::HUMANOID26_MJCF[..end], &ptsc::HUMANOID26_MJCF[end..]);
+    let model = dir.join("stiff_finger.xml");
+    std::fs::write(&model, xml).unwrap();
+    let results = dir.join("r.jsonl");
+    let (ok, out, err) = ptsc(&[
+        "robustness", "--model", model.to_str().unwrap(), "--behavior", "kick", "--runs", "2", "--results", results.to_str().unwrap(),
+    ]);
+    assert!(ok, "the sweep must finish: {err}");
+    assert!(out.contains("robustness kick: 0/2 succeeded (0.0%), 2 falls"), "{out}");
+    assert_eq!(out.matches("FAILED (the simulation blew up").count(), 2, "{out}");
+    let records = std::fs::read_to_string(&results).unwrap();
+    assert!(records.lines().all(|l| l.contains("\"blew_up\":\"the simulation blew up")), "{records}");
+    let (ok, merged, err) = ptsc(&["robustness", "merge", results.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert_eq!(table(&merged), table(&out), "a merge of the records prints the same table");
+}

@@ -202,6 +202,10 @@ struct RunRecord {
     /// `--compare-arms`: the Thrust torso pitch excursions (deg) free and
     /// locked, when both runs had a Thrust (both finite).
     fig9_pair: Option<(f64, f64)>,
+    /// Set when the simulation blew up (a failure that fell, as in a push
+    /// sweep): the simulator's error. The run's other results are then NaN.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    blew_up: Option<String>,
     /// The run's wall time (s; informative, not compared).
     wall_s: f64,
 }
@@ -396,15 +400,28 @@ fn run_one(
     let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
     let mut s =
         ScenarioSettings { world, behavior, initial_q: Some(q), record, robot: Some(robot.clone()), ..ScenarioSettings::default() };
-    let (sum, rows, _) = run_scenario(&s).map_err(|e| e.to_string())?;
+    let (sum, rows, _) = match run_scenario(&s) {
+        Ok(r) => r,
+        Err(ptsc::error::Error::Sim(e @ ptsc::error::SimError::BlewUp { .. })) => {
+            return Ok(blown_up(args, sweep, (behavior, k, mu, course), &e, started));
+        }
+        Err(e) => return Err(e.to_string()),
+    };
     let mut fig9_pair = None;
     if args.compare_arms {
         s.world.behavior.arms_locked = true;
         s.record = false;
-        let locked = run_scenario(&s).map_err(|e| e.to_string())?.0;
-        let (free, locked) = (sum.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg);
-        if free.is_finite() && locked.is_finite() {
-            fig9_pair = Some((free, locked));
+        // A locked twin that blows up has no excursion: the pair is left out.
+        let locked = match run_scenario(&s) {
+            Ok(r) => Some(r.0),
+            Err(ptsc::error::Error::Sim(ptsc::error::SimError::BlewUp { .. })) => None,
+            Err(e) => return Err(e.to_string()),
+        };
+        if let Some(locked) = locked {
+            let (free, locked) = (sum.torso_pitch_excursion_deg, locked.torso_pitch_excursion_deg);
+            if free.is_finite() && locked.is_finite() {
+                fig9_pair = Some((free, locked));
+            }
         }
     }
     if let Some(dir) = &args.csv_dir {
@@ -449,9 +466,52 @@ fn run_one(
         touchdown_time_s: sum.touchdown_time_s,
         slip_steps: sum.slip_steps,
         fig9_pair,
+        blew_up: None,
         wall_s: started.elapsed().as_secs_f64(),
     };
     Ok(Outcome { record, summary_line, only })
+}
+
+/// Which run of the sweep: behavior, index, μ_sim, course seed.
+type RunId = (Behavior, usize, f64, u64);
+
+/// The outcome of a run whose simulation blew up: a failure that fell, so
+/// that the sweep goes on and counts it (as `push_sweep` does).
+fn blown_up(args: &RobustnessArgs, sweep: &Sweep, id: RunId, e: &ptsc::error::SimError, started: std::time::Instant) -> Outcome {
+    let (behavior, run, mu_sim, course_seed) = id;
+    let time = match e {
+        ptsc::error::SimError::BlewUp { time, .. } => *time,
+        _ => f64::NAN,
+    };
+    let why = e.to_string();
+    let record = RunRecord {
+        sweep: sweep.clone(),
+        behavior: behavior.name().to_string(),
+        run,
+        mu_sim,
+        course_seed,
+        success: false,
+        fell: true,
+        fall_point: String::new(),
+        fall_time_s: time,
+        fall_state: String::new(),
+        final_state: String::new(),
+        final_margin_m: f64::NAN,
+        final_com_speed: f64::NAN,
+        final_max_joint_speed: f64::NAN,
+        balanced_time_s: 0.0,
+        touchdown_time_s: f64::NAN,
+        slip_steps: 0,
+        fig9_pair: None,
+        blew_up: Some(why.clone()),
+        wall_s: started.elapsed().as_secs_f64(),
+    };
+    let summary_line = args.summaries.as_ref().map(|_| {
+        serde_json::json!({ "run": run, "mu_sim": mu_sim, "course_seed": course_seed, "success": false, "fell": true, "blew_up": why })
+            .to_string()
+    });
+    let only = args.only.as_ref().map(|_| (format!("the simulation blew up: {why}"), Vec::new()));
+    Outcome { record, summary_line, only }
 }
 
 pub fn run(args: &RobustnessArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -566,6 +626,10 @@ fn print_table(sweep: &Sweep, behavior: &str, runs: usize, records: &[RunRecord]
             continue;
         }
         fell += usize::from(r.fell);
+        if let Some(why) = &r.blew_up {
+            println!("{behavior} run {}: FAILED ({why}; mu {:.3}, course seed {})", r.run, r.mu_sim, r.course_seed);
+            continue;
+        }
         let how = if r.fell {
             format!("fell: {} touched at {:.3} s in {}", r.fall_point, r.fall_time_s, r.fall_state)
         } else {
