@@ -12,19 +12,24 @@
 // (backward, 0.15 m/s of velocity change, in proportion to its mass; the
 // largest each robot takes is the CLI's `ptsc run --push-sweep`) and is back in
 // Balance, not fallen, 3 s later; the state is the simulator's, read from
-// window.ptsc. The robots whose kick stands at 200 Hz natively and in wasm
-// (KICK_STANDS; docs/robots.md has the table) then kick from the page's
-// button and must end balanced. A screenshot per robot goes to target/browser-test/robot-ID.png.
+// window.ptsc. Then the robot runs the behaviors of BEHAVIORS from the page's
+// buttons, each ending balanced. A screenshot per robot goes to target/browser-test/robot-ID.png.
 // Prints one line per check and "N passed, M failed".
 
 import fs from 'node:fs';
 import path from 'node:path';
 import { openPage, ROOT, sleep, waitFor } from './harness.mjs';
 
-// The kick stands on these at 200 Hz and 1 kHz, natively and in wasm (OP3's
-// stands natively and at 1 kHz in wasm, but falls at 200 Hz in wasm, whose
-// libm rounds differently: left out, see docs/robots.md).
-const KICK_STANDS = new Set(['humanoid26', 'unitree_g1']);
+// The behaviors each robot's page runs from its buttons and must end
+// balanced: those that stand at the page's defaults natively and in wasm
+// (docs/robots.md, "Native and wasm", has the table; `node
+// scripts/robots-wasm.mjs` measures it). Issue 18 asks for Kick and Jump on
+// G1, OP3 and the dm_control humanoid; a robot missing here is one whose
+// behavior does not stand yet in both builds.
+const BEHAVIORS = {
+  kick: new Set(['humanoid26', 'unitree_g1']),
+  jump: new Set(['humanoid26']),
+};
 const SHOTS = path.resolve(ROOT, process.env.SCREENSHOT_DIR ?? 'target/browser-test');
 let passed = 0, failed = 0;
 function check(name, ok, detail = '') {
@@ -89,10 +94,11 @@ for (const robot of index.robots.filter((r) => !only || only.has(r.id))) {
     await page.evaluate(([body, f]) => window.ptsc.app.push(body, [-f, 0, 0], 0.1), [boot.trunk, force]);
     s = await simulate(page, 3);
     check(`${tag} recovers a ${(force * 0.1).toFixed(1)} N·s push backward`, !s.fell && s.state === 'Balance', `state ${s.state}, fell ${s.fell}`);
-    if (KICK_STANDS.has(robot.id)) {
-      await page.click('#btn-kick');
+    for (const [behavior, robots] of Object.entries(BEHAVIORS)) {
+      if (!robots.has(robot.id)) continue;
+      await page.click(`#btn-${behavior}`);
       s = await simulate(page, 8);
-      check(`${tag} the Kick button: the kick ends balanced`, !s.fell && s.state === 'Balance' && s.behavior === 'kick', `state ${s.state}, behavior ${s.behavior}, fell ${s.fell}`);
+      check(`${tag} the ${behavior} button: the ${behavior} ends balanced`, !s.fell && s.state === 'Balance' && s.behavior === behavior, `state ${s.state}, behavior ${s.behavior}, fell ${s.fell}`);
     }
     const arms = await page.evaluate(() => document.getElementById('opt-arms-locked').disabled);
     check(`${tag} arms lock offered only with arms`, arms === !boot.hasArms, `hasArms ${boot.hasArms}, disabled ${arms}`);
