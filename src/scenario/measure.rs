@@ -24,6 +24,21 @@ impl Default for BalanceCriteria {
     }
 }
 
+impl BalanceCriteria {
+    /// These thresholds, given for humanoid26, for a robot of scale `s`, by
+    /// the Froude rule the behaviors' settings follow (docs/robots.md): the
+    /// CoM speed × √λ, the rates ÷ √λ (the base's linear rates with them: the
+    /// CoM speed bounds those), the margin × λ. Exactly these on humanoid26.
+    pub fn scaled(&self, s: &crate::robot::BodyScale) -> BalanceCriteria {
+        let root = s.length.sqrt();
+        BalanceCriteria {
+            max_com_speed: self.max_com_speed * root,
+            max_joint_speed: self.max_joint_speed / root,
+            min_margin: self.min_margin * s.length,
+        }
+    }
+}
+
 /// The balance verdict of one instant, from the simulator alone.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BalanceCheck {

@@ -34,6 +34,9 @@ pub struct ScenarioSettings {
     pub max_time: f64,
     /// For balance: run exactly this long after the trigger (s), judged over the last `hold`. Default 10.
     pub balance_time: f64,
+    /// Thresholds of "balanced", humanoid26's: scaled to the robot
+    /// ([`BalanceCriteria::scaled`]) when its behaviors are
+    /// (`scale_to_robot`, the default).
     pub criteria: BalanceCriteria,
     /// Keep every telemetry row (for the CSV). Default false.
     pub record: bool,
@@ -199,6 +202,10 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         None => World::humanoid(settings.world.clone())?,
     };
     let model = world.model().clone();
+    let criteria = match settings.world.behavior.scale_to_robot {
+        true => settings.criteria.scaled(&crate::robot::BodyScale::of(&model, world.description())),
+        false => settings.criteria,
+    };
     let mut data = Data::new(&model);
     let mut rows: Vec<f64> = Vec::new();
     if let Some(q) = &settings.initial_q {
@@ -292,7 +299,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
         }
         forward_kinematics(&model, &mut data, world.simulator().q(), world.simulator().v());
         center_of_mass(&model, &mut data);
-        let check = check_balance_with_fall(world.simulator(), &data, &settings.criteria, world.fell());
+        let check = check_balance_with_fall(world.simulator(), &data, &criteria, world.fell());
         if check.balanced && world.behavior_finished() {
             balanced_since.get_or_insert(t);
         } else {

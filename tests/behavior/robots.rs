@@ -197,6 +197,11 @@ fn behaviors_scale_with_the_robot() {
     assert_eq!((x.kick.theta_forward, x.jump.knee_threshold, x.kick.gamma, x.arm_weight), (b.kick.theta_forward, b.jump.knee_threshold, b.kick.gamma, b.arm_weight));
     let off = BehaviorSettings { scale_to_robot: false, ..b.clone() };
     assert_eq!(off.scaled(&four), off, "scale_to_robot = false takes the numbers as they are");
+    // The verdict "balanced" scales the same way: speeds × √λ, rates ÷ √λ, the margin × λ.
+    let c = ptsc::scenario::measure::BalanceCriteria::default();
+    assert_eq!(c.scaled(&BodyScale::ONE), c);
+    let y = c.scaled(&four);
+    assert!(close(y.max_com_speed, 2.0 * c.max_com_speed) && close(y.max_joint_speed, c.max_joint_speed / 2.0) && close(y.min_margin, 4.0 * c.min_margin), "{y:?}");
 }
 
 /// Runs `behavior` on a shipped robot (its side file's defaults, scaled to it)
