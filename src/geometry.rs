@@ -90,7 +90,7 @@ pub fn sagittal_angles(data: &Data, torso: usize, arms: Option<([usize; 2], [(us
     let r = &data.world_from_body[torso].rotation;
     // The torso's up axis in world coordinates: pitch is its lean in x-z.
     let up = r.column(2);
-    let pitch = up[0].atan2(up[2]);
+    let pitch = crate::math::atan2(up[0], up[2]);
     let mut shoulders = [f64::NAN; 2];
     if let Some((upper_arms, axes)) = arms {
         for (k, &arm) in upper_arms.iter().enumerate() {
@@ -101,7 +101,7 @@ pub fn sagittal_angles(data: &Data, torso: usize, arms: Option<([usize; 2], [(us
             let d = r.tr_mul(&down_world);
             // (An arm held out sideways at neutral, OP3's, is measured by the body
             // axis the description chose for it: its length has no sagittal angle.)
-            shoulders[k] = d[0].atan2(-d[2]);
+            shoulders[k] = crate::math::atan2(d[0], -d[2]);
         }
     }
     (pitch, shoulders)

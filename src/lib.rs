@@ -20,6 +20,7 @@ pub mod control;
 pub mod dynamics;
 pub mod error;
 pub mod geometry;
+pub mod math;
 pub mod mjcf;
 pub mod model;
 pub mod names;

@@ -20,6 +20,9 @@ use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use wasm_bindgen_test::*;
 
+#[path = "support/cross_target.rs"]
+mod cross_target;
+
 const SEED: u64 = 0x5eed_2013;
 const CASES: usize = 32;
 
@@ -362,4 +365,11 @@ fn demo_refuses_wrong_types_and_keeps_working() {
     // After all of it, the same demo and the module still work.
     assert_eq!(demo.step(JsValue::from(200)).expect("step after rejected calls"), 200);
     assert!(Demo::new(JsValue::UNDEFINED).is_ok(), "a new Demo in the same module");
+}
+
+/// The same runs as natively, to the bit (src/math.rs; tests/support/cross_target.rs):
+/// what the page computes is what the CLI computes.
+#[wasm_bindgen_test]
+fn runs_give_the_bits_of_the_native_build() {
+    assert_eq!(cross_target::fingerprint(), cross_target::RECORDED, "wasm computes other bits than the native build recorded");
 }

@@ -102,7 +102,7 @@ impl BalanceMemory {
                 let n: Vector3<f64> = r.column(2).into();
                 let axis = n.cross(&Vector3::z());
                 let sin = axis.norm();
-                let excess = sin.atan2(n.z) - st.level_tilt;
+                let excess = crate::math::atan2(sin, n.z) - st.level_tilt;
                 if sin > 1e-9 && excess > 0.0 {
                     // Toward the edge of the dead band, so the command is continuous.
                     let rotation = axis_angle_rotation(&(axis / sin), excess) * r;

@@ -146,7 +146,7 @@ impl JumpMemory {
                     let r0 = core.data.world_from_body[core.body.feet[k]].rotation;
                     let rel = r0.transpose() * core.nominal_foot_rot[k];
                     self.flight_rot0[k] = r0;
-                    self.flight_axis[k] = nalgebra::Rotation3::from_matrix_unchecked(rel).scaled_axis();
+                    self.flight_axis[k] = crate::math::rotation_scaled_axis(&nalgebra::Rotation3::from_matrix_unchecked(rel));
                 }
                 self.flight_blend = Cubic::rest_to_rest(0.0, 1.0, js.tuck_fraction * tf);
             }

@@ -124,7 +124,7 @@ impl KickMemory {
                 // its sole tangent to it.
                 let hip = core.data.world_from_body[core.body.hips[kick]].translation;
                 let d = top - hip;
-                let theta0 = d.x.atan2(-d.z);
+                let theta0 = crate::math::atan2(d.x, -d.z);
                 self.arc_center = hip;
                 self.arc_radius = (d.x * d.x + d.z * d.z).sqrt();
                 self.angle_spline = Cubic::rest_to_rest(0.0, theta0, ks.lift_time);
@@ -142,7 +142,7 @@ impl KickMemory {
             State::Return => {
                 let theta0 = self.theta[0].p0;
                 let r = self.arc_radius;
-                let start = self.arc_center + Vector3::new(r * theta0.sin(), 0.0, -r * theta0.cos());
+                let start = self.arc_center + Vector3::new(r * crate::math::sin(theta0), 0.0, -r * crate::math::cos(theta0));
                 let mut end = self.foot_home;
                 end.z -= 0.005; // aim just below the ground so the switch closes
                 self.foot_spline = Cubic3::rest_to_rest(start, end, ks.return_time);
@@ -182,7 +182,7 @@ impl KickMemory {
                 self.theta[2].eval(tau - t2)
             };
             let r = self.arc_radius;
-            let (sn, cs) = th.sin_cos();
+            let (sn, cs) = crate::math::sin_cos(th);
             let radial = Vector3::new(sn, 0.0, -cs); // hip → foot
             let tangent = Vector3::new(cs, 0.0, sn); // d(radial)/dθ
             let p = self.arc_center + r * radial;

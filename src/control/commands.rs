@@ -21,7 +21,7 @@ pub fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
     let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
     // The shorter way round.
     let q = if q.w < 0.0 { UnitQuaternion::new_unchecked(-q.into_inner()) } else { q };
-    q.scaled_axis()
+    crate::math::scaled_axis(&q)
 }
 
 /// Eq. (24): `ω̇_c = ω̇_d + K_D(ω_d − ω) + K_P e_θ` (per-axis gains).

@@ -270,7 +270,7 @@ pub fn reference_sequence_for(model: &Model, description: &RobotDescription, kin
         match kind {
             SequenceKind::Kick => {
                 let u = ((t - 0.25) / 0.7).clamp(0.0, 1.0);
-                let swing = (std::f64::consts::PI * u).sin();
+                let swing = crate::math::sin(std::f64::consts::PI * u);
                 let pitch = -0.15 - 0.7 * swing * (2.0 * u).min(1.0);
                 crate::robot::write_pitch(&mut q, &right_leg.hip, pitch);
                 crate::robot::write_pitch(&mut q, &right_leg.knee, 0.6 + 0.9 * swing * (1.0 - u));
@@ -278,7 +278,7 @@ pub fn reference_sequence_for(model: &Model, description: &RobotDescription, kin
             SequenceKind::Balance => {
                 let mut dq = vec![0.0; model.nv];
                 for (k, x) in dq.iter_mut().enumerate().skip(6) {
-                    *x = 0.05 * (2.0 * std::f64::consts::PI * (0.7 + 0.13 * k as f64) * t).sin();
+                    *x = 0.05 * crate::math::sin(2.0 * std::f64::consts::PI * (0.7 + 0.13 * k as f64) * t);
                 }
                 let base = q.clone();
                 model.integrate(&base, &dq, 1.0, &mut q);

@@ -109,13 +109,13 @@ impl QpContext<'_> {
             }
         }
         self.common.torque_limit_rows(a, b, &mut row, nv);
-        let mu_face = self.common.mu * (std::f64::consts::PI / self.sides as f64).cos();
+        let mu_face = self.common.mu * crate::math::cos(std::f64::consts::PI / self.sides as f64);
         for p in 0..self.common.nc {
             let f = f0 + 3 * p;
             for s in 0..self.sides {
                 let th = std::f64::consts::TAU * s as f64 / self.sides as f64;
-                a.entry(row, f, th.cos());
-                a.entry(row, f + 1, th.sin());
+                a.entry(row, f, crate::math::cos(th));
+                a.entry(row, f + 1, crate::math::sin(th));
                 a.entry(row, f + 2, -mu_face);
                 b.push(0.0);
                 row += 1;

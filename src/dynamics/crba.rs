@@ -33,7 +33,7 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64
             // is t_p (`+ 0.0`: the sign of a zero the dropped products leave),
             // and the Rodrigues square K² by `skew_mul`.
             JointKind::Hinge { axis } => {
-                let (s, c) = (q[j.idx_q] - j.reference).sin_cos();
+                let (s, c) = crate::math::sin_cos(q[j.idx_q] - j.reference);
                 let r = Matrix3::identity() + skew(&axis) * s + skew_mul(&axis, &axis) * (1.0 - c);
                 Transform { rotation: p.rotation * r, translation: p.translation.map(|x| x + 0.0) }
             }

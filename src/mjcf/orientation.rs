@@ -54,7 +54,7 @@ pub(super) fn rotation(e: &Elem<'_>, src: &Source<'_, '_>, compiler: &Compiler) 
             }
             let axis = normalized(Vector3::new(x, y, z)).ok_or_else(|| fail("the axis is zero"))?;
             let half = compiler.angle(a) / 2.0;
-            UnitQuaternion::from_quaternion(Quaternion::from_parts(half.cos(), axis * half.sin()))
+            UnitQuaternion::from_quaternion(Quaternion::from_parts(crate::math::cos(half), axis * crate::math::sin(half)))
         }
         "xyaxes" => {
             let v = e.numbers::<6>(src, "xyaxes")?.unwrap_or([1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
@@ -100,7 +100,7 @@ pub(super) fn euler_quat(angles: [f64; 3], seq: [u8; 3]) -> UnitQuaternion<f64> 
             b'y' => Vector3::y_axis(),
             _ => Vector3::z_axis(),
         };
-        let r = UnitQuaternion::from_axis_angle(&unit, angle);
+        let r = crate::math::quat_from_axis_angle(&unit, angle);
         q = if axis.is_ascii_lowercase() { q * r } else { r * q };
     }
     q
@@ -113,8 +113,8 @@ pub(super) fn z_to_quat(v: Vector3<f64>) -> UnitQuaternion<f64> {
     let n2 = cross.norm_squared();
     let s = if n2 < EPS { 0.0 } else { n2.sqrt() };
     let axis = if s < 1e-10 { Vector3::x() } else { cross / s };
-    let half = s.atan2(v.z) / 2.0;
-    UnitQuaternion::from_quaternion(Quaternion::from_parts(half.cos(), axis * half.sin()))
+    let half = crate::math::atan2(s, v.z) / 2.0;
+    UnitQuaternion::from_quaternion(Quaternion::from_parts(crate::math::cos(half), axis * crate::math::sin(half)))
 }
 
 /// A `fromto` segment: its frame (origin at the midpoint, z along the segment) and half-length.

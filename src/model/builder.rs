@@ -331,7 +331,8 @@ impl ModelBuilder {
                 JointKind::Free => {
                     // MuJoCo: the free joint's qpos is the body's pose in the world.
                     let q = link_from_body.rotation;
-                    let quat = nalgebra::UnitQuaternion::from_matrix(&q);
+                    // Shepperd's method (square roots only, see crate::math), not nalgebra's iterative from_matrix.
+                    let quat = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(q));
                     let t = link_from_body.translation;
                     self.qpos0.extend_from_slice(&[t.x, t.y, t.z, quat.w, quat.i, quat.j, quat.k]);
                     (Transform::IDENTITY, Vector3::zeros())

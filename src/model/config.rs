@@ -22,7 +22,7 @@ fn write_quat(out: &mut [f64], q: &UnitQuaternion<f64>) {
 }
 
 fn exp_quat(omega: Vector3<f64>) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_scaled_axis(omega)
+    crate::math::quat_from_scaled_axis(&omega)
 }
 
 impl Model {
@@ -152,7 +152,7 @@ impl Model {
 fn relative_rotation(q0: &[f64], q1: &[f64]) -> Vector3<f64> {
     let d = unit_quaternion(q0).inverse() * unit_quaternion(q1);
     let d = if d.w < 0.0 { UnitQuaternion::new_unchecked(-d.into_inner()) } else { d };
-    d.scaled_axis()
+    crate::math::scaled_axis(&d)
 }
 
 fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
@@ -161,10 +161,10 @@ fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
     let tau = std::f64::consts::TAU;
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
     UnitQuaternion::from_quaternion(Quaternion::new(
-        a * (tau * u2).sin(),
-        a * (tau * u2).cos(),
-        b * (tau * u3).sin(),
-        b * (tau * u3).cos(),
+        a * crate::math::sin(tau * u2),
+        a * crate::math::cos(tau * u2),
+        b * crate::math::sin(tau * u3),
+        b * crate::math::cos(tau * u3),
     ))
 }
 

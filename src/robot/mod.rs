@@ -487,7 +487,7 @@ pub fn write_pitch(q: &mut [f64], j: &PitchJoint, theta: f64) {
     match j.axis {
         PitchAxis::Hinge { sign } => q[j.idx_q] = sign * theta,
         PitchAxis::Ball { axis } => {
-            let (s, c) = (0.5 * theta).sin_cos();
+            let (s, c) = crate::math::sin_cos(0.5 * theta);
             // `+ 0.0` turns a −0 (a zero axis component times a negative sine) into +0.
             q[j.idx_q..j.idx_q + 4].copy_from_slice(&[c, axis.x * s + 0.0, axis.y * s + 0.0, axis.z * s + 0.0]);
         }
@@ -651,7 +651,7 @@ fn find_leg(model: &Model, data: &Data, ancestor: usize, foot: usize) -> Result<
             match j.kind {
                 JointKind::Hinge { axis } => {
                     let a = r * axis;
-                    (a.y.abs() > 25f64.to_radians().cos()).then(|| PitchJoint { body: b, idx_q: j.idx_q, axis: PitchAxis::Hinge { sign: a.y.signum() } })
+                    (a.y.abs() > crate::math::cos(25f64.to_radians())).then(|| PitchJoint { body: b, idx_q: j.idx_q, axis: PitchAxis::Hinge { sign: a.y.signum() } })
                 }
                 JointKind::Ball => Some(PitchJoint { body: b, idx_q: j.idx_q, axis: PitchAxis::Ball { axis: r.transpose() * Vector3::y() } }),
                 JointKind::Free => None,

@@ -323,7 +323,7 @@ pub fn run(settings: &ScenarioSettings) -> Result<(RunSummary, Vec<f64>, World),
     let first_fall = world.first_fall();
     let slide = landed_corners.map_or(f64::NAN, |before| {
         let after = sole_corners_xy(&mut world);
-        before.iter().zip(&after).map(|(b, a)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max)
+        before.iter().zip(&after).map(|(b, a)| crate::math::hypot(a[0] - b[0], a[1] - b[1])).fold(0.0, f64::max)
     });
     let summary = RunSummary {
         behavior: settings.behavior.name().to_string(),

@@ -110,7 +110,7 @@
 //!
 //! No randomness, threads or clocks: the same model, settings, terrain, state
 //! and commands give bit-identical trajectories (the uneven course is generated
-//! from its seed with `rand`'s portable `SmallRng`).
+//! from its seed with Xoshiro256++, the same generator on every target).
 //!
 //! # Blow-ups
 //!

@@ -192,7 +192,7 @@ impl Passive {
             tau[s.dof] += s.stiffness * (s.rest - q[s.coord]);
         }
         for f in &self.friction {
-            tau[f.dof] -= f.force * (v[f.dof] / f.velocity).tanh();
+            tau[f.dof] -= f.force * crate::math::tanh(v[f.dof] / f.velocity);
         }
         for c in &self.couplings {
             let (target, slope, rate2) = match c.second {

@@ -23,7 +23,10 @@
 
 use crate::error::SimError;
 use crate::spatial::Vector3;
-use rand::{rngs::SmallRng, Rng, SeedableRng};
+use rand::{Rng, SeedableRng};
+// Xoshiro256++ on every target: rand's SmallRng is Xoshiro128++ on 32-bit
+// ones (wasm32), which would give the page another course than the CLI.
+use rand_xoshiro::Xoshiro256PlusPlus;
 
 /// Default friction coefficient of the presets (dry rubber soles on a floor).
 /// The controller assumes μ = 0.6, so only the slippery patch violates its assumption.
@@ -311,7 +314,7 @@ impl Terrain {
         Terrain {
             ground: Plane {
                 height: 0.0,
-                slope: [-angle.tan(), 0.0],
+                slope: [-crate::math::tan(angle), 0.0],
             },
             friction,
             ..Terrain::flat()
@@ -353,7 +356,7 @@ impl Terrain {
     /// 5–8 cm block edges 0.40–0.45 m ahead, under the middle of the landing
     /// feet: no controller that assumes flat ground can stand there with μ = 1.)
     pub fn uneven(seed: u64) -> Terrain {
-        let mut rng = SmallRng::seed_from_u64(seed ^ 0x7465_7272_6169_6e00);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x7465_7272_6169_6e00);
         let (nx, ny) = (8, 8);
         let mut heights = vec![0.0; nx * ny];
         for j in 1..ny - 1 {
@@ -378,7 +381,7 @@ impl Terrain {
         };
         let tilt: f64 = rng.random_range(5.0f64..10.0).to_radians();
         let direction: f64 = rng.random_range(-45.0f64..45.0).to_radians();
-        let slope = [tilt.tan() * direction.cos(), tilt.tan() * direction.sin()];
+        let slope = [crate::math::tan(tilt) * crate::math::cos(direction), crate::math::tan(tilt) * crate::math::sin(direction)];
         let footprint = Rect::from_bounds(0.30, 0.80, -0.30, -0.02);
         let ramp = Block {
             footprint,
@@ -557,5 +560,22 @@ impl HeightBound {
         let g = &self.ground;
         let ground = g.height + g.slope[0] * x + g.slope[1] * y + self.slope_norm * radius + self.fields_max;
         ground.max(self.blocks_max)
+    }
+}
+
+#[cfg(all(test, target_pointer_width = "64"))]
+mod generator_tests {
+    use rand::{Rng, SeedableRng};
+
+    /// The course's generator is the one rand's SmallRng is on 64-bit targets
+    /// (so native courses are those of before), now on wasm32 as well.
+    #[test]
+    fn the_course_generator_is_small_rng_of_64_bit_targets() {
+        let mut a = rand::rngs::SmallRng::seed_from_u64(0x7465_7272_6169_6e01);
+        let mut b = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(0x7465_7272_6169_6e01);
+        for _ in 0..64 {
+            assert_eq!(a.random_range(0.005..0.02f64).to_bits(), b.random_range(0.005..0.02f64).to_bits());
+            assert_eq!(a.random_bool(0.5), b.random_bool(0.5));
+        }
     }
 }

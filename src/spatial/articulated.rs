@@ -85,7 +85,7 @@ mod tests {
         );
         let blocks = ArticulatedInertia::from_rigid(&i);
         assert!((blocks.to_matrix() - i.to_matrix()).abs().max() < 1e-15);
-        let r = nalgebra::Rotation3::from_scaled_axis(Vector3::new(0.3, -0.5, 0.9)).into_inner();
+        let r = crate::math::quat_from_scaled_axis(&Vector3::new(0.3, -0.5, 0.9)).to_rotation_matrix().into_inner();
         let x = Transform::new(r, Vector3::new(0.4, 0.1, -0.7));
         let n = x.inverse().motion_matrix();
         let want = n.transpose() * blocks.to_matrix() * n;

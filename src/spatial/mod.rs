@@ -26,7 +26,7 @@ pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 /// Rotation matrix about a unit `axis` by `angle` (Rodrigues).
 #[inline]
 pub fn axis_angle_rotation(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = crate::math::sin_cos(angle);
     let k = skew(axis);
     Matrix3::identity() + k * s + k * k * (1.0 - c)
 }

@@ -210,10 +210,10 @@ impl World {
                     let face = (0..sides)
                         .map(|j| {
                             let th = std::f64::consts::TAU * j as f64 / sides as f64;
-                            th.cos() * f.x + th.sin() * f.y
+                            crate::math::cos(th) * f.x + crate::math::sin(th) * f.y
                         })
                         .fold(f64::NEG_INFINITY, f64::max);
-                    mu * (std::f64::consts::PI / sides as f64).cos() * f.z - face
+                    mu * crate::math::cos(std::f64::consts::PI / sides as f64) * f.z - face
                 });
                 ContactInspection { name, in_support: active.contains(&p), force: [f.x, f.y, f.z], cone_margin: mu * f.z - ft, pyramid_margin }
             })

@@ -754,7 +754,7 @@ fn initial_configuration(
     let theta = b;
     q[2] -= a + b * root_x;
     let base = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[3], q[4], q[5], q[6]));
-    let tilted = nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::y_axis(), theta) * base;
+    let tilted = crate::math::quat_from_axis_angle(&nalgebra::Vector3::y(), theta) * base;
     let c = tilted.quaternion().coords; // x, y, z, w
     q[3..7].copy_from_slice(&[c[3], c[0], c[1], c[2]]);
     Ok(q)

@@ -14,3 +14,4 @@ mod fuzz;
 mod mjcf_hostile;
 mod mjcf_loader;
 mod mjcf_robots;
+mod one_libm;

@@ -7,6 +7,7 @@ mod support;
 
 mod api;
 mod contact;
+mod cross_target;
 mod dynamics;
 mod humanoid;
 mod no_alloc;

@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 pub mod alloc;
+pub mod cross_target;
 pub mod random;
 pub mod sim;
 pub mod textbook_crba;

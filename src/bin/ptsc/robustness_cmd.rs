@@ -313,7 +313,7 @@ fn perturbed_q(
                 let i = j.idx_q;
                 let r0 = UnitQuaternion::from_quaternion(Quaternion::new(q[i], q[i + 1], q[i + 2], q[i + 3]));
                 let d = Vector3::new(rng.random_range(-a..=a), rng.random_range(-a..=a), rng.random_range(-a..=a));
-                let c = (r0 * UnitQuaternion::from_scaled_axis(d)).quaternion().coords;
+                let c = (r0 * ptsc::math::quat_from_scaled_axis(&d)).quaternion().coords;
                 q[i..i + 4].copy_from_slice(&[c[3], c[0], c[1], c[2]]);
             }
             JointKind::Free => {}

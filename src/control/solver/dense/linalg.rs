@@ -307,7 +307,7 @@ mod tests {
                     assert!(d < 1e-12 * (1.0 + l[(j, i)].abs()), "n = {n}: U[{i},{j}] = {} vs {}", u[i * n + j], l[(j, i)]);
                 }
             }
-            let rhs: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+            let rhs: Vec<f64> = (0..n).map(|i| crate::math::sin(i as f64)).collect();
             let mut x = rhs.clone();
             chol_solve(&u, n, &mut x);
             let r = &a * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(rhs);
