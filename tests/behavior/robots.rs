@@ -259,30 +259,24 @@ fn op3_jumps_with_and_without_arm_swing() {
     assert!(l.left < 1.0 && l.right < 1.0, "locked arms do not: {l:?}");
 }
 
-/// A push sweep whose top push throws the robot so hard that the simulation
-/// blows up (Talos at 1 kHz, 60 N·s backward: a 26 g unactuated finger past
-/// the simulator's `max_speed`) counts that run as a failure that fell and goes on bisecting,
-/// instead of ending the sweep with the error.
+/// A push sweep one of whose runs blows the simulation up goes on and counts
+/// the run as a failure that fell (a light unactuated finger past the
+/// simulator's `max_speed`, as Talos's once did at 60 N·s): here a robot whose
+/// every run blows up.
 #[test]
 fn a_push_sweep_counts_a_blow_up_as_a_failure() {
-    let robot = load("pal_talos/talos_motor.xml");
-    let behavior = robot.behavior_defaults().unwrap();
+    let model = ptsc::mjcf::load_str(&crate::support::stiff_finger_humanoid26(), "stiff_finger.xml").unwrap();
+    let robot = Robot::new(model, None).unwrap();
     let sweep = ptsc::scenario::PushSweepSettings {
-        scenario: ScenarioSettings {
-            world: WorldSettings { control_hz: 1000.0, behavior, ..WorldSettings::default() },
-            warmup: 1.5,
-            robot: Some(Arc::new(robot)),
-            ..ScenarioSettings::default()
-        },
+        scenario: ScenarioSettings { world: WorldSettings { control_hz: 200.0, ..WorldSettings::default() }, robot: Some(Arc::new(robot)), ..ScenarioSettings::default() },
         steps: 1,
         ..ptsc::scenario::PushSweepSettings::default()
     };
-    // Does the top push blow the simulation up (the case under test)?
     let backward = [-1.0, 0.0, 0.0];
     let top = ptsc::scenario::push_run(&sweep, backward, sweep.max_ns);
-    assert!(matches!(top, Err(ptsc::error::Error::Sim(ptsc::error::SimError::BlewUp { .. }))), "the 60 N·s push should blow up: {top:?}");
+    assert!(matches!(top, Err(ptsc::error::Error::Sim(ptsc::error::SimError::BlewUp { .. }))), "the run should blow up: {top:?}");
     let r = ptsc::scenario::push_sweep(&sweep, backward).expect("the sweep goes on past a blow-up");
     assert_eq!(r.runs, 2);
-    assert_eq!(r.failures_fell[0], true, "the blow-up is a failure that fell");
-    assert_eq!((r.recovered_ns, r.failed_ns), (0.0, 30.0), "Talos does not take 30 N·s backward (it takes ~23)");
+    assert_eq!(r.failures_fell, vec![true, true], "each blow-up is a failure that fell");
+    assert_eq!((r.recovered_ns, r.failed_ns), (0.0, 30.0));
 }

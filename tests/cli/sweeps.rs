@@ -147,16 +147,11 @@ fn shard_threads_and_only_are_checked() {
 }
 
 /// A run whose simulation blows up is a failure that fell, and the sweep goes
-/// on (as a push sweep does): humanoid26 with a 1 mg finger on a 10⁶ N·m/rad
-/// spring, which explicit integration cannot hold at any time step.
+/// on (as a push sweep does), on a robot whose every run blows up.
 #[test]
 fn a_robustness_run_that_blows_up_is_a_failure_not_the_end() {
     let dir = scratch("blowup");
-    let hand = "<site name=\"left_hand\"";
-    let at = ptsc::HUMANOID26_MJCF.find(hand).expect("humanoid26 has a left_hand site");
-    let end = at + ptsc::HUMANOID26_MJCF[at..].find('\n').unwrap();
-    let finger = r#"<body name="left_finger" pos="0 0 -0.45"><joint name="left_finger" axis="0 1 0" stiffness="1e6"/><geom type="sphere" size="0.01" mass="1e-6"/></body>"#;
-    let xml = format!("{}\n{finger}{}", &ptsc::HUMANOID26_MJCF[..end], &ptsc::HUMANOID26_MJCF[end..]);
+    let xml = crate::support::stiff_finger_humanoid26();
     let model = dir.join("stiff_finger.xml");
     std::fs::write(&model, xml).unwrap();
     let results = dir.join("r.jsonl");
