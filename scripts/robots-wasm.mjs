@@ -4,8 +4,8 @@
 // scripts/build-wasm.sh), at 200 Hz and 1 kHz, flat ground, each robot's
 // page defaults: one line per run, the state at the end and whether it fell.
 // The native runs are `ptsc run --model FILE --behavior kick|jump`; the two
-// builds share the code but not libm (wasm's is Rust's own port), so a run on
-// a knife edge can end differently (docs/robots.md, "Native and wasm").
+// builds compute the same bits (src/math.rs), so each line here is the
+// native run's outcome too (docs/robots.md, "Native and wasm").
 //
 //   node scripts/robots-wasm.mjs [ROBOT_ID ...]
 
@@ -21,7 +21,11 @@ const only = process.argv.slice(2);
 const text = (rel) => fs.readFileSync(path.join(WWW, rel), 'utf8');
 console.log('robot                 behavior  Hz    end state  fell');
 for (const r of robots.filter((r) => only.length === 0 || only.includes(r.id))) {
-  const files = r.builtin ? {} : { mjcf: text(r.file), ...(r.robotToml ? { robotToml: text(r.robotToml) } : {}) };
+  const files = r.builtin ? {} : {
+    mjcf: text(r.file),
+    ...(r.robotToml ? { robotToml: text(r.robotToml) } : {}),
+    ...(r.includes ? { files: Object.fromEntries(Object.entries(r.includes).map(([name, rel]) => [name, text(rel)])) } : {}),
+  };
   for (const behavior of ['kick', 'jump']) {
     for (const controlHz of [200, 1000]) {
       const demo = new Demo({ ...files, ...(r.options ?? {}), controlHz });
