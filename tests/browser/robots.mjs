@@ -28,7 +28,7 @@ import { openPage, ROOT, sleep, waitFor } from './harness.mjs';
 // behavior does not stand yet in both builds.
 const BEHAVIORS = {
   kick: new Set(['humanoid26', 'unitree_g1']),
-  jump: new Set(['humanoid26']),
+  jump: new Set(['humanoid26', 'robotis_op3']),
 };
 const SHOTS = path.resolve(ROOT, process.env.SCREENSHOT_DIR ?? 'target/browser-test');
 let passed = 0, failed = 0;
