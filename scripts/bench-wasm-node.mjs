@@ -41,7 +41,9 @@ const ROOT = path.resolve(HERE, '..');
 // Where the sources, the wasm package and the native binary are (see --committed).
 let SRC = ROOT;
 let PKG = path.join(ROOT, 'target', 'wasm-node', 'pkg');
-let NATIVE = path.join(ROOT, 'target', 'release', 'ptsc');
+// cargo puts the native binary under CARGO_TARGET_DIR when that is set (as the
+// wasm build's target dir too); the Node package goes to target/wasm-node/pkg regardless.
+let NATIVE = path.join(process.env.CARGO_TARGET_DIR ? path.resolve(process.env.CARGO_TARGET_DIR) : path.join(ROOT, 'target'), 'release', 'ptsc');
 let BUILD_ENV = null;
 const CARGO_BIN = path.join(process.env.CARGO_HOME ?? path.join(os.homedir(), '.cargo'), 'bin');
 const ENV = { ...process.env, PATH: `${CARGO_BIN}${path.delimiter}${process.env.PATH ?? ''}` };
@@ -133,14 +135,19 @@ function wasm(o, mod, configs) {
 /**
  * The whole simulate-control loop as wasm (the page's `Demo` class, no drawing), stepped flat out:
  * simulated seconds per wall second, the ceiling of the page's real-time factor on this machine.
+ * `configs`: the configurations of the control section (`conic`, `qp` on Clarabel; `conic_dense`,
+ * `qp_dense` on the dense solver), each mapped to the Demo's options; `--only` narrows them as it
+ * narrows the control section (it used to be compared with the bare formulation, so that
+ * `--only conic_dense` left this section empty).
  */
-function demoCeiling(mod, o) {
+function demoCeiling(mod, configs) {
   const lines = [];
   for (const hz of [1000, 200]) {
-    for (const formulation of ['conic', 'qp']) {
-      if (o.only && o.only !== formulation) continue;
+    for (const config of configs) {
+      const opts = DEMO_OPTIONS[config];
+      if (!opts) continue;
       for (const mode of ['balance', 'kick']) {
-        const demo = new mod.Demo({ controlHz: hz, formulation });
+        const demo = new mod.Demo({ controlHz: hz, ...opts });
         try {
           demo.advance(0.5);
           if (mode !== 'balance') demo.trigger(mode);
@@ -149,7 +156,7 @@ function demoCeiling(mod, o) {
           demo.advance(3.0);
           const wall = (performance.now() - t0) / 1000;
           const s = demo.status();
-          lines.push({ name: `wasm_demo_${formulation}_${hz}hz_${mode}`, rtf: (demo.time - sim0) / wall, note: s.fell ? 'FELL' : 'upright' });
+          lines.push({ name: `wasm_demo_${config}_${hz}hz_${mode}`, rtf: (demo.time - sim0) / wall, note: s.fell ? 'FELL' : 'upright' });
         } finally {
           demo.free();
         }
@@ -158,6 +165,14 @@ function demoCeiling(mod, o) {
   }
   return lines;
 }
+
+/** The Demo options of each configuration of `ptsc bench control` (the page's default is conic_dense). */
+const DEMO_OPTIONS = {
+  conic: { formulation: 'conic', solver: 'clarabel' },
+  qp: { formulation: 'qp', solver: 'clarabel' },
+  conic_dense: { formulation: 'conic', solver: 'dense' },
+  qp_dense: { formulation: 'qp', solver: 'dense', denseEqualityRows: true },
+};
 
 /** A fingerprint of the uncommitted source changes (tracked diff + untracked files under src/). */
 function treeState() {
@@ -242,7 +257,9 @@ function main() {
   for (const k of keys) console.log(`wasm_control_${k} ${wa[k].median.toFixed(3)} ${wa[k].p95.toFixed(3)}  (${wa[k].steps} steps, ${wa[k].notOk} not all levels solved${profile(wa[k].parts)})`);
   for (const k of keys) console.log(`ratio_control_${k} ${(wa[k].median / nat[k].median).toFixed(3)} ${(wa[k].p95 / nat[k].p95).toFixed(3)}  (wasm/native, median and p95)`);
   console.log(`NAME REAL_TIME_FACTOR  (the Demo class in Node, flat out, no drawing: the ceiling of the page's RTF; median of ${o.rounds} run(s))`);
-  const ceil = Array.from({ length: o.rounds }, () => demoCeiling(mod, o));
+  const demoConfigs = [...new Set(Object.keys(nat).map((k) => k.replace(/_(kick|balance)$/, '')))].filter((c) => !o.only || c === o.only);
+  const ceil = Array.from({ length: o.rounds }, () => demoCeiling(mod, demoConfigs));
+  if (!ceil[0].length) console.log(`  (no row: no configuration of ${JSON.stringify(demoConfigs)} has Demo options; known: ${Object.keys(DEMO_OPTIONS).join(', ')})`);
   for (let i = 0; i < ceil[0].length; i++) {
     const { name, note } = ceil[0][i];
     console.log(`${name} ${median(ceil.map((c) => c[i].rtf)).toFixed(2)}  (simulated s per wall s over 3 s, ${ceil.map((c) => c[i].rtf.toFixed(2)).join(' / ')}; ${note})`);
