@@ -21,7 +21,8 @@
 //    wasm with web_time::Instant (performance.now() in Node), as the native bench
 //    times it with std's Instant.
 // 4. Steps the page's `Demo` class (the whole simulate-control loop, no drawing)
-//    flat out for 3 simulated seconds at 1 kHz and 200 Hz: the ceiling of the
+//    flat out for 3 simulated seconds at 1 kHz and 200 Hz, in each configuration
+//    of step 2 (as Demo options: formulation and solver): the ceiling of the
 //    page's real-time factor on this machine.
 // Prints `NAME MEDIAN_US P95_US` lines: native_*, wasm_*, then ratio_* (wasm/native),
 // each with the medians of the step's parts (dynamics, operational, assembly, solves).
