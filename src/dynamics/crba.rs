@@ -67,12 +67,16 @@ fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
     for i in 0..n {
         data.composite_inertia[i] = model.bodies[i].inertia;
     }
+    // Disjoint borrows of Data's fields: the subtree inertia is read in place,
+    // not copied out (a copy of the 13-number struct to the stack, read back at
+    // other offsets than it was written, stalls store forwarding).
+    let (composite, parent_from_body) = (&mut data.composite_inertia, &data.parent_from_body);
     let h = data.mass_matrix.as_mut_slice();
     debug_assert_eq!(h.len(), nv * nv);
     for i in (1..n).rev() {
         let body = &model.bodies[i];
         let joint = &body.joint;
-        let ic = data.composite_inertia[i];
+        let ic = &composite[i];
         for k in 0..joint.kind.nv() {
             let col = joint.idx_v + k;
             // Force that the subtree needs for a unit acceleration of this dof,
@@ -80,12 +84,12 @@ fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
             let mut f: Force = match joint.kind {
                 // A hinge about a coordinate axis has a unit subspace too.
                 JointKind::Hinge { axis } => match unit_axis(&axis) {
-                    Some(a) => unit_angular(&ic, a),
+                    Some(a) => unit_angular(ic, a),
                     None => ic.mul_motion(&joint.kind.motion_subspace_column(k)),
                 },
-                JointKind::Ball => unit_angular(&ic, k),
-                JointKind::Free if k < 3 => unit_angular(&ic, k),
-                JointKind::Free => unit_linear(&ic, k - 3),
+                JointKind::Ball => unit_angular(ic, k),
+                JointKind::Free if k < 3 => unit_angular(ic, k),
+                JointKind::Free => unit_linear(ic, k - 3),
             };
             let mut b = i;
             loop {
@@ -112,13 +116,13 @@ fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
                 if p == 0 {
                     break;
                 }
-                f = data.parent_from_body[b].act_force(&f);
+                f = parent_from_body[b].act_force(&f);
                 b = p;
             }
         }
         let p = body.parent;
-        let c = transformed(&ic, &data.parent_from_body[i]);
-        data.composite_inertia[p] += c;
+        let c = transformed(ic, &parent_from_body[i]);
+        composite[p] += c;
     }
 }
 
