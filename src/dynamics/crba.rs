@@ -10,6 +10,7 @@
 //! the bit, signs of zeros included (checked on random configurations of
 //! humanoid26 and of the five published robots in models/third_party/).
 
+use crate::control::solver::with_avx2;
 use crate::model::{quaternion_rotation, Data, JointKind, Model};
 use crate::spatial::{skew, Force, Inertia, Transform};
 use nalgebra::{DMatrix, Matrix3, Vector3};
@@ -22,6 +23,20 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 /// algorithm computes its own poses (`forward_kinematics_pose` for the world
 /// poses after a `crba`).
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {
+    fill(model, data, q);
+    &data.mass_matrix
+}
+
+with_avx2! {
+    /// [`crba_in_place`] with everything it calls inlined: on x86-64 with AVX2 it
+    /// runs 4 wide, with the same results (no FMA, nothing reassociated; see
+    /// [`crate::control::solver::with_avx2`]).
+    fn fill(model: &Model, data: &mut Data, q: &[f64]) => crba_in_place
+}
+
+/// The body of [`crba`].
+#[inline(always)]
+fn crba_in_place(model: &Model, data: &mut Data, q: &[f64]) {
     debug_assert_eq!(q.len(), model.nq);
     // The poses relative to the parents: forward_kinematics_pose's without its world composition.
     for i in 1..model.nbodies() {
@@ -50,7 +65,6 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64
     for (c, arm) in model.dof_armature.iter().enumerate() {
         h[c * nv + c] += arm;
     }
-    &data.mass_matrix
 }
 
 /// H[row, col] = H[col, row] = x in the column-major nv × nv storage.
@@ -61,6 +75,7 @@ fn put(h: &mut [f64], nv: usize, row: usize, col: usize, x: f64) {
 }
 
 /// Fills H (both triangles) and the composite inertias (poses must be current).
+#[inline(always)]
 fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
     let n = model.nbodies();
     let nv = model.nv;

@@ -29,6 +29,6 @@ pub use fallback::dense_settings;
 pub use problem::{Cone, Csc, Finite, Problem};
 pub use status::SolveStatus;
 
-pub(crate) use dense::dot4;
+pub(crate) use dense::{dot4, with_avx2};
 pub(crate) use fallback::LevelSolver;
 pub(crate) use problem::{PatternRecorder, Sink};

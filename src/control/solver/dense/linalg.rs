@@ -74,7 +74,7 @@ macro_rules! with_avx2 {
         }
     };
 }
-pub(super) use with_avx2;
+pub(crate) use with_avx2;
 
 /// x ← x − f y over the common length.
 #[inline(always)]

@@ -19,7 +19,7 @@ mod settings;
 #[cfg(test)]
 mod textbook;
 
-pub(crate) use linalg::dot4;
+pub(crate) use linalg::{dot4, with_avx2};
 pub use settings::{DenseIpmProfile, DenseIpmSettings};
 
 use super::backend::Backend;
