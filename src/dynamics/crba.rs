@@ -10,6 +10,7 @@
 //! the bit, signs of zeros included (checked on random configurations of
 //! humanoid26 and of the five published robots in models/third_party/).
 
+use crate::control::solver::with_avx2;
 use crate::model::{quaternion_rotation, Data, JointKind, Model};
 use crate::spatial::{skew, Force, Inertia, Transform};
 use nalgebra::{DMatrix, Matrix3, Vector3};
@@ -22,6 +23,20 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 /// algorithm computes its own poses (`forward_kinematics_pose` for the world
 /// poses after a `crba`).
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {
+    fill(model, data, q);
+    &data.mass_matrix
+}
+
+with_avx2! {
+    /// [`crba_in_place`] with everything it calls inlined: on x86-64 with AVX2 it
+    /// runs 4 wide, with the same results (no FMA, nothing reassociated; see
+    /// [`crate::control::solver::with_avx2`]).
+    fn fill(model: &Model, data: &mut Data, q: &[f64]) => crba_in_place
+}
+
+/// The body of [`crba`].
+#[inline(always)]
+fn crba_in_place(model: &Model, data: &mut Data, q: &[f64]) {
     debug_assert_eq!(q.len(), model.nq);
     // The poses relative to the parents: forward_kinematics_pose's without its world composition.
     for i in 1..model.nbodies() {
@@ -50,7 +65,6 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64
     for (c, arm) in model.dof_armature.iter().enumerate() {
         h[c * nv + c] += arm;
     }
-    &data.mass_matrix
 }
 
 /// H[row, col] = H[col, row] = x in the column-major nv × nv storage.
@@ -61,18 +75,23 @@ fn put(h: &mut [f64], nv: usize, row: usize, col: usize, x: f64) {
 }
 
 /// Fills H (both triangles) and the composite inertias (poses must be current).
+#[inline(always)]
 fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
     let n = model.nbodies();
     let nv = model.nv;
     for i in 0..n {
         data.composite_inertia[i] = model.bodies[i].inertia;
     }
+    // Disjoint borrows of Data's fields: the subtree inertia is read in place,
+    // not copied out (a copy of the 13-number struct to the stack, read back at
+    // other offsets than it was written, stalls store forwarding).
+    let (composite, parent_from_body) = (&mut data.composite_inertia, &data.parent_from_body);
     let h = data.mass_matrix.as_mut_slice();
     debug_assert_eq!(h.len(), nv * nv);
     for i in (1..n).rev() {
         let body = &model.bodies[i];
         let joint = &body.joint;
-        let ic = data.composite_inertia[i];
+        let ic = &composite[i];
         for k in 0..joint.kind.nv() {
             let col = joint.idx_v + k;
             // Force that the subtree needs for a unit acceleration of this dof,
@@ -80,12 +99,12 @@ fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
             let mut f: Force = match joint.kind {
                 // A hinge about a coordinate axis has a unit subspace too.
                 JointKind::Hinge { axis } => match unit_axis(&axis) {
-                    Some(a) => unit_angular(&ic, a),
+                    Some(a) => unit_angular(ic, a),
                     None => ic.mul_motion(&joint.kind.motion_subspace_column(k)),
                 },
-                JointKind::Ball => unit_angular(&ic, k),
-                JointKind::Free if k < 3 => unit_angular(&ic, k),
-                JointKind::Free => unit_linear(&ic, k - 3),
+                JointKind::Ball => unit_angular(ic, k),
+                JointKind::Free if k < 3 => unit_angular(ic, k),
+                JointKind::Free => unit_linear(ic, k - 3),
             };
             let mut b = i;
             loop {
@@ -112,13 +131,13 @@ fn composite_inertias_and_columns(model: &Model, data: &mut Data) {
                 if p == 0 {
                     break;
                 }
-                f = data.parent_from_body[b].act_force(&f);
+                f = parent_from_body[b].act_force(&f);
                 b = p;
             }
         }
         let p = body.parent;
-        let c = transformed(&ic, &data.parent_from_body[i]);
-        data.composite_inertia[p] += c;
+        let c = transformed(ic, &parent_from_body[i]);
+        composite[p] += c;
     }
 }
 
