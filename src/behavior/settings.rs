@@ -40,8 +40,11 @@ pub struct BehaviorSettings {
     /// Default true.
     pub scale_to_robot: bool,
     /// Knee flexion of the nominal pose (rad, ≥ 0; hips and ankles take −half
-    /// each so the feet stay flat under the hips). Straight knees sit on the
-    /// joint limit and make the legs singular. Default 0.3.
+    /// each so the feet stay flat under the hips): the crouch's, and the
+    /// least a keyframe stance keeps (a keyframe with straighter knees is bent
+    /// to it the same way, [`crate::robot::RobotDescription::nominal_stance`]).
+    /// Straight knees sit on the joint limit and make the legs singular.
+    /// Default 0.3.
     #[serde(deserialize_with = "settings::nonneg")]
     pub nominal_knee: f64,
     /// Elbow flexion of the nominal pose (rad; the elbow's range is 0..150°). Default 0.3.

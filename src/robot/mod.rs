@@ -400,10 +400,25 @@ impl RobotDescription {
     /// or the neutral configuration with each leg pitched by (hip −knee/2, knee
     /// +knee, ankle −knee/2) about the world y axis (the feet stay parallel to
     /// the trunk; for equal thigh and shank lengths they also stay under the
-    /// hips) and the elbows flexed by `elbow`.
+    /// hips) and the elbows flexed by `elbow`. A keyframe whose knee is
+    /// straighter than `knee` (G1's `stand` has straight legs, on the knee's
+    /// limit) gets the rest the same way, (hip −δ/2, knee +δ, ankle −δ/2) on
+    /// top of its own angles: with straight knees the leg is singular, and a
+    /// CoM lowered from there (the jump's squat) comes down by pitching the
+    /// trunk at the hips, not by bending the knees, and the thrust pushes
+    /// through the hips and ankles with the knees on their stop.
     fn stance_joints(&self, model: &Model, knee: f64, elbow: Option<f64>) -> Vec<f64> {
         if let Some((_, q)) = &self.keyframe {
-            return q.clone();
+            let mut q = q.clone();
+            for leg in &self.legs {
+                let delta = knee - read_pitch(&q, &leg.knee);
+                if delta > 0.0 {
+                    add_pitch(&mut q, &leg.hip, -0.5 * delta);
+                    add_pitch(&mut q, &leg.knee, delta);
+                    add_pitch(&mut q, &leg.ankle, -0.5 * delta);
+                }
+            }
+            return q;
         }
         let mut q = model.neutral();
         let half = 0.5 * knee;
@@ -460,7 +475,8 @@ impl RobotDescription {
     /// The nominal stance (nq): [`Self::stance_joints`] with the base lowered
     /// (or raised) until the lowest sole point is at z = 0. `knee` and `elbow`
     /// (rad; None leaves the elbows as in the neutral configuration) are the
-    /// crouch's; a keyframe stance ignores them.
+    /// crouch's; a keyframe stance keeps its elbows, and its knees unless
+    /// straighter than `knee`.
     pub fn nominal_stance(&self, model: &Model, knee: f64, elbow: Option<f64>) -> Vec<f64> {
         let mut q = self.stance_joints(model, knee, elbow);
         let mut data = Data::new(model);
@@ -479,6 +495,35 @@ impl RobotDescription {
     pub fn sole_world<'a>(&'a self, data: &'a Data, k: usize) -> impl Iterator<Item = Vector3<f64>> + 'a {
         let x = &data.world_from_body[self.feet[k].body];
         self.feet[k].sole.iter().map(move |p| x.transform_point(&p.position))
+    }
+}
+
+/// The pitch (rad, about world y) of a leg joint's qpos: the inverse of
+/// [`write_pitch`] (a ball joint's rotation projected on its pitch axis).
+fn read_pitch(q: &[f64], j: &PitchJoint) -> f64 {
+    match j.axis {
+        PitchAxis::Hinge { sign } => sign * q[j.idx_q],
+        PitchAxis::Ball { axis } => {
+            let v = Vector3::new(q[j.idx_q + 1], q[j.idx_q + 2], q[j.idx_q + 3]);
+            2.0 * v.dot(&axis).atan2(q[j.idx_q])
+        }
+    }
+}
+
+/// Adds a pitch of `theta` (rad, about world y at neutral) to a leg joint's
+/// qpos: a hinge's angle, or a ball joint's rotation followed by the pitch
+/// about its axis (in the joint's frame).
+fn add_pitch(q: &mut [f64], j: &PitchJoint, theta: f64) {
+    match j.axis {
+        PitchAxis::Hinge { sign } => q[j.idx_q] += sign * theta,
+        PitchAxis::Ball { axis } => {
+            let (s, c) = (0.5 * theta).sin_cos();
+            let (w0, v0) = (q[j.idx_q], Vector3::new(q[j.idx_q + 1], q[j.idx_q + 2], q[j.idx_q + 3]));
+            let (w1, v1) = (c, axis * s);
+            let w = w0 * w1 - v0.dot(&v1);
+            let v = v1 * w0 + v0 * w1 + v0.cross(&v1);
+            q[j.idx_q..j.idx_q + 4].copy_from_slice(&[w, v.x, v.y, v.z]);
+        }
     }
 }
 
