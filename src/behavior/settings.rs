@@ -329,9 +329,14 @@ pub struct JumpSettings {
     /// The speed term puts the soles under the landing's capture point
     /// (x + v_x/ω, ω = √(g/h), 1/ω ≈ 0.3 s at this CoM height), where the
     /// CoM comes to rest over the feet, whatever the takeoff speed;
-    /// `land_forward` adds length to the jump. Defaults 0.03 m, 0.3 s, 0.06 m,
-    /// 0.8 (what a fixed offset did, and the cost of `land_forward`:
-    /// docs/tuning.md).
+    /// `land_forward` adds length to the jump. The tuck (and the soles'
+    /// turn to flat, `flight_blend`) ends well before the predicted
+    /// touchdown: the feet lag their PD targets and a bump comes up early, and
+    /// a sole still turning when it touches lands on an edge, which after a
+    /// landing is never turned level (`level_kp` is the kick's; G1's jump
+    /// fell so at 0.8: docs/robots.md). Defaults 0.03 m,
+    /// 0.3 s, 0.06 m, 0.6 (what a fixed offset did, and the cost of
+    /// `land_forward`: docs/tuning.md).
     #[serde(deserialize_with = "settings::finite")]
     pub land_forward: f64,
     #[serde(deserialize_with = "settings::nonneg")]
@@ -352,7 +357,12 @@ pub struct JumpSettings {
     #[serde(deserialize_with = "settings::nonneg")]
     pub min_flight_time: f64,
     /// Land: softened CoM PD (1/s², 1/s) for `land_time` s, desired CoM over the
-    /// middle of the support, `land_depth` (m) below standing height. Defaults 15, 10; 0.7 s; 0.1 m.
+    /// middle of the support, `land_depth` (m) below standing height. The
+    /// stiffness is what brings a CoM that the touchdown has slowed short of
+    /// the heels over them before it stops: once it is behind the heel line
+    /// the centre of pressure cannot pass behind it to pull it forward (G1's
+    /// landings fell backward so at 15: docs/robots.md). Defaults 30, 10;
+    /// 0.7 s; 0.1 m.
     #[serde(deserialize_with = "settings::nonneg")]
     pub land_kp: f64,
     #[serde(deserialize_with = "settings::nonneg")]
@@ -394,11 +404,11 @@ impl Default for JumpSettings {
             land_forward: 0.03,
             land_velocity_gain: 0.3,
             land_lift: 0.06,
-            tuck_fraction: 0.8,
+            tuck_fraction: 0.6,
             flight_kp: 80.0,
             flight_kd: 18.0,
             min_flight_time: 0.05,
-            land_kp: 15.0,
+            land_kp: 30.0,
             land_kd: 10.0,
             land_time: 0.7,
             land_depth: 0.1,

@@ -240,6 +240,27 @@ fn op3_kicks_at_1khz() {
     stands_after("robotis_op3/op3.xml", Behavior::Kick, 1000.0);
 }
 
+/// G1's standing broad jump at 200 Hz and 1 kHz: a real flight (both soles
+/// off, the CoM up), forward, landing on both feet and balanced after it,
+/// its arms swinging in the thrust without turning over. Its `stand`
+/// keyframe has straight knees; the nominal stance bends them to
+/// `nominal_knee` (with them straight the squat was a hip hinge on the knee
+/// stops, and the jump fell).
+#[test]
+fn g1_jumps_lands_and_stands_at_200_hz_and_1_khz() {
+    for hz in [200.0, 1000.0] {
+        let s = stands_after("unitree_g1/g1.xml", Behavior::Jump, hz);
+        assert!(s.flight_angular_momentum.iter().all(|x| x.is_finite()), "{hz} Hz: no flight: {s:?}");
+        assert!(s.peak_com_rise_m > 0.02, "{hz} Hz: {s:?}");
+        assert!(s.jump_distance_m > 0.2, "{hz} Hz: jumped only {} m", s.jump_distance_m);
+        // Taking off, k_G about y is backward (thrust_pitch_momentum), not the
+        // forward spin of an uneven takeoff.
+        assert!(s.flight_angular_momentum[1] < 0.0, "{hz} Hz: {:?}", s.flight_angular_momentum);
+        let sh = s.shoulder_excursion_deg;
+        assert!(sh.left > 5.0 && sh.right > 5.0 && sh.left < 90.0 && sh.right < 90.0, "{hz} Hz: {sh:?}");
+    }
+}
+
 /// OP3's jump (Squat → Thrust → Flight → Land → Balance, standing after it),
 /// and the arms-locked comparison of Fig. 9: free, its shoulders swing in the
 /// thrust; pinned, they do not.
