@@ -86,6 +86,7 @@ impl BehaviorLayer {
             angular_momentum: z,
             angular_momentum_rate: z,
             angular_momentum_kd: settings.angular_momentum_kd,
+            sole_inset: 0.0,
         };
         Ok(BehaviorLayer {
             core: Shared { settings, body, data, stand_height, nominal_foot_offset, nominal_foot_rot },
@@ -206,6 +207,9 @@ impl BehaviorLayer {
         c.angular_momentum_rate = z;
         c.angular_momentum_kd = st.angular_momentum_kd;
         c.feet = [FootCommand::Hold; 2];
+        // The kick keeps its planned centre of pressure off the soles' edges
+        // from its first Balance to its last (`kick.sole_inset`).
+        c.sole_inset = if self.behavior == Behavior::Kick { st.kick.sole_inset } else { 0.0 };
         let switches = Support(u32::from(s.foot_contact[0]) | (u32::from(s.foot_contact[1]) << 1));
         match self.state {
             State::Balance => self.balance.command(&self.core, s, switches, self.behavior, self.jump.landed, c),

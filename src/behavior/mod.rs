@@ -138,6 +138,9 @@ pub struct Commands {
     pub angular_momentum: Vector3<f64>,
     pub angular_momentum_rate: Vector3<f64>,
     pub angular_momentum_kd: f64,
+    /// The fraction of the way the controller's contact points of each foot
+    /// are moved toward their centroid ([`Controller::set_sole_inset`]).
+    pub sole_inset: f64,
 }
 
 /// The preset gains for a controller driven by this layer.
@@ -236,6 +239,7 @@ pub fn apply_commands(
     commands: &Commands,
 ) -> Result<(), ControlError> {
     set_stack(model, controller, ids, commands.stack)?;
+    controller.set_sole_inset(commands.sole_inset)?;
     for (k, id) in [ids.left_foot, ids.right_foot].into_iter().enumerate() {
         let Some(task) = controller.task_mut(id) else { continue };
         match commands.feet[k] {

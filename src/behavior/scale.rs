@@ -15,7 +15,8 @@
 //! * angular momenta (the thrust's pitch momentum, the upright gains, N·m·s)
 //!   × μ λ^1.5 (m · L · √(gL));
 //! * the k_G rows' weight against the l_G rows (N·m against N) ÷ λ;
-//! * angles, fractions, γ and the pose weights unchanged.
+//! * angles, fractions (the kick's sole inset among them), γ and the pose
+//!   weights unchanged.
 //!
 //! Forces then scale with m g and torques with m g L, so a robot whose
 //! actuators are as strong for its size (torque / (m g L)) as humanoid26's
@@ -86,6 +87,7 @@ impl BehaviorSettings {
             swing_time,
             recover_time,
             gamma,
+            sole_inset,
             return_time,
             return_timeout,
         } = kick;
@@ -105,6 +107,7 @@ impl BehaviorSettings {
             swing_time: time(swing_time),
             recover_time: time(recover_time),
             gamma,
+            sole_inset,
             return_time: time(return_time),
             return_timeout: time(return_timeout),
         };

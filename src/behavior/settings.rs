@@ -226,6 +226,18 @@ pub struct KickSettings {
     /// γ in k_G,des = [0, γ I_yy,0 θ̇_d, 0] (dimensionless). Default 0.8, the paper's.
     #[serde(deserialize_with = "settings::nonneg")]
     pub gamma: f64,
+    /// Throughout the kick (its Balance states too), the controller's contact
+    /// points of each foot are moved this fraction of the way toward their
+    /// centroid ([`crate::control::Controller::set_sole_inset`]), so that the
+    /// centre of pressure it plans stays that far inside the sole's edges.
+    /// On one foot the swing asks for more moment than the sole can give, and
+    /// the solver puts the whole weight on the toe or heel points; a compliant
+    /// contact there, on ground that is not flat, rolls the foot about that
+    /// edge, which the controller's rigid contact model does not see (the
+    /// failures and the sweep over this value: docs/tuning.md). In [0, 0.9].
+    /// Default 0.15.
+    #[serde(deserialize_with = "settings::nonneg")]
+    pub sole_inset: f64,
     /// Return: the foot back to its place on the ground, cubic (s). Default 0.6.
     /// The state also ends after `return_timeout` more seconds without a switch.
     #[serde(deserialize_with = "settings::positive")]
@@ -252,6 +264,7 @@ impl Default for KickSettings {
             swing_time: 0.35,
             recover_time: 0.5,
             gamma: 0.8,
+            sole_inset: 0.15,
             return_time: 0.6,
             return_timeout: 0.4,
         }
@@ -424,6 +437,9 @@ impl BehaviorSettings {
         let invalid = |setting: &str, message: &str| SettingsError::Invalid { what: "behavior", setting: setting.into(), message: message.into() };
         if self.jump.landed_stack == HumanoidStack::Flight {
             return Err(invalid("jump.landed_stack", "must be a stance stack (balance or kick), got flight"));
+        }
+        if self.kick.sole_inset > 0.9 {
+            return Err(invalid("kick.sole_inset", "must be at most 0.9"));
         }
         if self.nominal_knee > 2.5 {
             return Err(invalid("nominal_knee", "must be at most 2.5 rad"));

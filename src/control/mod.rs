@@ -284,6 +284,8 @@ pub struct Controller {
     output: ControlOutput,
     last_good_tau: Vec<f64>,
     has_last_good_tau: bool,
+    /// [`Controller::set_sole_inset`]'s fraction (0: the feet's own points).
+    sole_inset: f64,
 }
 
 impl Controller {
@@ -387,6 +389,7 @@ impl Controller {
             output: ControlOutput::new(nu, nv, np),
             last_good_tau: vec![0.0; nu],
             has_last_good_tau: false,
+            sole_inset: 0.0,
         })
     }
 
@@ -450,6 +453,34 @@ impl Controller {
     /// (task, rows) in stack order, rows into [`ControlOutput::task_errors`].
     pub fn task_rows(&self) -> &[(TaskId, Range<usize>)] {
         &self.task_rows
+    }
+
+    /// Moves every foot's contact points `inset` of the way (0 ≤ inset < 1)
+    /// from their places in the [`ContactFoot`]s toward their centroid (the
+    /// mean point), so the centre of pressure the controller plans stays
+    /// inside a smaller sole; 0 restores them. No allocation.
+    pub fn set_sole_inset(&mut self, inset: f64) -> Result<(), ControlError> {
+        if !(0.0..1.0).contains(&inset) {
+            return Err(ControlError::Step(format!("sole inset must be in [0, 1), got {inset}")));
+        }
+        if inset == self.sole_inset {
+            return Ok(());
+        }
+        let mut k = 0;
+        for f in &self.feet {
+            let centroid = f.points.iter().fold(Vector3::zeros(), |a, p| a + p) / f.points.len() as f64;
+            for p in &f.points {
+                self.points[k].1 = p + inset * (centroid - p);
+                k += 1;
+            }
+        }
+        self.sole_inset = inset;
+        Ok(())
+    }
+
+    /// The current [`Controller::set_sole_inset`] fraction.
+    pub fn sole_inset(&self) -> f64 {
+        self.sole_inset
     }
 
     /// Overrides the torque limits (lower ≤ upper; ±∞ for none). Default: the model's actuators.
