@@ -478,6 +478,13 @@ impl Controller {
         Ok(())
     }
 
+    /// The contact points the controller plans with, (foot, point in the foot's
+    /// frame), in the order of [`ControlOutput::forces`]: the feet's own points
+    /// moved by [`Controller::set_sole_inset`].
+    pub fn contact_points(&self) -> &[(usize, Vector3<f64>)] {
+        &self.points
+    }
+
     /// The current [`Controller::set_sole_inset`] fraction.
     pub fn sole_inset(&self) -> f64 {
         self.sole_inset

@@ -69,3 +69,39 @@ fn kick_succeeds_whenever_it_is_triggered_at_200_hz() {
 fn kick_succeeds_whenever_it_is_triggered_at_1_khz() {
     kick_triggered_at(1000.0, &[0.4, 1.3, 2.5]);
 }
+
+/// The kick plans its centre of pressure inside the soles (`kick.sole_inset`):
+/// the controller's contact points move that fraction of the way toward each
+/// foot's centroid and back, and only the kick's commands ask for it.
+#[test]
+fn the_kick_plans_its_centre_of_pressure_inside_the_soles() {
+    use ptsc::behavior::{humanoid_controller, nominal_pose, BehaviorLayer, BehaviorSettings, Sensors};
+    use ptsc::control::ControllerSettings;
+    let robot = ptsc::robot::Robot::humanoid26().unwrap();
+    let model = &robot.model;
+    let settings = BehaviorSettings::default();
+    assert!(settings.kick.sole_inset > 0.0 && settings.kick.sole_inset < 0.5);
+    let (mut c, _) = humanoid_controller(model, ControllerSettings::default(), &settings).unwrap();
+    let own: Vec<_> = c.contact_points().to_vec();
+    let inset = settings.kick.sole_inset;
+    c.set_sole_inset(inset).unwrap();
+    for (k, foot) in c.feet().iter().enumerate() {
+        let centroid = foot.points.iter().fold(ptsc::spatial::Vector3::zeros(), |a, p| a + p) / foot.points.len() as f64;
+        for (&(f, p), &(_, p0)) in c.contact_points().iter().zip(&own).filter(|((f, _), _)| *f == k) {
+            assert_eq!(f, k);
+            assert!((p - (p0 + inset * (centroid - p0))).norm() < 1e-12, "foot {k}: {p:?} from {p0:?}");
+        }
+    }
+    c.set_sole_inset(0.0).unwrap();
+    assert_eq!(c.contact_points(), own.as_slice(), "inset 0 restores the feet's own points");
+    assert!(c.set_sole_inset(1.0).is_err() && c.set_sole_inset(-0.1).is_err());
+    // Only the kick's commands carry the inset, from its first Balance on.
+    let q = nominal_pose(model, &settings).unwrap();
+    let v = vec![0.0; model.nv];
+    let s = Sensors { t: 0.0, q: &q, v: &v, foot_contact: [true, true] };
+    for (b, want) in [(Behavior::Kick, inset), (Behavior::Jump, 0.0), (Behavior::Balance, 0.0)] {
+        let mut layer = BehaviorLayer::new(model, settings.clone()).unwrap();
+        layer.start(model, b, &s).unwrap();
+        assert_eq!(layer.update(model, &s).unwrap().sole_inset, want, "{b:?}");
+    }
+}
