@@ -505,7 +505,7 @@ fn read_pitch(q: &[f64], j: &PitchJoint) -> f64 {
         PitchAxis::Hinge { sign } => sign * q[j.idx_q],
         PitchAxis::Ball { axis } => {
             let v = Vector3::new(q[j.idx_q + 1], q[j.idx_q + 2], q[j.idx_q + 3]);
-            2.0 * v.dot(&axis).atan2(q[j.idx_q])
+            2.0 * crate::math::atan2(v.dot(&axis), q[j.idx_q])
         }
     }
 }
@@ -517,7 +517,7 @@ fn add_pitch(q: &mut [f64], j: &PitchJoint, theta: f64) {
     match j.axis {
         PitchAxis::Hinge { sign } => q[j.idx_q] += sign * theta,
         PitchAxis::Ball { axis } => {
-            let (s, c) = (0.5 * theta).sin_cos();
+            let (s, c) = crate::math::sin_cos(0.5 * theta);
             let (w0, v0) = (q[j.idx_q], Vector3::new(q[j.idx_q + 1], q[j.idx_q + 2], q[j.idx_q + 3]));
             let (w1, v1) = (c, axis * s);
             let w = w0 * w1 - v0.dot(&v1);
