@@ -9,7 +9,7 @@
 #
 # PTSC defaults to target/release/ptsc (built first with cargo build --release).
 # Options after `--` go to every sweep (--model, --control-hz, --set ...);
-# each sweep's own table is printed as it comes, then the summary lines:
+# each sweep's own table is printed as it ends, then the summary lines:
 #   pooled kick: 487/500 over seeds 101 102 103 104 105, worst 95 (seed 103)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -28,7 +28,9 @@ summary=()
 for b in $BEHAVIORS; do
     total=0 worst=$((RUNS + 1)) worst_seed=""
     for s in $SEEDS; do
-        line="$("$PTSC" robustness --behavior "$b" --runs "$RUNS" --seed "$s" "$@" | tee /dev/stderr | grep "^robustness $b")"
+        out="$("$PTSC" robustness --behavior "$b" --runs "$RUNS" --seed "$s" "$@")"
+        printf '%s\n' "$out"
+        line="$(grep "^robustness $b" <<<"$out")"
         ok_runs="$(sed -E 's/.*: ([0-9]+)\/[0-9]+ succeeded.*/\1/' <<<"$line")"
         total=$((total + ok_runs))
         if [ "$ok_runs" -lt "$worst" ]; then worst=$ok_runs worst_seed=$s; fi

@@ -100,7 +100,7 @@ pub struct BehaviorSettings {
     pub contact_debounce: f64,
     /// In Balance, a foot whose switch is open is lowered at this speed (m/s),
     /// kept flat, until its switch closes, instead of being held in the air.
-    /// Default 0.15.
+    /// Default 0.1.
     #[serde(deserialize_with = "settings::nonneg")]
     pub touchdown_speed: f64,
     /// Orientation PD of a support foot toward its sole rotation latched when
@@ -167,7 +167,7 @@ impl Default for BehaviorSettings {
             swing_kd: 28.0,
             settle_time: 0.8,
             contact_debounce: 0.05,
-            touchdown_speed: 0.15,
+            touchdown_speed: 0.1,
             support_kp: 100.0,
             support_kd: 20.0,
             level_kp: 60.0,
