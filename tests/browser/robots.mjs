@@ -22,13 +22,13 @@ import { openPage, ROOT, sleep, waitFor } from './harness.mjs';
 
 // The behaviors each robot's page runs from its buttons and must end
 // balanced: those that stand at the page's defaults natively and in wasm
-// (docs/robots.md, "Native and wasm", has the table; `node
-// scripts/robots-wasm.mjs` measures it). Issue 18 asks for Kick and Jump on
-// G1, OP3 and the dm_control humanoid; a robot missing here is one whose
-// behavior does not stand yet in both builds.
+// (the page computes the native bits; `node scripts/robots-wasm.mjs` lists
+// the outcomes, docs/robots.md the table). Issue 18 asks for Kick and Jump on
+// G1, OP3 and the dm_control humanoid; the dm_control humanoid's kick and
+// jump do not stand yet (docs/robots.md says why).
 const BEHAVIORS = {
-  kick: new Set(['humanoid26', 'unitree_g1']),
-  jump: new Set(['humanoid26', 'robotis_op3']),
+  kick: new Set(['humanoid26', 'unitree_g1', 'robotis_op3']),
+  jump: new Set(['humanoid26', 'unitree_g1', 'robotis_op3']),
 };
 const SHOTS = path.resolve(ROOT, process.env.SCREENSHOT_DIR ?? 'target/browser-test');
 let passed = 0, failed = 0;
