@@ -280,6 +280,17 @@ fn op3_jumps_with_and_without_arm_swing() {
     assert!(l.left < 1.0 && l.right < 1.0, "locked arms do not: {l:?}");
 }
 
+/// The dm_control humanoid kicks and stands at 200 Hz and 1 kHz (its side
+/// file's smaller γ: the controller does not know its narrow joint ranges).
+#[test]
+fn dm_control_humanoid_kicks_and_stands_at_200_hz_and_1_khz() {
+    for hz in [200.0, 1000.0] {
+        let sum = stands_after("dm_control_humanoid/humanoid.xml", Behavior::Kick, hz);
+        let e = sum.shoulder_excursion_deg;
+        assert!(e.left > 5.0 && e.right > 5.0, "its arms swing in the kick at {hz} Hz: {e:?}");
+    }
+}
+
 /// A push sweep one of whose runs blows the simulation up goes on and counts
 /// the run as a failure that fell (a light unactuated finger past the
 /// simulator's `max_speed`, as Talos's once did at 60 N·s): here a robot whose
