@@ -30,6 +30,10 @@ pub(crate) struct LevelData<'a> {
     /// Friction coefficient μ.
     pub mu: f64,
     pub hold: PriorityHold,
+    /// With [`PriorityHold::Relaxed`]: the first this many levels (all skipped as
+    /// exact, e*_j = 0) are held by equality rows W_j e_j = W_j e*_j instead of
+    /// their cones ([`super::SkippedHold::Equality`]); 0 for none.
+    pub equality_levels: usize,
 }
 
 impl LevelData<'_> {

@@ -17,10 +17,10 @@
 //! | cone | rows | meaning |
 //! |---|---|---|
 //! | zero | R_k (explicit e only) | eq. (21): Λ_tτ⁻¹τ + Λ_ts⁻¹F + e = b_t |
-//! | zero | R_{k−1} ([`PriorityHold::Exact`] only) | eq. (22): W e = W e* for every earlier row |
+//! | zero | R_{k−1} ([`PriorityHold::Exact`]; with [`super::SkippedHold::Equality`] the rows of the skipped levels) | eq. (22): W e = W e* for every earlier row |
 //! | nonneg | one per finite torque limit | τ ≤ τ̄, −τ ≤ −τ̲ |
 //! | soc | 1 + m_k | (z, W_k e_k): eq. (21)'s cone, ‖W_k e_k‖ ≤ z ([`ConicObjective::Epigraph`] only) |
-//! | soc | 1 + m_j per earlier level j ([`PriorityHold::Relaxed`]) | c_j (ε_j, W_j(e_j − e*_j)), c_j > 0 a row scaling |
+//! | soc | 1 + m_j per earlier level j ([`PriorityHold::Relaxed`], not held by zero rows) | c_j (ε_j, W_j(e_j − e*_j)), c_j > 0 a row scaling |
 //! | soc | 3 per contact point | (μ f_z, f_x, f_y): eq. (23), about world z |
 //!
 //! With eliminated errors, e = b_t − Λ_tτ⁻¹τ − Λ_ts⁻¹F is written into the cone rows
@@ -122,8 +122,11 @@ impl ConicContext<'_> {
         let nx = self.common.nu + 3 * self.common.nc;
         let explicit = self.errors == ErrorVariables::Explicit;
         let e_col = |r: usize| nx + r;
-        let held = 0..self.common.level_rows[k].start;
         let exact = matches!(self.common.hold, PriorityHold::Exact);
+        // Earlier levels held by equality rows: all of them (Exact), or the first
+        // `equality_levels` (skipped as exact, SkippedHold::Equality); the rest by cones.
+        let eq_levels = if exact { k } else { self.common.equality_levels.min(k) };
+        let held = 0..self.common.level_rows[eq_levels].start;
         let mut row = 0;
         // Zero rows.
         let zero_start = row;
@@ -138,7 +141,7 @@ impl ConicContext<'_> {
                 row += 1;
             }
         }
-        if exact {
+        {
             // eq. (22), exactly, on the weighted errors.
             for r in held.clone() {
                 let w = self.common.weight[r];
@@ -177,7 +180,7 @@ impl ConicContext<'_> {
         }
         // Earlier levels, each within ε_j of its own optimum.
         if !exact {
-            for j in 0..k {
+            for j in eq_levels..k {
                 let c = self.common.hold_scale[j];
                 b.push(c * self.common.eps[j]);
                 row += 1;

@@ -76,7 +76,10 @@ impl Controller {
                 k += 1;
                 continue;
             }
-            let ok = if self.uses_accelerations() { self.solve_qp_level(s, k, nc) } else { self.solve_conic_level(s, k, nc) };
+            // Every earlier level skipped as exact (e*_j = 0): their holds may be
+            // equality rows (SkippedHold::Equality; a no-op where the structure has no such form).
+            let equality = k > 0 && pending == Some(0);
+            let ok = if self.uses_accelerations() { self.solve_qp_level(s, k, nc, equality) } else { self.solve_conic_level(s, k, nc, equality) };
             if !ok {
                 match pending.take() {
                     // The guess was wrong: solve the skipped levels after all.

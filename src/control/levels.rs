@@ -27,6 +27,7 @@ impl Controller {
             upper: &self.actuation.upper,
             mu: self.settings.friction_coefficient,
             hold: self.settings.priority_hold,
+            equality_levels: 0,
         }
     }
 
@@ -88,8 +89,25 @@ impl Controller {
         status
     }
 
-    pub(super) fn solve_conic_level(&mut self, s: usize, k: usize, nc: usize) -> bool {
+    /// Puts into `levels[k]` the form of level k that holds every earlier level by
+    /// equality rows (`equality`, all of them skipped as exact) or by cones, where
+    /// the structure has both ([`super::SkippedHold::Equality`]); returns how many
+    /// earlier levels its rows hold by equalities (k or 0).
+    fn select_hold_form(&mut self, s: usize, k: usize, equality: bool) -> usize {
+        let st = &mut self.structures[s];
+        if equality != st.equality_active[k] && st.alternates[k].problem.n() > 0 {
+            std::mem::swap(&mut st.levels[k], &mut st.alternates[k]);
+            st.equality_active[k] = equality;
+        }
+        if st.equality_active[k] { k } else { 0 }
+    }
+
+    /// Level k of the conic formulation; `equality`: every earlier level was
+    /// skipped as exact, so that [`super::SkippedHold::Equality`] may hold them by
+    /// equality rows.
+    pub(super) fn solve_conic_level(&mut self, s: usize, k: usize, nc: usize, equality: bool) -> bool {
         let t0 = Instant::now();
+        let equality_levels = self.select_hold_form(s, k, equality);
         let mut b = std::mem::take(&mut self.ws.b_scratch);
         let mut cones = std::mem::take(&mut self.ws.cones_scratch);
         let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelSolver::empty());
@@ -112,7 +130,8 @@ impl Controller {
             }
         }
         {
-            let ctx = self.conic_context(nc, rho_scale);
+            let mut ctx = self.conic_context(nc, rho_scale);
+            ctx.common.equality_levels = equality_levels;
             let mut filler = level.problem.a_mut().filler();
             ctx.assemble(k, &mut filler, &mut b, &mut cones);
             debug_assert!(filler.complete());
@@ -135,8 +154,11 @@ impl Controller {
         ok
     }
 
-    pub(super) fn solve_qp_level(&mut self, s: usize, k: usize, nc: usize) -> bool {
+    /// Level k of the QP, or of the conic formulation with accelerations as variables
+    /// (`equality` as in [`Self::solve_conic_level`]).
+    pub(super) fn solve_qp_level(&mut self, s: usize, k: usize, nc: usize, equality: bool) -> bool {
         let t0 = Instant::now();
+        let equality_levels = self.select_hold_form(s, k, equality);
         let mut b = std::mem::take(&mut self.ws.b_scratch);
         let mut cones = std::mem::take(&mut self.ws.cones_scratch);
         let mut level = std::mem::replace(&mut self.structures[s].levels[k], LevelSolver::empty());
@@ -144,7 +166,8 @@ impl Controller {
         let rows = self.level_rows[k].clone();
         let conic = self.settings.formulation == Formulation::Conic;
         if conic {
-            let ctx = self.qp_context(nc);
+            let mut ctx = self.qp_context(nc);
+            ctx.common.equality_levels = equality_levels;
             let mut filler = level.problem.a_mut().filler();
             ctx.assemble_conic(k, &mut filler, &mut b, &mut cones);
             debug_assert!(filler.complete());

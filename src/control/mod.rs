@@ -125,7 +125,7 @@ pub use commands::{
 };
 pub use contacts::{ContactFoot, Support};
 pub use output::{ControlOutput, ControlStatus, LevelReport, Timing};
-pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SolverBackend};
+pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SkippedHold, SolverBackend};
 pub use solver::{ClarabelFactor, SolveStatus};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
@@ -523,7 +523,7 @@ impl Controller {
     pub fn solver_profile(&mut self, reset: bool) -> solver::DenseIpmProfile {
         let mut total = solver::DenseIpmProfile::default();
         for s in &mut self.structures {
-            for l in &mut s.levels {
+            for l in s.levels.iter_mut().chain(&mut s.alternates) {
                 if let Some(p) = l.dense_profile(reset) {
                     total.add(&p);
                 }
@@ -561,7 +561,8 @@ impl Controller {
             self.mark_implied_rows(support);
             let nc = self.ws.active_points.len();
             let s = self.structure_for(model, support, nc)?;
-            for level in &mut self.structures[s].levels {
+            let st = &mut self.structures[s];
+            for level in st.levels.iter_mut().chain(st.alternates.iter_mut().filter(|l| l.problem.n() > 0)) {
                 level.prepare(&self.settings);
             }
         }

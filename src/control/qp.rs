@@ -139,8 +139,11 @@ impl QpContext<'_> {
         let z = f0 + 3 * self.common.nc;
         let mut row = self.dynamics_rows(a, b);
         let exact = matches!(self.common.hold, PriorityHold::Exact);
-        if exact {
-            for r in 0..self.common.level_rows[k].start {
+        // As in ConicContext::assemble: all earlier levels (Exact) or the skipped
+        // ones (SkippedHold::Equality) by equality rows, the rest by cones.
+        let eq_levels = if exact { k } else { self.common.equality_levels.min(k) };
+        {
+            for r in 0..self.common.level_rows[eq_levels].start {
                 let w = self.common.weight[r];
                 for &dof in &self.row_dofs[r] {
                     a.entry(row, dof, w * self.a_t[(r, dof)]);
@@ -169,7 +172,7 @@ impl QpContext<'_> {
         }
         cones.push(Cone::Soc(1 + self.common.level_rows[k].len()));
         if !exact {
-            for j in 0..k {
+            for j in eq_levels..k {
                 let c = self.common.hold_scale[j];
                 b.push(c * self.common.eps[j]);
                 row += 1;

@@ -101,6 +101,26 @@ impl PriorityHold {
     pub const DEFAULT: PriorityHold = PriorityHold::Relaxed { tolerance_multiple: 100.0 };
 }
 
+/// How a solved level holds the earlier levels that
+/// [`ControllerSettings::skip_achieved_levels`] skipped as exact (e*_j = 0,
+/// eq. 22 with [`PriorityHold::Relaxed`]), conic formulation only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SkippedHold {
+    /// Each as its own thin cone ‖c_j W_j e_j‖ ≤ c_j ε_j, like every other hold.
+    Cone,
+    /// When every earlier level was skipped: their rows as equalities W_j e_j = 0
+    /// (zero-cone rows), which the dense solver removes by the null-space reduction
+    /// as it does the QP's eq. (2) and (12). Why: the data of a skipped level's rows
+    /// move by far more from step to step than its hold's width, so a warm start
+    /// begins far outside that thin cone and spends its iterations pushing back
+    /// into it; an equality has no interior to return to. The solution moves by at
+    /// most the hold's ε_j (the cone allowed ‖W_j e_j‖ ≤ ε_j, the equality allows 0).
+    /// If a level was not skipped, all holds stay cones.
+    Equality,
+}
+
+crate::named_enum!(SkippedHold, "skipped hold" { Cone => "cone", Equality => "equality" });
+
 /// What the controller outputs when the first level cannot be solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Fallback {
@@ -206,6 +226,9 @@ pub struct ControllerSettings {
     /// Applies to both formulations (the QP holds the commanded task rates
     /// instead of the achieved ones), with relaxed holds only. Default true.
     pub skip_achieved_levels: bool,
+    /// Conic formulation: the holds of the levels skipped as exact, cones or
+    /// equality rows (see [`SkippedHold`]). Default [`SkippedHold::Cone`].
+    pub skipped_holds: SkippedHold,
     /// Dense solver only: start each level's solve from that level's solution at the
     /// previous step (the problems change little from one control step to the next),
     /// with every cone's s pushed off its boundary by this fraction of its own size
@@ -249,6 +272,7 @@ impl Default for ControllerSettings {
             solver: SolverBackend::Dense,
             force_regularization: 1e-6,
             skip_achieved_levels: true,
+            skipped_holds: SkippedHold::Cone,
             dense_warm_start: 0.3,
             dense_equality_rows: false,
             solver_profile: false,

@@ -37,6 +37,10 @@ pub(crate) struct LevelSolver {
     pub backend: SolverBackend,
     /// Control tick of the last dense solve that succeeded (a warm start needs the previous tick's).
     dense_solved_at: u64,
+    /// The dense solver takes this level's equality rows (null-space reduction)
+    /// whatever [`ControllerSettings::dense_equality_rows`] says: the conic holds of
+    /// skipped levels ([`crate::control::SkippedHold::Equality`]).
+    null_space: bool,
 }
 
 /// Whether a level has a dense solver.
@@ -48,9 +52,9 @@ enum DenseState {
 }
 
 impl DenseState {
-    fn make(problem: &Problem, settings: &ControllerSettings) -> DenseState {
+    fn make(problem: &Problem, settings: &ControllerSettings, null_space: bool) -> DenseState {
         let method = if problem.has_equality_rows() {
-            if !settings.dense_equality_rows {
+            if !(settings.dense_equality_rows || null_space) {
                 return DenseState::Unsupported;
             }
             DenseMethod::NullSpace
@@ -74,7 +78,14 @@ impl LevelSolver {
             retried: false,
             backend: SolverBackend::Clarabel,
             dense_solved_at: 0,
+            null_space: false,
         }
+    }
+
+    /// A level whose equality rows the dense solver reduces away (see `null_space`).
+    pub fn with_null_space(mut self) -> LevelSolver {
+        self.null_space = true;
+        self
     }
 
     /// A placeholder (no allocation) while a level is taken out of its structure.
@@ -89,7 +100,7 @@ impl LevelSolver {
     /// Clarabel rejects leave it to be built at the first solve that needs it.
     pub fn prepare(&mut self, settings: &ControllerSettings) {
         if settings.solver == SolverBackend::Dense && matches!(self.dense, DenseState::Untried) {
-            self.dense = DenseState::make(&self.problem, settings);
+            self.dense = DenseState::make(&self.problem, settings, self.null_space);
         }
         if let Some(finite) = self.problem.finite() {
             self.clarabel.prepare(finite, settings);
@@ -113,7 +124,7 @@ impl LevelSolver {
         let (mut dense_iterations, mut attempted) = (0, false);
         if settings.solver == SolverBackend::Dense {
             if matches!(self.dense, DenseState::Untried) {
-                self.dense = DenseState::make(&self.problem, settings);
+                self.dense = DenseState::make(&self.problem, settings, self.null_space);
             }
             if let DenseState::Ready(d) = &mut self.dense {
                 let st = dense_settings(settings, self.dense_solved_at + 1 == tick);
