@@ -129,3 +129,66 @@ fn a_wrong_guess_is_solved_after_all() {
         }
     }
 }
+
+/// `SkippedHold::Equality` against `SkippedHold::Cone` on the recorded kick and
+/// balance sequences (the same targets each step, both solvers): the levels
+/// skipped as exact are held at zero error instead of within ε_k of it, so the
+/// held errors differ by at most ε_k (up to the solver's feasibility tolerance),
+/// the last level's optimum moves by no more than a feasible set ε wider allows,
+/// and the dense solver solves the equality form itself (null-space reduction).
+#[test]
+fn equality_holds_of_skipped_levels_match_their_cones_within_epsilon() {
+    use ptsc::control::SkippedHold;
+    let model = humanoid();
+    for kind in [SequenceKind::Kick, SequenceKind::Balance] {
+        let seq = reference_sequence(&model, kind, 0.01).unwrap();
+        let stack = if kind == SequenceKind::Kick { HumanoidStack::Kick } else { HumanoidStack::Balance };
+        for solver in [SolverBackend::Dense, SolverBackend::Clarabel] {
+            let gains = HumanoidGains::default();
+            let make = |hold| {
+                let s = ControllerSettings { solver, skipped_holds: hold, ..ControllerSettings::default() };
+                humanoid_controller(&model, s, &seq[0].q, &gains, stack).unwrap()
+            };
+            let (mut cone, ids) = make(SkippedHold::Cone);
+            let (mut equality, _) = make(SkippedHold::Equality);
+            let mut data = Data::new(&model);
+            let (mut held, mut worst_last, mut worst_tau) = (0, 0.0f64, 0.0f64);
+            for (i, s) in seq.iter().enumerate() {
+                let what = format!("{kind:?} {solver:?} step {i}");
+                apply_sequence_targets(&model, &mut cone, &ids, &gains, s, &mut data).unwrap();
+                apply_sequence_targets(&model, &mut equality, &ids, &gains, s, &mut data).unwrap();
+                let a = equality.step(&model, &s.q, &s.v, s.support).unwrap().clone();
+                let b = cone.step(&model, &s.q, &s.v, s.support).unwrap().clone();
+                assert_eq!(a.status, ControlStatus::Ok, "{what}: {:?}", a.levels);
+                assert_eq!(b.status, ControlStatus::Ok, "{what}: {:?}", b.levels);
+                let last = a.levels.len() - 1;
+                let x_norm = (a.tau.iter().map(|t| t * t).sum::<f64>() + a.forces.iter().map(|f| f.norm_squared()).sum::<f64>()).sqrt();
+                let feas = ControllerSettings::default().tol_feas * x_norm;
+                let all_skipped = a.levels[..last].iter().all(|l| l.skipped);
+                for (k, (la, lb)) in a.levels.iter().zip(&b.levels).enumerate().take(last) {
+                    if all_skipped {
+                        held += 1;
+                        // Held exactly (to the solver's tolerance), against within ε_k by the cone.
+                        assert!(la.error_norm <= 1e-2 * la.hold_epsilon + feas, "{what}: level {k} error {} with an equality hold (ε {})", la.error_norm, la.hold_epsilon);
+                        assert!((la.error_norm - lb.error_norm).abs() <= la.hold_epsilon * 1.02 + feas, "{what}: level {k} {} vs {}", la.error_norm, lb.error_norm);
+                    }
+                }
+                if all_skipped && solver == SolverBackend::Dense {
+                    assert!(a.levels[last].backend == SolverBackend::Dense && !a.levels[last].retried, "{what}: the equality form fell back: {:?}", a.levels[last]);
+                }
+                let (za, zb) = (a.levels[last].error_norm, b.levels[last].error_norm);
+                let rel = (za - zb).abs() / (1.0 + zb);
+                worst_last = worst_last.max(rel);
+                assert!(rel < 1e-2, "{what}: last level's optimum {za} with equality holds vs {zb}");
+                let dtau = a.tau.iter().zip(&b.tau).fold(0.0f64, |m, (x, y)| m.max((x - y).abs() / (1.0 + y.abs())));
+                worst_tau = worst_tau.max(dtau);
+            }
+            assert!(held >= (seq.len() - 2) * (a_levels(&equality) - 1) / 2, "{kind:?} {solver:?}: only {held} equality holds in {} steps", seq.len());
+            eprintln!("{kind:?} {solver:?}: {held} levels held by equalities; last level's optimum within {worst_last:.1e}, τ within {worst_tau:.1e} (relative)");
+        }
+    }
+}
+
+fn a_levels(c: &Controller) -> usize {
+    c.level_rows().len()
+}
