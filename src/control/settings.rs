@@ -117,15 +117,9 @@ pub enum SkippedHold {
     /// most the hold's ε_j (the cone allowed ‖W_j e_j‖ ≤ ε_j, the equality allows 0).
     /// If a level was not skipped, all holds stay cones.
     Equality,
-    /// Cones, as [`SkippedHold::Cone`], but the dense solver's warm start first
-    /// moves the last x by the least-norm change that puts every hold cone's
-    /// vector part at its centre (W_j(e_j − e*_j) = 0), so that a hold whose data
-    /// moved does not start far outside its thin cone; the problem and its
-    /// solution set are the cone form's.
-    Centred,
 }
 
-crate::named_enum!(SkippedHold, "skipped hold" { Cone => "cone", Equality => "equality", Centred => "centred" });
+crate::named_enum!(SkippedHold, "skipped hold" { Cone => "cone", Equality => "equality" });
 
 /// What the controller outputs when the first level cannot be solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

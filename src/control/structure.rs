@@ -3,8 +3,7 @@
 //! made at the first step that needs it (their patterns recorded by the same
 //! assembly functions that later fill the values) and kept for the next steps.
 
-use super::settings::{ConicObjective, ErrorVariables, Formulation, PriorityHold, SkippedHold};
-use super::solver::Cone;
+use super::settings::{ErrorVariables, Formulation, PriorityHold, SkippedHold};
 use super::solver::{Csc, LevelSolver, PatternRecorder, Problem, Sink};
 use super::contacts::Support;
 use super::Controller;
@@ -114,34 +113,6 @@ impl Controller {
             }
         }
         let a = Csc::from_recorder(b.len(), n, &rec);
-        let centred = self.settings.formulation == Formulation::Conic
-            && self.settings.error_variables != ErrorVariables::Accelerations
-            && self.settings.skipped_holds == SkippedHold::Centred
-            && matches!(self.settings.priority_hold, PriorityHold::Relaxed { .. });
-        let centres = if centred { hold_vector_rows(&cones, k - equality_levels.min(k), self.settings.conic_objective == ConicObjective::Epigraph) } else { Vec::new() };
-        let mut problem = Problem::new(p, q, a, b, cones)?;
-        problem.set_warm_centres(centres);
-        Ok(problem)
+        Ok(Problem::new(p, q, a, b, cones)?)
     }
-}
-
-/// The rows of the `holds` hold cones' vector parts in a conic level's cone list
-/// (ConicContext::assemble's order: zero, nonneg, the objective's SOC with the
-/// epigraph, the holds, the friction cones).
-fn hold_vector_rows(cones: &[Cone], holds: usize, epigraph: bool) -> Vec<std::ops::Range<usize>> {
-    let mut out = Vec::new();
-    let mut row = 0;
-    let mut socs = 0;
-    for c in cones {
-        let d = c.dim();
-        if let Cone::Soc(_) = c {
-            let hold = socs - epigraph as usize;
-            if socs >= epigraph as usize && hold < holds {
-                out.push(row + 1..row + d);
-            }
-            socs += 1;
-        }
-        row += d;
-    }
-    out
 }

@@ -254,7 +254,7 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 /// (`ConicObjective::Squared`, and its ratio to the QP), then conic and QP with the
 /// dense interior-point solver (the QP's equality rows removed by its null-space
 /// reduction) and their ratio. Same settings otherwise. The configurations' timed passes take turns
-/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense, and conic_dense_cone / conic_dense_equality / conic_dense_centred: conic_dense with each `SkippedHold`, run only when named) runs only those.
+/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense, and conic_dense_cone / conic_dense_equality: conic_dense with each `SkippedHold`, run only when named) runs only those.
 /// Returns each configuration's median per sequence: ("control_CONFIG_SEQUENCE", µs).
 pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSettings) -> Result<Vec<(String, f64)>, Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence_for, SequenceKind};
@@ -273,7 +273,6 @@ pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSet
             // conic_dense with each SkippedHold, whatever the default (not run unless named).
             ("conic_dense_cone", Formulation::Conic, SolverBackend::Dense),
             ("conic_dense_equality", Formulation::Conic, SolverBackend::Dense),
-            ("conic_dense_centred", Formulation::Conic, SolverBackend::Dense),
         ];
         let mut runs = Vec::new();
         for (fname, form, backend) in configs {
@@ -288,7 +287,6 @@ pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSet
             match fname {
                 "conic_dense_cone" => base.skipped_holds = ptsc::control::SkippedHold::Cone,
                 "conic_dense_equality" => base.skipped_holds = ptsc::control::SkippedHold::Equality,
-                "conic_dense_centred" => base.skipped_holds = ptsc::control::SkippedHold::Centred,
                 _ => {}
             }
             // Experiments: PTSC_FORCE_REG=ρ overrides ControllerSettings::force_regularization.
@@ -338,7 +336,7 @@ pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSet
         if let (Some(c), Some(q)) = (find("conic_dense"), find("qp_dense")) {
             println!("control_ratio_dense_{name} {:.3} {:.3}  (conic/QP, both on the dense solver, median and p95)", c.1 / q.1, c.2 / q.2);
         }
-        for hold in ["cone", "equality", "centred"] {
+        for hold in ["cone", "equality"] {
             if let (Some(c), Some(q)) = (find(&format!("conic_dense_{hold}")), find("qp_dense")) {
                 println!("control_ratio_dense_{hold}_{name} {:.3} {:.3}  (conic with skipped holds as {hold}s / QP, both dense, median and p95)", c.1 / q.1, c.2 / q.2);
             }

@@ -229,8 +229,6 @@ pub struct Problem {
     b: Vec<f64>,
     cones: Vec<Cone>,
     pattern: u64,
-    /// Rows whose slacks a dense warm start zeroes first (see [`Problem::set_warm_centres`]).
-    warm_centres: Vec<std::ops::Range<usize>>,
 }
 
 impl Problem {
@@ -252,24 +250,12 @@ impl Problem {
         if covered != m {
             return Err(ProblemError::Cones { covered, rows: m });
         }
-        Ok(Problem { p, q, a, b, cones, pattern: NEXT_PATTERN.fetch_add(1, Ordering::Relaxed), warm_centres: Vec::new() })
+        Ok(Problem { p, q, a, b, cones, pattern: NEXT_PATTERN.fetch_add(1, Ordering::Relaxed) })
     }
 
     /// A placeholder (no allocation) while a level's problem is taken out of its structure.
-    /// Rows (of SOCs' vector parts, e.g. the holds of eq. 22) whose slacks the dense
-    /// solver's warm start sets to zero, the centre of their cones, by the least-norm
-    /// change of the last x, before it pushes the slacks into the cones. Set before
-    /// the dense solver is made; none by default.
-    pub(crate) fn set_warm_centres(&mut self, rows: Vec<std::ops::Range<usize>>) {
-        self.warm_centres = rows;
-    }
-
-    pub(crate) fn warm_centres(&self) -> &[std::ops::Range<usize>] {
-        &self.warm_centres
-    }
-
     pub(crate) fn empty() -> Problem {
-        Problem { p: Csc::empty(), q: Vec::new(), a: Csc::empty(), b: Vec::new(), cones: Vec::new(), pattern: 0, warm_centres: Vec::new() }
+        Problem { p: Csc::empty(), q: Vec::new(), a: Csc::empty(), b: Vec::new(), cones: Vec::new(), pattern: 0 }
     }
 
     /// Replaces the values (same lengths as the pattern's).

@@ -123,12 +123,6 @@ pub(in crate::control::solver) struct DenseIpm {
     warm: bool,
     /// The start point was set (false: N did not factor at the cold start).
     started: bool,
-    /// Rows a warm start re-centres (see `Problem::set_warm_centres`), their count,
-    /// and scratch: E (those rows of A, dense, row-major), EEᵀ and its factor, residual.
-    centre_rows: Vec<usize>,
-    centre_e: Vec<f64>,
-    centre_g: Vec<f64>,
-    centre_r: Vec<f64>,
 }
 
 impl DenseIpm {
@@ -274,10 +268,6 @@ impl DenseIpm {
             profile: DenseIpmProfile::default(),
             warm: false,
             started: false,
-            centre_rows: Vec::new(),
-            centre_e: Vec::new(),
-            centre_g: Vec::new(),
-            centre_r: Vec::new(),
         })
     }
 
@@ -305,83 +295,6 @@ impl DenseIpm {
     pub(super) fn warm_x_mut(&mut self) -> &mut [f64] {
         &mut self.x
     }
-    /// Rows whose slacks a warm start zeroes first (the least-norm change of x that
-    /// does it): sizes the scratch once. Rows out of range are ignored.
-    pub(super) fn set_warm_centres(&mut self, rows: &[std::ops::Range<usize>]) {
-        self.centre_rows = rows.iter().flat_map(|r| r.clone()).filter(|&r| r < self.m).collect();
-        let mr = self.centre_rows.len();
-        self.centre_e = vec![0.0; mr * self.n];
-        self.centre_g = vec![0.0; mr * mr];
-        self.centre_r = vec![0.0; mr];
-    }
-
-    /// x ← x + Eᵀ(EEᵀ)⁻¹(b_E − E x): the closest x whose slacks on the centre rows
-    /// are zero. Why: a thin hold cone (eq. 22) whose data moved by far more than its
-    /// width leaves the last x far outside it, and pushing its slack back in is most
-    /// of a warm start's residual; this moves x instead. Leaves x as it is if EEᵀ is
-    /// not positive definite.
-    fn centre_warm_x(&mut self, b: &[f64]) {
-        let (n, mr) = (self.n, self.centre_rows.len());
-        let e = &mut self.centre_e;
-        e.iter_mut().for_each(|v| *v = 0.0);
-        for (i, &r) in self.centre_rows.iter().enumerate() {
-            let mut ax = 0.0;
-            for k in self.pat.row_ptr[r]..self.pat.row_ptr[r + 1] {
-                let (c, v) = (self.pat.row_col[k], self.pat.row_val[k]);
-                e[i * n + c] = v;
-                ax += v * self.x[c];
-            }
-            self.centre_r[i] = b[r] - ax;
-        }
-        // G = EEᵀ, its Cholesky factor in place (lower, row-major).
-        let g = &mut self.centre_g;
-        for i in 0..mr {
-            for j in 0..=i {
-                g[i * mr + j] = super::linalg::dot(&e[i * n..(i + 1) * n], &e[j * n..(j + 1) * n]);
-            }
-        }
-        let scale = (0..mr).fold(0.0f64, |m, i| m.max(g[i * mr + i]));
-        for j in 0..mr {
-            let mut d = g[j * mr + j];
-            for k in 0..j {
-                d -= g[j * mr + k] * g[j * mr + k];
-            }
-            if !(d > 1e-12 * scale) {
-                return;
-            }
-            let d = d.sqrt();
-            g[j * mr + j] = d;
-            for i in j + 1..mr {
-                let mut v = g[i * mr + j];
-                for k in 0..j {
-                    v -= g[i * mr + k] * g[j * mr + k];
-                }
-                g[i * mr + j] = v / d;
-            }
-        }
-        let w = &mut self.centre_r;
-        for i in 0..mr {
-            let mut v = w[i];
-            for k in 0..i {
-                v -= g[i * mr + k] * w[k];
-            }
-            w[i] = v / g[i * mr + i];
-        }
-        for i in (0..mr).rev() {
-            let mut v = w[i];
-            for k in i + 1..mr {
-                v -= g[k * mr + i] * w[k];
-            }
-            w[i] = v / g[i * mr + i];
-        }
-        for i in 0..mr {
-            let wi = w[i];
-            for (x, &v) in self.x.iter_mut().zip(&e[i * n..(i + 1) * n]) {
-                *x += wi * v;
-            }
-        }
-    }
-
     /// Adds time spent preparing this solver's data (e.g. a null-space reduction) to `load`.
     pub(super) fn add_load_time(&mut self, seconds: f64) {
         self.profile.load += seconds;
@@ -435,9 +348,6 @@ impl DenseIpm {
         if st.warm_start > 0.0 && self.warm {
             // The last solution, its s made consistent with the new data, s and z
             // pushed off the cones' boundaries.
-            if !self.centre_rows.is_empty() {
-                self.centre_warm_x(b);
-            }
             self.pat.a_mul(&self.x, &mut self.tm, &mut self.loc);
             for i in 0..m {
                 self.s[i] = b[i] - self.tm[i];

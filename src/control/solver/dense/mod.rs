@@ -51,10 +51,7 @@ impl DenseBackend {
         let (p, a) = (problem.p(), problem.a());
         match method {
             DenseMethod::Direct => {
-                DenseIpm::new(a.n(), a.m(), p.colptr(), p.rowval(), a.colptr(), a.rowval(), problem.cones()).map(|mut d| {
-                    d.set_warm_centres(problem.warm_centres());
-                    DenseBackend::Direct(d)
-                })
+                DenseIpm::new(a.n(), a.m(), p.colptr(), p.rowval(), a.colptr(), a.rowval(), problem.cones()).map(DenseBackend::Direct)
             }
             DenseMethod::NullSpace => {
                 NullSpaceIpm::new(a.n(), a.m(), p.colptr(), p.rowval(), a.colptr(), a.rowval(), problem.cones()).map(DenseBackend::NullSpace)
