@@ -83,8 +83,14 @@ fn file_name(sequence: &str, formulation: Formulation) -> String {
 
 /// The settings the levels are recorded and replayed with: the defaults on the dense
 /// solver, the QP's equality rows by the null-space reduction (as `ptsc bench control`'s qp_dense).
+/// `PTSC_SKIPPED_HOLDS=equality` (a `SkippedHold` name) records the conic levels with
+/// that treatment of the skipped levels' holds instead of the default.
 fn settings(formulation: Formulation) -> ControllerSettings {
-    ControllerSettings { formulation, solver: SolverBackend::Dense, dense_equality_rows: formulation == Formulation::Qp, ..ControllerSettings::default() }
+    let mut s = ControllerSettings { formulation, solver: SolverBackend::Dense, dense_equality_rows: formulation == Formulation::Qp, ..ControllerSettings::default() };
+    if let Some(h) = std::env::var("PTSC_SKIPPED_HOLDS").ok().and_then(|v| v.parse().ok()) {
+        s.skipped_holds = h;
+    }
+    s
 }
 
 /// `ptsc bench frozen --record DIR`: steps the controller over each sequence and
