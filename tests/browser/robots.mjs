@@ -96,6 +96,10 @@ for (const robot of index.robots.filter((r) => !only || only.has(r.id))) {
     check(`${tag} recovers a ${(force * 0.1).toFixed(1)} N·s push backward`, !s.fell && s.state === 'Balance', `state ${s.state}, fell ${s.fell}`);
     for (const [behavior, robots] of Object.entries(BEHAVIORS)) {
       if (!robots.has(robot.id)) continue;
+      // As `ptsc run --behavior B` runs it: from the initial stance (Reset),
+      // 0.5 s of balance, then the button; the page computes the CLI's bits.
+      await page.click('#btn-reset');
+      await simulate(page, 0.5);
       await page.click(`#btn-${behavior}`);
       s = await simulate(page, 8);
       check(`${tag} the ${behavior} button: the ${behavior} ends balanced`, !s.fell && s.state === 'Balance' && s.behavior === behavior, `state ${s.state}, behavior ${s.behavior}, fell ${s.fell}`);
