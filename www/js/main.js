@@ -375,17 +375,18 @@ class App {
     if (!this.paused) {
       // Fixed step, clamped accumulator: never more than 0.1 s of backlog, and
       // never more stepping per frame than ~30 ms of wall time, so a slow
-      // frame (or a slow machine) makes the sim run slower, never spiral.
+      // machine makes the sim run slower, never spiral.
       this.acc = Math.min(this.acc + wallDt * this.speed, 0.1);
       steps = Math.floor(this.acc / this.simDt + 1e-9);
       // Budget: what fits in two 60 Hz frames beside the drawing, with a margin
       // (a frame that just misses its vsync waits a whole frame more).
       const budgetMs = Math.min(30, Math.max(4, 2000 / 60 - this.drawCostMs - 3));
       const budget = Math.max(1, Math.floor(budgetMs / Math.max(1e-3, this.stepCostMs)));
-      if (steps > budget) {
-        steps = budget;
-        this.acc = 0;
-      } else this.acc -= steps * this.simDt;
+      // Over the budget, the rest waits for the next frame (the accumulator's
+      // 0.1 s clamp keeps a machine that is too slow from spiralling): a frame
+      // that just misses the budget no longer throws its backlog away.
+      steps = Math.min(steps, budget);
+      this.acc -= steps * this.simDt;
       if (steps > 0) {
         if (this.drag) {
           updateDrag(this);
