@@ -29,16 +29,16 @@ export async function waitFor(page, fn, arg, { timeout = 10000, interval = 100 }
 
 /**
  * Serves www/, launches Chromium, opens the page (with the URL `query`, e.g.
- * '?robot=unitree_g1') and waits for it to boot.
+ * '?robot=unitree_g1'; `root`: the directory served, www/ by default) and waits for it to boot.
  * Resolves to { page, cdp, server, consoleErrors, foreign, close() }; throws
  * with the page's banner text if it does not start.
  */
-export async function openPage({ verbose = false, viewport = { width: 1440, height: 900 }, query = '' } = {}) {
-  if (!fs.existsSync(path.join(ROOT, 'www', 'pkg', 'ptsc.js'))) {
+export async function openPage({ verbose = false, viewport = { width: 1440, height: 900 }, query = '', root = path.join(ROOT, 'www') } = {}) {
+  if (!fs.existsSync(path.join(root, 'pkg', 'ptsc.js'))) {
     throw new Error('www/pkg/ptsc.js is missing: build the wasm package first (scripts/build-wasm.sh)');
   }
   if (!fs.existsSync(CHROMIUM)) throw new Error(`no Chromium at ${CHROMIUM}: apt-get install chromium, or set CHROMIUM`);
-  const server = await startServer({ port: 0 });
+  const server = await startServer({ root, port: 0 });
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'ptsc-browser-'));
   let context;
   const close = async () => {
