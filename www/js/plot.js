@@ -7,6 +7,16 @@
 /** Samples kept per plot (one per control step): 8.2 s at 1 kHz. */
 export const CAPACITY = 8192;
 
+/**
+ * While the simulation runs, a plot is redrawn at most this often (ms), and
+ * one plot a frame (`drawPlots`): a canvas that changed costs the browser a
+ * raster and upload of its bitmap at the frame's commit (software raster in
+ * headless Chromium: more than the drawing calls themselves), so three plots
+ * redrawn every frame took ~6 ms of a 33 ms frame (docs/performance.md).
+ * At 30 fps each plot is redrawn at 10 Hz, at 60 fps at 20 Hz.
+ */
+export const PLOT_INTERVAL_MS = 50;
+
 export class TimePlot {
   /**
    * @param {HTMLCanvasElement} canvas
@@ -51,6 +61,7 @@ export class TimePlot {
     this.ghost = null;
     this.showGhost = false;
     this.dirty = true;
+    this.drawnAt = -Infinity; // performance.now() of the last draw (drawPlots)
     this.dpr = 1;
     this.resize();
   }
@@ -204,6 +215,7 @@ export class TimePlot {
   draw() {
     if (!this.dirty) return;
     this.dirty = false;
+    this.drawnAt = performance.now();
     const ctx = this.ctx;
     const { w, h } = this;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
@@ -521,6 +533,21 @@ export class TimePlot {
     }
     this.layout = { legend, hlineLabels, labels, clipped, x: this.layout.x, ghost: !!g };
   }
+}
+
+/**
+ * Draws the plots that changed. `live` (the simulation running): only the one
+ * drawn longest ago, if PLOT_INTERVAL_MS have passed since; otherwise (paused:
+ * scrubbing, hovering, zooming) every plot that changed, at once.
+ */
+export function drawPlots(plots, now, live) {
+  if (!live) {
+    for (const p of plots) p.draw();
+    return;
+  }
+  let next = null;
+  for (const p of plots) if (p.dirty && now - p.drawnAt >= PLOT_INTERVAL_MS && (!next || p.drawnAt < next.drawnAt)) next = p;
+  next?.draw();
 }
 
 function overlaps(a, b) {

@@ -59,22 +59,56 @@ function clipNear(points, near) {
   return out;
 }
 
-/** Convex hull of 2D points [x, y] (Andrew's monotone chain), counter-clockwise. */
-function convexHull(points) {
-  const p = points.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
-  if (p.length < 3) return p;
-  const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  const lower = [], upper = [];
-  for (const q of p) {
-    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop();
-    lower.push(q);
+const HULL_IDX = new Int32Array(16);
+const HULL_LO = new Int32Array(16);
+const HULL_UP = new Int32Array(16);
+
+/**
+ * Convex hull (Andrew's monotone chain) of n ≤ 16 points given as xy pairs
+ * in a flat array, without allocating: the hull's points, counter-clockwise,
+ * into `out`; returns their number (fewer than three points: them, sorted).
+ */
+export function convexHullXY(xy, n, out) {
+  const idx = HULL_IDX;
+  // Sorted by x, then y (insertion sort, stable: as Array.prototype.sort).
+  for (let i = 0; i < n; i++) {
+    const v = i, vx = xy[2 * v], vy = xy[2 * v + 1];
+    let j = i - 1;
+    while (j >= 0 && (xy[2 * idx[j]] - vx || xy[2 * idx[j] + 1] - vy) > 0) {
+      idx[j + 1] = idx[j];
+      j--;
+    }
+    idx[j + 1] = v;
   }
-  for (let i = p.length - 1; i >= 0; i--) {
-    const q = p[i];
-    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop();
-    upper.push(q);
+  if (n < 3) {
+    for (let i = 0; i < n; i++) {
+      out[2 * i] = xy[2 * idx[i]];
+      out[2 * i + 1] = xy[2 * idx[i] + 1];
+    }
+    return n;
   }
-  return lower.slice(0, -1).concat(upper.slice(0, -1));
+  const cross = (o, a, b) => (xy[2 * a] - xy[2 * o]) * (xy[2 * b + 1] - xy[2 * o + 1]) - (xy[2 * a + 1] - xy[2 * o + 1]) * (xy[2 * b] - xy[2 * o]);
+  let nl = 0, nu = 0;
+  for (let i = 0; i < n; i++) {
+    const q = idx[i];
+    while (nl >= 2 && cross(HULL_LO[nl - 2], HULL_LO[nl - 1], q) <= 0) nl--;
+    HULL_LO[nl++] = q;
+  }
+  for (let i = n - 1; i >= 0; i--) {
+    const q = idx[i];
+    while (nu >= 2 && cross(HULL_UP[nu - 2], HULL_UP[nu - 1], q) <= 0) nu--;
+    HULL_UP[nu++] = q;
+  }
+  let m = 0;
+  for (let i = 0; i < nl - 1; i++, m++) {
+    out[2 * m] = xy[2 * HULL_LO[i]];
+    out[2 * m + 1] = xy[2 * HULL_LO[i] + 1];
+  }
+  for (let i = 0; i < nu - 1; i++, m++) {
+    out[2 * m] = xy[2 * HULL_UP[i]];
+    out[2 * m + 1] = xy[2 * HULL_UP[i] + 1];
+  }
+  return m;
 }
 
 export class Renderer {
@@ -149,6 +183,8 @@ export class Renderer {
    */
   setTerrain(t) {
     this.terrain = t;
+    // Flat ground (every sample at 0): the shadow's heights need no lookup.
+    this.terrainFlat = t.heights.every((z) => z === 0);
     this.terrainQuads = [];
     this.terrainBase = { mu: t.muBase };
     const { nx, ny, dx, x0, y0 } = t;
@@ -336,7 +372,7 @@ export class Renderer {
   /** The terrain's height at (x, y): bilinear on the sampled grid, 0 off it (flat ground). */
   groundHeight(x, y) {
     const t = this.terrain;
-    if (!t) return 0;
+    if (!t || this.terrainFlat) return 0;
     const u = (x - t.x0) / t.dx, v = (y - t.y0) / t.dx;
     if (!(u >= 0 && v >= 0 && u <= t.nx - 1 && v <= t.ny - 1)) return 0;
     const i = Math.min(t.nx - 2, Math.floor(u)), j = Math.min(t.ny - 2, Math.floor(v));
@@ -347,120 +383,167 @@ export class Renderer {
   }
 
   /**
-   * Each piece's footprint straight down (a light from above): the xy points
-   * whose hull, widened by `r`, is its shadow — a capsule's (or bone's) two
-   * ends, a sphere's centre, a box's eight corners — and its lowest point.
+   * Each piece's footprint straight down (a light from above), into reused
+   * records (nothing allocated per frame): the xy points whose hull, widened
+   * by `r`, is its shadow — a capsule's (or bone's) two ends, a sphere's
+   * centre, a box's eight corners —, that hull (counter-clockwise), and its
+   * lowest point. Returns the number of pieces.
    */
   shadowFootprints(geomPoses, bodyPoses) {
-    const out = [];
-    const lowest = (pts, zs, r) => {
+    const pieces = this.shadowPieces ?? (this.shadowPieces = []);
+    let n = 0;
+    const piece = () => (pieces[n] ??= { n: 0, xy: new Float64Array(16), z: new Float64Array(8), r: 0, hull: new Float64Array(16), hn: 0, lowX: 0, lowY: 0, lowZ: 0 });
+    const finish = (p, r) => {
+      p.r = r;
       let k = 0;
-      for (let i = 1; i < zs.length; i++) if (zs[i] < zs[k]) k = i;
-      return { x: pts[2 * k], y: pts[2 * k + 1], z: zs[k] - r };
+      for (let i = 1; i < p.n; i++) if (p.z[i] < p.z[k]) k = i;
+      p.lowX = p.xy[2 * k];
+      p.lowY = p.xy[2 * k + 1];
+      p.lowZ = p.z[k] - r;
+      p.hn = convexHullXY(p.xy, p.n, p.hull);
+      n++;
     };
     if (geomPoses) {
       for (let g = 0; g < this.geoms.length; g++) {
         const geom = this.geoms[g];
         const o = g * 12;
-        const R = geomPoses.subarray(o, o + 9);
         const px = geomPoses[o + 9], py = geomPoses[o + 10], pz = geomPoses[o + 11];
         if (geom.shape === 'capsule' || geom.shape === 'cylinder') {
-          const [r, hl] = geom.size;
-          const pts = [px - R[6] * hl, py - R[7] * hl, px + R[6] * hl, py + R[7] * hl];
-          out.push({ pts, r, low: lowest(pts, [pz - R[8] * hl, pz + R[8] * hl], r) });
+          const r = geom.size[0], hl = geom.size[1];
+          const p = piece();
+          const ax = geomPoses[o + 6] * hl, ay = geomPoses[o + 7] * hl, az = geomPoses[o + 8] * hl;
+          p.n = 2;
+          p.xy[0] = px - ax; p.xy[1] = py - ay; p.xy[2] = px + ax; p.xy[3] = py + ay;
+          p.z[0] = pz - az; p.z[1] = pz + az;
+          finish(p, r);
         } else if (geom.shape === 'sphere') {
-          const pts = [px, py];
-          out.push({ pts, r: geom.size[0], low: lowest(pts, [pz], geom.size[0]) });
+          const p = piece();
+          p.n = 1;
+          p.xy[0] = px; p.xy[1] = py; p.z[0] = pz;
+          finish(p, geom.size[0]);
         } else if (geom.shape === 'box') {
-          const [hx, hy, hz] = geom.size;
-          const pts = [], zs = [];
-          for (const sx of [-1, 1]) for (const sy of [-1, 1]) for (const sz of [-1, 1]) {
-            pts.push(px + sx * hx * R[0] + sy * hy * R[3] + sz * hz * R[6], py + sx * hx * R[1] + sy * hy * R[4] + sz * hz * R[7]);
-            zs.push(pz + sx * hx * R[2] + sy * hy * R[5] + sz * hz * R[8]);
+          const hx = geom.size[0], hy = geom.size[1], hz = geom.size[2];
+          const p = piece();
+          p.n = 0;
+          for (let sx = -1; sx <= 1; sx += 2) for (let sy = -1; sy <= 1; sy += 2) for (let sz = -1; sz <= 1; sz += 2) {
+            const ex = sx * hx, ey = sy * hy, ez = sz * hz;
+            p.xy[2 * p.n] = px + ex * geomPoses[o] + ey * geomPoses[o + 3] + ez * geomPoses[o + 6];
+            p.xy[2 * p.n + 1] = py + ex * geomPoses[o + 1] + ey * geomPoses[o + 4] + ez * geomPoses[o + 7];
+            p.z[p.n++] = pz + ex * geomPoses[o + 2] + ey * geomPoses[o + 5] + ez * geomPoses[o + 8];
           }
-          out.push({ pts, r: 0, low: lowest(pts, zs, 0) });
+          finish(p, 0);
         }
       }
     }
     if (bodyPoses) {
       for (const { body, parent } of this.bones) {
         const a = 12 * parent + 9, b = 12 * body + 9;
-        const pts = [bodyPoses[a], bodyPoses[a + 1], bodyPoses[b], bodyPoses[b + 1]];
-        out.push({ pts, r: this.boneRadius, low: lowest(pts, [bodyPoses[a + 2], bodyPoses[b + 2]], this.boneRadius) });
+        const p = piece();
+        p.n = 2;
+        p.xy[0] = bodyPoses[a]; p.xy[1] = bodyPoses[a + 1]; p.xy[2] = bodyPoses[b]; p.xy[3] = bodyPoses[b + 1];
+        p.z[0] = bodyPoses[a + 2]; p.z[1] = bodyPoses[b + 2];
+        finish(p, this.boneRadius);
       }
     }
-    return out;
+    return n;
   }
 
   /**
    * The ground shadow: every piece's footprint laid on the terrain under it,
    * filled as one path (overlapping pieces do not darken), twice: widened and
    * faint (the penumbra, wider the higher the piece), then at its size. Two
-   * fills of a few dozen small polygons a frame, no per-pixel work.
+   * fills of a few dozen small polygons a frame, no per-pixel work; each
+   * piece's hull is found once, the outlines go straight into the path.
    */
   drawShadow(cam, geomPoses, bodyPoses) {
     const ctx = this.ctx;
-    const pieces = this.shadowFootprints(geomPoses, bodyPoses);
+    const count = this.shadowFootprints(geomPoses, bodyPoses);
+    const pieces = this.shadowPieces;
     let gap = Infinity;
-    const outlines = [];
-    for (const p of pieces) {
-      const above = p.low.z - this.groundHeight(p.low.x, p.low.y);
+    for (let i = 0; i < count; i++) {
+      const p = pieces[i];
+      const above = p.lowZ - this.groundHeight(p.lowX, p.lowY);
       gap = Math.min(gap, above);
-      const soft = this.scale * SHADOW_SOFT + SHADOW_SOFT_PER_HEIGHT * Math.max(0, above);
-      const xy = [];
-      for (let k = 0; k < p.pts.length; k += 2) xy.push([p.pts[k], p.pts[k + 1]]);
-      const hull = convexHull(xy);
-      outlines.push([this.shadowOutline(cam, hull, p.r + soft), this.shadowOutline(cam, hull, p.r)]);
+      p.soft = this.scale * SHADOW_SOFT + SHADOW_SOFT_PER_HEIGHT * Math.max(0, above);
     }
     let drawn = 0;
-    for (const [pass, fill] of [[0, 'rgba(6,9,14,0.22)'], [1, 'rgba(6,9,14,0.42)']]) {
+    for (let pass = 0; pass < 2; pass++) {
       ctx.beginPath();
-      for (const o of outlines) {
-        const s = o[pass];
-        if (!s) continue;
-        s.forEach((q, i) => (i ? ctx.lineTo(q[0], q[1]) : ctx.moveTo(q[0], q[1])));
-        ctx.closePath();
-        if (pass === 1) drawn++;
+      for (let i = 0; i < count; i++) {
+        const p = pieces[i];
+        const ok = this.shadowOutline(cam, p.hull, p.hn, pass === 0 ? p.r + p.soft : p.r, ctx);
+        if (ok && pass === 1) drawn++;
       }
-      ctx.fillStyle = fill;
+      ctx.fillStyle = pass === 0 ? 'rgba(6,9,14,0.22)' : 'rgba(6,9,14,0.42)';
       ctx.fill();
     }
     this.shadowDrawn = drawn;
-    this.shadowGap = pieces.length ? gap : NaN;
+    this.shadowGap = count ? gap : NaN;
   }
 
   /**
-   * Screen outline of the convex polygon `hull` (xy, counter-clockwise; one or
-   * two points too) widened by `r` — an arc around each corner between its
-   * edges' outward normals — laid on the terrain (2 mm above it); null if
-   * clipped away.
+   * Adds to the current path (`ctx`: moveTo, lineTo, closePath) the screen
+   * outline of the convex polygon `hull` (n xy pairs, counter-clockwise; one
+   * or two points too) widened by `r` — an arc around each corner between its
+   * edges' outward normals, a vertex every 2π/SHADOW_DISC — laid on the
+   * terrain (2 mm above it). False if nothing was added (clipped away).
    */
-  shadowOutline(cam, hull, r) {
-    const n = hull.length;
-    const world = [];
+  shadowOutline(cam, hull, n, r, ctx) {
+    const w = this.shadowWorld ?? (this.shadowWorld = new Float64Array(3 * 8 * (SHADOW_DISC + 2)));
+    let m = 0;
+    const put = (x, y) => {
+      w[m] = x;
+      w[m + 1] = y;
+      w[m + 2] = this.groundHeight(x, y) + 0.002;
+      m += 3;
+    };
     const step = (2 * Math.PI) / SHADOW_DISC;
     for (let i = 0; i < n; i++) {
-      const p = hull[i], prev = hull[(i + n - 1) % n], next = hull[(i + 1) % n];
+      const x = hull[2 * i], y = hull[2 * i + 1];
       if (r <= 0) {
-        world.push([p[0], p[1], this.groundHeight(p[0], p[1]) + 0.002]);
+        put(x, y);
         continue;
       }
+      const ip = (i + n - 1) % n, inx = (i + 1) % n;
       // Outward normals of the edge into this corner and the edge out of it (a lone point: all round).
-      const a0 = n === 1 ? 0 : Math.atan2(-(p[0] - prev[0]), p[1] - prev[1]);
-      let a1 = n === 1 ? 2 * Math.PI : Math.atan2(-(next[0] - p[0]), next[1] - p[1]);
+      const a0 = n === 1 ? 0 : Math.atan2(-(x - hull[2 * ip]), y - hull[2 * ip + 1]);
+      let a1 = n === 1 ? 2 * Math.PI : Math.atan2(-(hull[2 * inx] - x), hull[2 * inx + 1] - y);
       while (a1 < a0) a1 += 2 * Math.PI;
       if (n === 2 && a1 - a0 < 1e-9) a1 += Math.PI; // two points: a half circle at each end
       const k = Math.max(1, Math.ceil((a1 - a0) / step));
       for (let j = 0; j <= k; j++) {
         if (n === 1 && j === k) break;
         const t = a0 + ((a1 - a0) * j) / k;
-        const x = p[0] + r * Math.cos(t), y = p[1] + r * Math.sin(t);
-        world.push([x, y, this.groundHeight(x, y) + 0.002]);
+        put(x + r * Math.cos(t), y + r * Math.sin(t));
       }
     }
-    if (world.length < 3) return null;
-    const sp = this.screenPolygon(cam, world);
-    return sp ? sp.screen : null;
+    const count = m / 3;
+    if (count < 3) return false;
+    // Camera space, then the screen; a polygon reaching behind the near plane is clipped (rare: the generic path).
+    const e = cam.eye, R = cam.right, U = cam.up, F = cam.forward;
+    for (let q = 0; q < m; q += 3) {
+      const d = (w[q] - e[0]) * F[0] + (w[q + 1] - e[1]) * F[1] + (w[q + 2] - e[2]) * F[2];
+      if (d <= cam.near) {
+        const pts = [];
+        for (let c = 0; c < m; c += 3) pts.push([w[c], w[c + 1], w[c + 2]]);
+        const sp = this.screenPolygon(cam, pts);
+        if (!sp) return false;
+        sp.screen.forEach((p, i) => (i ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
+        ctx.closePath();
+        return true;
+      }
+    }
+    const cx = cam.width / 2, cy = cam.height / 2, f = cam.focal;
+    for (let q = 0; q < m; q += 3) {
+      const dx = w[q] - e[0], dy = w[q + 1] - e[1], dz = w[q + 2] - e[2];
+      const s = f / (dx * F[0] + dy * F[1] + dz * F[2]);
+      const sx = cx + (dx * R[0] + dy * R[1] + dz * R[2]) * s;
+      const sy = cy - (dx * U[0] + dy * U[1] + dz * U[2]) * s;
+      if (q === 0) ctx.moveTo(sx, sy);
+      else ctx.lineTo(sx, sy);
+    }
+    ctx.closePath();
+    return true;
   }
 
   // --- the humanoid ---------------------------------------------------------
