@@ -104,6 +104,29 @@ function selfTimes(profile) {
   return self;
 }
 
+// The trace events whose thread time (tdur) is summed, by what they are.
+const TRACED = {
+  frame: 'ProxyMain::BeginMainFrame', // the whole frame on the main thread
+  callback: 'FunctionCall', // the page's JS (the rAF callback: stepping included), and event handlers
+  canvas: 'LayerTreeHost::DoUpdateLayers', // rasterizing and handing over the canvases that changed
+  dom: 'WebFrameWidgetImpl::UpdateLifecycle', // style, layout, paint of the DOM
+  gc: ['MinorGC', 'MajorGC', 'V8.GCScavenger'],
+};
+
+/** Main-thread (CrRendererMain) CPU ms over the trace, per TRACED entry. */
+function mainThreadCpu(events) {
+  const names = new Map();
+  for (const e of events) if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args.name);
+  const out = Object.fromEntries(Object.keys(TRACED).map((k) => [k, 0]));
+  for (const e of events) {
+    if (e.ph !== 'X' || names.get(`${e.pid}:${e.tid}`) !== 'CrRendererMain') continue;
+    for (const [k, n] of Object.entries(TRACED)) {
+      if (n === e.name || (Array.isArray(n) && n[0] === e.name)) out[k] += (e.tdur ?? e.dur) / 1000;
+    }
+  }
+  return out;
+}
+
 async function measure(page, cdp, o, mode) {
   await page.selectOption('#opt-formulation', 'conic');
   await page.selectOption('#opt-solver', 'dense');
@@ -112,6 +135,12 @@ async function measure(page, cdp, o, mode) {
   if (mode === 'balance') await sleep(o.warmup * 1000);
   else await pressAtHalfSecond(page, mode);
   await page.evaluate(wrap);
+  // Chromium's trace of the window: the main thread's CPU time (not wall time: it survives a loaded machine).
+  const events = [];
+  const onData = (e) => events.push(...e.value);
+  cdp.on('Tracing.dataCollected', onData);
+  const traced = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
+  await cdp.send('Tracing.start', { categories: 'devtools.timeline,blink,cc,toplevel,v8', transferMode: 'ReportEvents' });
   if (o.cpu) {
     await cdp.send('Profiler.enable');
     await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
@@ -120,13 +149,18 @@ async function measure(page, cdp, o, mode) {
   await sleep(o.window * 1000);
   const profile = o.cpu ? (await cdp.send('Profiler.stop')).profile : null;
   const r = await page.evaluate(unwrap);
+  await cdp.send('Tracing.end');
+  await traced;
+  cdp.off('Tracing.dataCollected', onData);
+  const cpu = mainThreadCpu(events);
   const F = Math.max(1, r.acc.ticks);
   const a = r.acc;
   const per = (x) => x / F;
   const other = a.tick - a.step;
   const named = a.telemetry + a.status + a.after + a.render + a.record + a.planned + a.plots;
   const parts = { telemetry: per(a.telemetry), status: per(a.status), after: per(a.after), render: per(a.render), shadow: per(a.shadow), record: per(a.record), planned: per(a.planned), plots: per(a.plots), rest: per(other - named) };
-  return { fps: (r.frames / r.wall) * 1000, rtf: r.sim / (r.wall / 1000), steps: a.steps / F, tick: per(a.tick), step: per(a.step), other: per(other), parts, budgetOther: r.drawCostMs, stepUs: (a.step / Math.max(1, a.steps)) * 1000, fell: r.fell, frames: r.frames, profile };
+  const perFrame = Object.fromEntries(Object.entries(cpu).map(([k, v]) => [k, v / Math.max(1, r.frames)]));
+  return { cpu: perFrame, fps: (r.frames / r.wall) * 1000, rtf: r.sim / (r.wall / 1000), steps: a.steps / F, tick: per(a.tick), step: per(a.step), other: per(other), parts, budgetOther: r.drawCostMs, stepUs: (a.step / Math.max(1, a.steps)) * 1000, fell: r.fell, frames: r.frames, profile };
 }
 
 async function main() {
@@ -147,9 +181,15 @@ async function main() {
               `${r.tick.toFixed(2).padStart(5)} ${r.step.toFixed(2).padStart(5)} ${r.other.toFixed(2).padStart(5)} ` +
               `${PARTS.map((p) => r.parts[p].toFixed(3).padStart(9)).join('')} ${r.stepUs.toFixed(0).padStart(8)}  budget-other ${r.budgetOther.toFixed(1)}${r.fell ? '  FELL' : ''}`,
           );
+          const c = r.cpu;
+          console.log(`${''.padEnd(24)} main-thread CPU ms/frame: frame ${c.frame.toFixed(2)} = page JS ${c.callback.toFixed(2)} (stepping in it ${r.step.toFixed(2)} wall) + canvas raster ${c.canvas.toFixed(2)} + DOM ${c.dom.toFixed(2)} + rest; GC ${c.gc.toFixed(2)}`);
           const key = `${root}|${mode}`;
-          const s = sums.get(key) ?? { n: 0, other: 0, render: 0, shadow: 0, plots: 0, rtf: 0 };
+          const s = sums.get(key) ?? { n: 0, other: 0, render: 0, shadow: 0, plots: 0, rtf: 0, cpuFrame: 0, cpuCanvas: 0, cpuNonStep: 0, fps: 0 };
           s.n++;
+          s.cpuFrame += c.frame;
+          s.cpuCanvas += c.canvas;
+          s.cpuNonStep += c.frame - r.step;
+          s.fps += r.fps;
           s.other += r.other;
           s.render += r.parts.render;
           s.shadow += r.parts.shadow;
@@ -169,10 +209,11 @@ async function main() {
     }
   }
   if (o.rounds > 1 || o.roots.length > 1) {
-    console.log('means: ROOT MODE  other render shadow plots (ms per frame)  RTF');
+    console.log('means: ROOT MODE | JS wall ms/frame: other render shadow plots | main-thread CPU ms/frame: frame canvas, frame − stepping | fps RTF');
     for (const [key, s] of sums) {
       const [root, mode] = key.split('|');
-      console.log(`  ${path.relative(process.cwd(), root) || root} ${mode}  ${(s.other / s.n).toFixed(2)} ${(s.render / s.n).toFixed(2)} ${(s.shadow / s.n).toFixed(2)} ${(s.plots / s.n).toFixed(2)}  ${(s.rtf / s.n).toFixed(2)}`);
+      const m = (x) => (x / s.n).toFixed(2);
+      console.log(`  ${path.relative(process.cwd(), root) || root} ${mode} | ${m(s.other)} ${m(s.render)} ${m(s.shadow)} ${m(s.plots)} | ${m(s.cpuFrame)} ${m(s.cpuCanvas)}, ${m(s.cpuNonStep)} | ${(s.fps / s.n).toFixed(1)} ${m(s.rtf)}`);
     }
   }
 }

@@ -98,8 +98,6 @@ class App {
     this.lastFrame = performance.now();
     this.stepCostMs = 0.05; // running estimate of one simulation step's wall time
     this.drawCostMs = 3; // running estimate of a frame's work besides stepping (telemetry, drawing, plots, HUD)
-    this.budgetMs = 20; // the stepping budget per frame (ms), adapted frame by frame (stepBudget)
-    this.budgetBound = false; // the last frame stepped its whole budget and left a backlog
     this.lastState = -1;
     this.status = null;
     this.drag = null;
@@ -383,12 +381,13 @@ class App {
       // machine makes the sim run slower, never spiral.
       this.acc = Math.min(this.acc + wallDt * this.speed, 0.1);
       steps = Math.floor(this.acc / this.simDt + 1e-9);
-      const budgetMs = this.stepBudget(wallDt * 1000);
+      // Budget: what fits in two 60 Hz frames beside the drawing, with a margin
+      // (a frame that just misses its vsync waits a whole frame more).
+      const budgetMs = Math.min(30, Math.max(4, FRAME_MS - this.drawCostMs - 3));
       const budget = Math.max(1, Math.floor(budgetMs / Math.max(1e-3, this.stepCostMs)));
       // Over the budget, the rest waits for the next frame (the accumulator's
       // 0.1 s clamp keeps a machine that is too slow from spiralling): a frame
       // that just misses the budget no longer throws its backlog away.
-      this.budgetBound = steps > budget;
       steps = Math.min(steps, budget);
       this.acc -= steps * this.simDt;
       if (steps > 0) {
@@ -444,27 +443,6 @@ class App {
       updatePlotSummaries(this);
     }
     this.drawCostMs += (performance.now() - tickStart - stepMs - this.drawCostMs) * 0.1;
-  }
-
-  /**
-   * The wall time (ms) this frame may spend stepping. The frame aims at two
-   * 60 Hz vsyncs (FRAME_MS); what else a frame costs is not all visible from
-   * here (the browser rasterizes and uploads the canvases after the callback),
-   * so the budget is found from the frames themselves: after a frame that
-   * stepped its whole budget and still came in on time, it grows a little;
-   * after a late one (a vsync missed), it shrinks in proportion to the
-   * overrun. Between 4 ms and 30 ms; a machine too slow for real time runs
-   * the simulation slower (the accumulator's 0.1 s clamp), never spirals.
-   * `lastMs`: the previous frame's duration (from its start to this one's).
-   */
-  stepBudget(lastMs) {
-    if (this.budgetBound) {
-      if (lastMs <= FRAME_MS + 3) this.budgetMs += 0.3;
-      else if (lastMs > FRAME_MS + 8) this.budgetMs -= Math.min(4, 0.5 * (lastMs - FRAME_MS));
-    }
-    // Never more than the frame beside the drawing this callback measures itself.
-    this.budgetMs = Math.min(30, FRAME_MS - this.drawCostMs - 1, Math.max(4, this.budgetMs));
-    return Math.max(4, this.budgetMs);
   }
 
   /** What the page does between frames: fall-safe mode, queued behaviors, deferred arms. */

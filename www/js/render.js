@@ -283,15 +283,19 @@ export class Renderer {
     const E = GRID_EXTENT;
     const corners = [[cx - E, cy - E, 0], [cx + E, cy - E, 0], [cx + E, cy + E, 0], [cx - E, cy + E, 0]];
     this.fillWorldPolygon(cam, corners, '#3a4652');
-    // Grid lines every 0.25 m, stronger every metre, fading with distance.
+    // Grid lines every 0.25 m, stronger every metre: one path per kind (two strokes, not 114).
     const step = 0.25;
     const n = Math.round(E / step);
-    for (let k = -n; k <= n; k++) {
-      const major = k % 4 === 0;
+    for (const major of [false, true]) {
       ctx.strokeStyle = major ? 'rgba(210,225,240,0.22)' : 'rgba(210,225,240,0.08)';
       ctx.lineWidth = major ? 1.1 : 0.8;
-      this.worldLine(cam, [cx + k * step, cy - E, 0], [cx + k * step, cy + E, 0]);
-      this.worldLine(cam, [cx - E, cy + k * step, 0], [cx + E, cy + k * step, 0]);
+      ctx.beginPath();
+      for (let k = -n; k <= n; k++) {
+        if ((k % 4 === 0) !== major) continue;
+        this.worldSegment(cam, cx + k * step, cy - E, cx + k * step, cy + E);
+        this.worldSegment(cam, cx - E, cy + k * step, cx + E, cy + k * step);
+      }
+      ctx.stroke();
     }
     // World axes at the origin, as a reference for x forward / y left.
     ctx.lineWidth = 2;
@@ -299,6 +303,24 @@ export class Renderer {
     this.worldLine(cam, [0, 0, 0.002], [0.4, 0, 0.002]);
     ctx.strokeStyle = 'rgba(110,230,130,0.7)';
     this.worldLine(cam, [0, 0, 0.002], [0, 0.4, 0.002]);
+  }
+
+  /** Adds the ground segment (x0, y0, 0)–(x1, y1, 0), clipped at the near plane, to the current path. */
+  worldSegment(cam, x0, y0, x1, y1) {
+    const ca = cam.toCamera(x0, y0, 0, this.segA ?? (this.segA = [0, 0, 0]));
+    const cb = cam.toCamera(x1, y1, 0, this.segB ?? (this.segB = [0, 0, 0]));
+    const near = cam.near;
+    if (ca[2] <= near && cb[2] <= near) return;
+    if (ca[2] <= near || cb[2] <= near) {
+      const t = (near - ca[2]) / (cb[2] - ca[2]);
+      const p = ca[2] <= near ? ca : cb;
+      p[0] = ca[0] + t * (cb[0] - ca[0]);
+      p[1] = ca[1] + t * (cb[1] - ca[1]);
+      p[2] = near + 1e-6;
+    }
+    const s = cam.focal / ca[2], u = cam.focal / cb[2];
+    this.ctx.moveTo(cam.width / 2 + ca[0] * s, cam.height / 2 - ca[1] * s);
+    this.ctx.lineTo(cam.width / 2 + cb[0] * u, cam.height / 2 - cb[1] * u);
   }
 
   worldLine(cam, a, b) {
