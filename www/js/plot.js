@@ -61,7 +61,7 @@ export class TimePlot {
     this.ghost = null;
     this.showGhost = false;
     this.dirty = true;
-    this.drawnAt = -Infinity; // performance.now() of the last draw (drawPlots)
+    this.drawnAt = -Infinity; // when drawPlots last drew it (ms, its clock)
     this.dpr = 1;
     this.resize();
   }
@@ -215,7 +215,6 @@ export class TimePlot {
   draw() {
     if (!this.dirty) return;
     this.dirty = false;
-    this.drawnAt = performance.now();
     const ctx = this.ctx;
     const { w, h } = this;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
@@ -542,12 +541,18 @@ export class TimePlot {
  */
 export function drawPlots(plots, now, live) {
   if (!live) {
-    for (const p of plots) p.draw();
+    for (const p of plots) {
+      if (p.dirty) p.drawnAt = now;
+      p.draw();
+    }
     return;
   }
   let next = null;
   for (const p of plots) if (p.dirty && now - p.drawnAt >= PLOT_INTERVAL_MS && (!next || p.drawnAt < next.drawnAt)) next = p;
-  next?.draw();
+  if (next) {
+    next.drawnAt = now;
+    next.draw();
+  }
 }
 
 function overlaps(a, b) {

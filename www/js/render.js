@@ -111,6 +111,30 @@ export function convexHullXY(xy, n, out) {
   return m;
 }
 
+// The backdrop is copied from its offscreen canvas while no ground point in
+// view has moved by more than this on screen since it was painted (CSS px).
+const BACKDROP_TOLERANCE_PX = 0.25;
+const KEY_LENGTH = 20;
+
+/**
+ * Whether two camera keys (Renderer.cameraKey) show the ground within
+ * BACKDROP_TOLERANCE_PX of each other: the same grid, canvas and terrain; the
+ * camera's axes turned by less than the tolerance over the focal length; its
+ * eye moved by less than the tolerance at the nearest ground point in view (at
+ * least the eye's height away: a ground point's shift is the eye's over its
+ * depth, times the focal length).
+ */
+function sameView(a, b, cam) {
+  for (let k = 12; k < KEY_LENGTH; k++) if (a[k] !== b[k]) return false;
+  const f = a[12];
+  let turn = 0;
+  for (let k = 3; k < 12; k++) turn = Math.max(turn, Math.abs(a[k] - b[k]));
+  if (turn * f > BACKDROP_TOLERANCE_PX) return false;
+  const shift = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  const nearest = Math.max(cam.near, Math.min(a[2], b[2]));
+  return (shift * f) / nearest <= BACKDROP_TOLERANCE_PX;
+}
+
 export class Renderer {
   /**
    * @param {HTMLCanvasElement} canvas
@@ -183,6 +207,7 @@ export class Renderer {
    */
   setTerrain(t) {
     this.terrain = t;
+    this.terrainVersion = (this.terrainVersion ?? 0) + 1; // the backdrop is painted again
     // Flat ground (every sample at 0): the shadow's heights need no lookup.
     this.terrainFlat = t.heights.every((z) => z === 0);
     this.terrainQuads = [];
@@ -246,20 +271,7 @@ export class Renderer {
     const ctx = this.ctx;
     const w = cam.width, h = cam.height;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    // Sky.
-    const sky = ctx.createLinearGradient(0, 0, 0, h);
-    sky.addColorStop(0, '#1b2430');
-    sky.addColorStop(1, '#2c3744');
-    ctx.fillStyle = sky;
-    ctx.fillRect(0, 0, w, h);
-
-    this.drawFloor(cam);
-    // The terrain first (its bumps are a few centimetres: the robot is in front
-    // of them), so that the shadow can lie on it and the robot over both.
-    const ground = [];
-    this.collectTerrain(cam, ground);
-    ground.sort((a, b) => b.depth - a.depth);
-    for (const p of ground) p.draw(ctx);
+    this.drawBackdrop(cam);
     if (this.show.shadow) this.drawShadow(cam, f.geomPoses, f.bodyPoses);
     else this.shadowDrawn = 0;
     const prims = [];
@@ -273,6 +285,101 @@ export class Renderer {
     if (this.show.com && f.com) this.drawCom(cam, f);
     if (this.show.cop && f.cop) this.drawCop(cam, f.cop);
     if (f.drag) this.drawDrag(cam, f.drag);
+  }
+
+  // --- the backdrop: sky, floor, terrain -------------------------------------
+
+  /** Sky, floor and grid, then the terrain (its bumps are a few centimetres: the robot is in front of them). */
+  paintBackdrop(cam) {
+    const ctx = this.ctx;
+    const sky = ctx.createLinearGradient(0, 0, 0, cam.height);
+    sky.addColorStop(0, '#1b2430');
+    sky.addColorStop(1, '#2c3744');
+    ctx.fillStyle = sky;
+    ctx.fillRect(0, 0, cam.width, cam.height);
+    this.drawFloor(cam);
+    const ground = [];
+    this.collectTerrain(cam, ground);
+    ground.sort((a, b) => b.depth - a.depth);
+    for (const p of ground) p.draw(ctx);
+  }
+
+  /**
+   * The backdrop, first (the shadow lies on it, the robot over both). While
+   * the camera keeps still — within BACKDROP_TOLERANCE_PX of where it was when
+   * the backdrop was last painted, at every point of the ground in view — it
+   * is copied from an offscreen canvas instead of painted again: a standing
+   * robot's follow camera moves by less than that, and the sky gradient, the
+   * floor, its 57 grid lines and the terrain's quads (a thousand on uneven
+   * ground) cost the browser far more to rasterize than one copy. A camera
+   * that moved since the last frame (orbiting, following a kick) paints
+   * straight onto the view, as before.
+   */
+  drawBackdrop(cam) {
+    const key = this.cameraKey(cam, this.keyNow ?? (this.keyNow = new Float64Array(KEY_LENGTH)));
+    const moving = !this.keyLast || !sameView(key, this.keyLast, cam);
+    (this.keyLast ??= new Float64Array(KEY_LENGTH)).set(key);
+    const c = this.backdrop ?? (this.backdrop = this.offscreen());
+    if (!c) return this.paintBackdrop(cam);
+    const ctx = this.ctx;
+    if (!(this.backdropKey && sameView(key, this.backdropKey, cam))) {
+      if (moving) return this.paintBackdrop(cam);
+      // Settled: paint the backdrop once into the offscreen canvas.
+      if (c.width !== this.canvas.width || c.height !== this.canvas.height) {
+        c.width = this.canvas.width;
+        c.height = this.canvas.height;
+      }
+      c.ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+      this.ctx = c.ctx;
+      try {
+        this.paintBackdrop(cam);
+      } finally {
+        this.ctx = ctx;
+      }
+      (this.backdropKey ??= new Float64Array(KEY_LENGTH)).set(key);
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(c.canvas, 0, 0);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    this.backdropCopies = (this.backdropCopies ?? 0) + 1;
+  }
+
+  /** An offscreen canvas for the backdrop ({ canvas, ctx, width, height }), or null where there is none (Node). */
+  offscreen() {
+    let canvas = null;
+    if (typeof OffscreenCanvas !== 'undefined') canvas = new OffscreenCanvas(1, 1);
+    else if (typeof document !== 'undefined') canvas = document.createElement('canvas');
+    const ctx = canvas?.getContext('2d', { alpha: false });
+    if (!ctx) return null;
+    return {
+      canvas, ctx,
+      get width() { return canvas.width; },
+      set width(v) { canvas.width = v; },
+      get height() { return canvas.height; },
+      set height(v) { canvas.height = v; },
+    };
+  }
+
+  /** What the backdrop depends on: the camera's frame, focal length and view size, the grid's origin, the canvas, the terrain. */
+  cameraKey(cam, out) {
+    const put = (k, v) => {
+      out[k] = v[0];
+      out[k + 1] = v[1];
+      out[k + 2] = v[2];
+    };
+    put(0, cam.eye);
+    put(3, cam.forward);
+    put(6, cam.right);
+    put(9, cam.up);
+    out[12] = cam.focal;
+    out[13] = cam.width;
+    out[14] = cam.height;
+    out[15] = Math.round(cam.target[0]);
+    out[16] = Math.round(cam.target[1]);
+    out[17] = this.canvas.width;
+    out[18] = this.canvas.height;
+    out[19] = this.terrainVersion ?? 0;
+    return out;
   }
 
   // --- floor -----------------------------------------------------------------
