@@ -5,6 +5,24 @@ import { $, escapeHtml, fmtErr } from './errors.js';
 import { explainState } from './explain.js';
 import { percentiles } from './plot.js';
 
+// The DOM is written only where the text changed: a write re-lays out the
+// sidebar (style, layout, paint), which cost more per frame than the HUD's
+// arithmetic.
+const shown = new WeakMap();
+
+/** Sets an element's text, unless it already shows it. */
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets an element's HTML, unless it already shows it (what this module last wrote there). */
+function setHtml(el, html) {
+  if (shown.get(el) !== html) {
+    shown.set(el, html);
+    el.innerHTML = html;
+  }
+}
+
 export function updateHud(app, now, s) {
   const r = app.rate;
   r.frames++;
@@ -30,46 +48,46 @@ export function updateHud(app, now, s) {
   }
   if (now - app.lastHud < 250) return;
   app.lastHud = now;
-  $('hud-time').textContent = `${s.time.toFixed(2)} s`;
+  setText($('hud-time'), `${s.time.toFixed(2)} s`);
   const rtf = $('hud-rtf');
   if (app.paused) {
-    rtf.textContent = 'paused';
+    setText(rtf, 'paused');
     rtf.className = 'warn';
   } else {
-    rtf.textContent = Number.isFinite(r.rtf) ? `${r.rtf.toFixed(2)} (target ${app.speed})` : '–';
+    setText(rtf, Number.isFinite(r.rtf) ? `${r.rtf.toFixed(2)} (target ${app.speed})` : '–');
     rtf.className = Number.isFinite(r.rtf) && r.rtf < 0.95 * app.speed ? 'bad' : 'good';
   }
   const want = app.status.controlHz;
-  $('hud-rate').textContent = Number.isFinite(r.hz) ? `${r.hz.toFixed(0)} Hz of sim time (set ${want})` : `set ${want} Hz`;
+  setText($('hud-rate'), Number.isFinite(r.hz) ? `${r.hz.toFixed(0)} Hz of sim time (set ${want})` : `set ${want} Hz`);
   if (app.solveCount) {
     const [p50, p95, mx] = percentiles(app.solveRing, app.solveCount, [50, 95, 100]);
-    $('hud-solve').textContent = `${s.formulation}: ${p50.toFixed(2)} / ${p95.toFixed(2)} / ${mx.toFixed(2)} ms`;
+    setText($('hud-solve'), `${s.formulation}: ${p50.toFixed(2)} / ${p95.toFixed(2)} / ${mx.toFixed(2)} ms`);
     if (app.ratioCount > 20) {
       const [med] = percentiles(app.ratioRing, app.ratioCount, [50]);
       const names = app.solvePlot.series.map((x) => x.name);
       const el = $('solve-ratio');
-      el.textContent = `conic/QP = ${med.toFixed(2)}`;
+      setText(el, `conic/QP = ${med.toFixed(2)}`);
       el.title = `Running median over the last ${app.ratioCount} control steps (outside warm-up) of the per-step ratio ${names[0]} / ${names[1]}`;
     }
   } else {
-    $('hud-solve').textContent = s.controller ? '–' : 'no controller';
+    setText($('hud-solve'), s.controller ? '–' : 'no controller');
   }
-  $('hud-fps').textContent = Number.isFinite(r.fps) ? `${r.fps.toFixed(0)} fps, ${(app.stepCostMs * 1000).toFixed(0)} µs/step` : '–';
+  setText($('hud-fps'), Number.isFinite(r.fps) ? `${r.fps.toFixed(0)} fps, ${(app.stepCostMs * 1000).toFixed(0)} µs/step` : '–');
   const chip = $('state-chip');
   const label = s.fell ? `${s.state} · fallen${s.controller || s.state === 'Passive' ? '' : ' · passive'}` : s.state;
-  chip.textContent = app.paused ? `${label} (paused)` : label;
+  setText(chip, app.paused ? `${label} (paused)` : label);
   chip.classList.toggle('paused', app.paused);
   chip.classList.toggle('fallen', s.fell);
 }
 
 export function updateExplainer(app, s, contacts) {
-  $('ex-state').textContent = s.state;
-  $('ex-state-time').textContent = `${s.stateTime.toFixed(2)} s`;
+  setText($('ex-state'), s.state);
+  setText($('ex-state-time'), `${s.stateTime.toFixed(2)} s`);
   let text = explainState(s.fell ? 'fallen' : s.state, { armsLocked: app.options?.armsLocked ?? $('opt-arms-locked').checked, gamma: app.options?.gamma });
   if (s.fell && app.fellWhy) text = `${app.fellWhy} ${text}`;
   // (After a fall the page switched the controller off itself: the library's "the controller is off" sentence would only repeat it.)
   if (s.message && !(app.fallHandled && !s.controller)) text = `${text} ${s.message}`;
-  $('ex-text').textContent = text;
+  setText($('ex-text'), text);
 
   const tbody = $('ex-levels').tBodies[0];
   const rows = [];
@@ -93,7 +111,7 @@ export function updateExplainer(app, s, contacts) {
       : `<div class="muted" title="Interior-point iterations of this level's solve (${escapeHtml(lvl.solver)})">${lvl.iterations} it</div>`;
     rows.push(`<tr><td class="prio">${lvl.priority}${how}</td><td>${tasks}</td><td class="err">${errs}</td></tr>`);
   }
-  tbody.innerHTML = rows.join('');
+  setHtml(tbody, rows.join(''));
 
   // Contact points: the sole corners one by one (they carry the robot), the
   // rest of the body grouped by geom (any of those touching means a fall).
@@ -130,21 +148,22 @@ export function updateExplainer(app, s, contacts) {
       ? `<div class="bad wide">● touching the ground elsewhere: ${others}</div>`
       : `<div class="off wide">hands, knees, pelvis, head: clear of the ground</div>`,
   );
-  $('ex-contacts').innerHTML = items.join('');
+  setHtml($('ex-contacts'), items.join(''));
 
-  const bal = $('ex-balance');
+  let balance;
   if (s.comInSupport === null || s.comInSupport === undefined) {
-    bal.innerHTML = '<span class="bad">no support: the robot is in the air or down</span>';
+    balance = '<span class="bad">no support: the robot is in the air or down</span>';
   } else {
     const cls = s.comInSupport ? 'good' : 'bad';
-    bal.innerHTML =
+    balance =
       `CoM ground projection <span class="${cls}">${s.comInSupport ? 'inside' : 'outside'}</span> the support polygon ` +
       `(margin ${(s.supportMargin * 100).toFixed(1)} cm) · pelvis height ${s.pelvisHeight.toFixed(3)} m`;
   }
   if (s.controller) {
     const qp = app.options?.formulation === 'qp';
-    bal.innerHTML += `<br><span class="k">friction: the controller assumes μ = ${app.muController}; drawn at each contact is its ${qp ? `${app.info.limits.pyramidSides}-sided pyramid (QP, eq. 11, inscribed in the cone)` : 'cone (eq. 9)'}, red where the simulator says the point slips</span>`;
+    balance += `<br><span class="k">friction: the controller assumes μ = ${app.muController}; drawn at each contact is its ${qp ? `${app.info.limits.pyramidSides}-sided pyramid (QP, eq. 11, inscribed in the cone)` : 'cone (eq. 9)'}, red where the simulator says the point slips</span>`;
   }
+  setHtml($('ex-balance'), balance);
 }
 
 /** The plots' text alternatives (aria-label), about once a second. */

@@ -31,6 +31,9 @@ import { loadRobotList, requestedRobot, robotOptions, withRobotDefaults, bindRob
 
 // The frame the loop aims at: two 60 Hz vsyncs (30 fps), stepping and drawing.
 const FRAME_MS = 2000 / 60;
+// The explainer's refresh (ms), as the HUD's: each rewrite of its table and
+// contact list re-lays out the sidebar (~2 ms a frame at the 120 ms it had).
+const EXPLAIN_MS = 250;
 
 // --- boot ------------------------------------------------------------------
 
@@ -434,7 +437,7 @@ class App {
     this.planned?.draw();
     drawPlots(this.plots, performance.now(), !this.paused);
     updateHud(this, now, s);
-    if (now - this.lastExplain > 120) {
+    if (now - this.lastExplain > EXPLAIN_MS) {
       this.lastExplain = now;
       updateExplainer(this, s, contacts);
     }
