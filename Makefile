@@ -74,7 +74,7 @@ test-browser: setup
 	$(STEP) "wasm package for the page" scripts/build-wasm.sh
 	$(STEP) "Browser end-to-end test (headless Chromium)" node tests/browser/e2e.mjs
 	$(STEP) "Every robot the page offers (headless Chromium)" node tests/browser/robots.mjs
-	$(STEP) "The page's ground shadow against its previous implementation (Node)" node tests/browser/shadow.mjs
+	$(STEP) "The page's drawing against its previous implementation (Node)" node tests/browser/drawing.mjs
 
 # --- Benchmarks (not part of `make test`) -----------------------------------
 

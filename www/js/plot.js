@@ -256,8 +256,7 @@ export class TimePlot {
     if (this.log) {
       // Log scale: every sample shown, spikes and warm-up included (nothing clipped).
     } else if (this.scratch && m > 20) {
-      const sorted = this.scratch.subarray(0, m).sort();
-      robustHi = sorted[Math.floor(this.robust * (m - 1))] * 1.6;
+      robustHi = kthSmallest(this.scratch, m, Math.floor(this.robust * (m - 1))) * 1.6;
       hi = Math.min(hi, robustHi);
     } else if (this.scratch && m <= 20 && warm.length) {
       // Only warm-up so far: no honest scale yet, do not let its spikes set one.
@@ -553,6 +552,38 @@ export function drawPlots(plots, now, live) {
     next.drawnAt = now;
     next.draw();
   }
+}
+
+/**
+ * The k-th smallest (0-based) of the first n values of `a` (finite numbers),
+ * as `a.subarray(0, n).sort()[k]` gives it, in O(n) instead of a sort
+ * (Hoare's quickselect; `a` is reordered): the robust range's percentile of
+ * up to 16 000 samples, every draw.
+ */
+export function kthSmallest(a, n, k) {
+  let lo = 0, hi = n - 1;
+  while (hi > lo) {
+    // Median of three as the pivot.
+    const mid = (lo + hi) >> 1;
+    let x = a[lo], y = a[mid], z = a[hi];
+    const pivot = x < y ? (y < z ? y : x < z ? z : x) : x < z ? x : y < z ? z : y;
+    let i = lo, j = hi;
+    while (i <= j) {
+      while (a[i] < pivot) i++;
+      while (a[j] > pivot) j--;
+      if (i <= j) {
+        x = a[i];
+        a[i] = a[j];
+        a[j] = x;
+        i++;
+        j--;
+      }
+    }
+    if (k <= j) hi = j;
+    else if (k >= i) lo = i;
+    else return a[k];
+  }
+  return a[k];
 }
 
 function overlaps(a, b) {

@@ -1,14 +1,16 @@
 #!/usr/bin/env node
-// The renderer's ground shadow (www/js/render.js, drawShadow) against the
-// implementation it replaced, in Node (no browser): the same two passes of
+// The page's drawing hot paths against the implementations they replaced, in
+// Node (no browser). The renderer's ground shadow (www/js/render.js,
+// drawShadow): the same two passes of
 // outlines, point for point within 0.01 px, on fixed inputs — humanoid26 and
 // Unitree G1 (geoms, boxes and bones) standing and mid-kick from the wasm
 // package, seen from the page's camera views and from close up (outlines
 // clipped at the near plane), on flat and on uneven ground; and the hull of
-// random point sets against the old array-based convex hull. Exit status 1 on
-// a mismatch. Needs www/pkg (scripts/build-wasm.sh).
+// random point sets against the old array-based convex hull. The plots' robust
+// range (www/js/plot.js): kthSmallest against the sort it replaced. Exit
+// status 1 on a mismatch. Needs www/pkg (scripts/build-wasm.sh).
 //
-//   node tests/browser/shadow.mjs
+//   node tests/browser/drawing.mjs
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -17,6 +19,7 @@ import { ROOT } from './harness.mjs';
 // render.js and camera.js are plain modules; the renderer asks its canvas for a 2D context only.
 const { Renderer, convexHullXY } = await import(path.join(ROOT, 'www/js/render.js'));
 const { OrbitCamera } = await import(path.join(ROOT, 'www/js/camera.js'));
+const { kthSmallest } = await import(path.join(ROOT, 'www/js/plot.js'));
 const { initSync, Demo } = await import(path.join(ROOT, 'www/pkg/ptsc.js'));
 initSync({ module: fs.readFileSync(path.join(ROOT, 'www/pkg/ptsc_bg.wasm')) });
 
@@ -267,6 +270,17 @@ for (let trial = 0; trial < 2000; trial++) {
   if (m !== ref.length || ref.some((p, k) => p[0] !== out[2 * k] || p[1] !== out[2 * k + 1])) hullOk = false;
 }
 check('convexHullXY equals the array-based hull on 2000 random point sets', hullOk);
+
+// The robust range's percentile: the k-th smallest, as the sorted array's k-th element (ties, constant runs, one value).
+let kOk = true;
+for (let trial = 0; trial < 3000 && kOk; trial++) {
+  const n = 1 + Math.floor(rand() * 400);
+  const a = new Float64Array(n + 3);
+  for (let i = 0; i < n; i++) a[i] = trial % 4 === 0 ? Math.floor(rand() * 5) : trial % 4 === 1 ? 1 : rand() * 100 - 50;
+  const k = Math.floor(rand() * n);
+  if (kthSmallest(a.slice(), n, k) !== a.slice(0, n).sort()[k]) kOk = false;
+}
+check('kthSmallest equals the sorted samples’ k-th on 3000 random sets', kOk);
 
 console.log(`${checks - bad}/${checks} checks passed`);
 process.exit(bad ? 1 : 0);
