@@ -66,12 +66,22 @@ function nullContext() {
   const gradient = { addColorStop: nop };
   return {
     setTransform: nop, fillRect: nop, clearRect: nop, beginPath: nop, moveTo: nop, lineTo: nop, closePath: nop, fill: nop, stroke: nop,
-    arc: nop, ellipse: nop, rect: nop, clip: nop, save: nop, restore: nop, translate: nop, rotate: nop, fillText: nop, setLineDash: nop,
+    arc: nop, ellipse: nop, rect: nop, clip: nop, save: nop, restore: nop, translate: nop, rotate: nop, fillText: nop, setLineDash: nop, drawImage: nop,
     createLinearGradient: () => gradient, createRadialGradient: () => gradient, measureText: (t) => ({ width: 6 * t.length }),
   };
 }
-const canvas = (w, h) => ({ getContext: nullContext, getBoundingClientRect: () => ({ width: w, height: h }) });
+const canvas = (w, h) => ({ width: w, height: h, getContext: nullContext, getBoundingClientRect: () => ({ width: w, height: h }) });
 globalThis.window ??= { devicePixelRatio: 1, performance };
+// An offscreen canvas as the page has one (render.js keeps its backdrop there while the camera keeps still).
+globalThis.OffscreenCanvas ??= class {
+  constructor(width, height) {
+    this.width = width;
+    this.height = height;
+  }
+  getContext() {
+    return nullContext();
+  }
+};
 
 async function variant(root) {
   const render = await import(path.join(root, 'js/render.js'));

@@ -22,6 +22,7 @@
 // configuration (conic, dense solver) is below --min-rtf (default 1.0); the other configurations are reported
 // or the page logs a console error.
 
+import path from 'node:path';
 import { openPage, pressAtHalfSecond, sleep, waitFor } from './harness.mjs';
 
 function parseArgs(argv) {
@@ -37,10 +38,12 @@ function parseArgs(argv) {
     else if (a === '--window') (o.window = Number(v)), i++;
     else if (a === '--min-rtf') (o.minRtf = Number(v)), i++;
     else if (a === '--verbose') o.verbose = true;
+    // Another copy of the page (a directory served as www/, e.g. a snapshot of main's), to compare.
+    else if (a === '--root') (o.root = v), i++;
     // The teaching panels open while measuring: equations (KaTeX), live edits, lessons, the planned overlay.
     else if (a === '--panels') o.panels = true;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/rate.mjs [--robots humanoid26,unitree_g1] [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1] [--panels]');
+      console.log('usage: node tests/browser/rate.mjs [--robots humanoid26,unitree_g1] [--hz 1000,200] [--formulation conic,qp] [--solver clarabel,dense] [--modes balance,kick,jump] [--warmup 2] [--window 6] [--min-rtf 1] [--panels] [--root DIR]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
@@ -127,7 +130,7 @@ async function main() {
   let bad = false;
   console.log(`page rate: window ${o.window} s after ${o.warmup} s warm-up (balance) per case, speed 1, headless Chromium`);
   for (const robot of o.robots) {
-    const { page, consoleErrors, close } = await openPage({ verbose: o.verbose, query: `?robot=${encodeURIComponent(robot)}` });
+    const { page, consoleErrors, close } = await openPage({ verbose: o.verbose, query: `?robot=${encodeURIComponent(robot)}`, ...(o.root ? { root: path.resolve(o.root) } : {}) });
     try {
       if (o.panels) {
         await page.evaluate(() => {
