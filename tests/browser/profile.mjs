@@ -24,6 +24,10 @@
 //   included), shadow (its ground shadow), record (the scrub recorder),
 //   planned (the planned overlay), plots (the three TimePlot.draw), rest (HUD,
 //   explainer, plot summaries, views, camera: not wrapped).
+// Then the main thread's CPU time per frame from Chromium's trace (thread
+// time: it holds on a loaded machine, unlike the wall times above): the whole
+// frame, the page's JS in it (stepping included), the canvases' raster and
+// upload at the commit, the DOM's style, layout and paint.
 
 import path from 'node:path';
 import { openPage, pressAtHalfSecond, sleep, ROOT } from './harness.mjs';
@@ -79,14 +83,16 @@ function wrap() {
   timed(app.plotTools, 'record', 'record');
   timed(app.planned, 'draw', 'planned');
   for (const p of app.plots) timed(p, 'draw', 'plots');
-  window.__profile = { acc, wrapped, t0: performance.now(), sim0: demo.time, frames0: window.ptsc.frames };
+  const r = app.renderer;
+  window.__profile = { acc, wrapped, t0: performance.now(), sim0: demo.time, frames0: window.ptsc.frames, copies0: r.backdropCopies ?? 0, paints0: r.backdropPaints ?? 0 };
 }
 
 function unwrap() {
-  const { acc, wrapped, t0, sim0, frames0 } = window.__profile;
+  const { acc, wrapped, t0, sim0, frames0, copies0, paints0 } = window.__profile;
   for (const [obj, name] of wrapped) delete obj[name];
   const app = window.ptsc.app;
-  return { acc, wall: performance.now() - t0, sim: window.ptsc.demo.time - sim0, frames: window.ptsc.frames - frames0, drawCostMs: app.drawCostMs, stepCostMs: app.stepCostMs, fell: window.ptsc.status().fell };
+  const r = app.renderer;
+  return { copies: (r.backdropCopies ?? 0) - copies0, paints: (r.backdropPaints ?? 0) - paints0, acc, wall: performance.now() - t0, sim: window.ptsc.demo.time - sim0, frames: window.ptsc.frames - frames0, drawCostMs: app.drawCostMs, stepCostMs: app.stepCostMs, fell: window.ptsc.status().fell };
 }
 
 /** Self time per function of a V8 CPU profile (ms), by "name url:line". */
@@ -160,7 +166,7 @@ async function measure(page, cdp, o, mode) {
   const named = a.telemetry + a.status + a.after + a.render + a.record + a.planned + a.plots;
   const parts = { telemetry: per(a.telemetry), status: per(a.status), after: per(a.after), render: per(a.render), shadow: per(a.shadow), record: per(a.record), planned: per(a.planned), plots: per(a.plots), rest: per(other - named) };
   const perFrame = Object.fromEntries(Object.entries(cpu).map(([k, v]) => [k, v / Math.max(1, r.frames)]));
-  return { cpu: perFrame, fps: (r.frames / r.wall) * 1000, rtf: r.sim / (r.wall / 1000), steps: a.steps / F, tick: per(a.tick), step: per(a.step), other: per(other), parts, budgetOther: r.drawCostMs, stepUs: (a.step / Math.max(1, a.steps)) * 1000, fell: r.fell, frames: r.frames, profile };
+  return { copies: r.copies, paints: r.paints, cpu: perFrame, fps: (r.frames / r.wall) * 1000, rtf: r.sim / (r.wall / 1000), steps: a.steps / F, tick: per(a.tick), step: per(a.step), other: per(other), parts, budgetOther: r.drawCostMs, stepUs: (a.step / Math.max(1, a.steps)) * 1000, fell: r.fell, frames: r.frames, profile };
 }
 
 async function main() {
@@ -182,13 +188,13 @@ async function main() {
               `${PARTS.map((p) => r.parts[p].toFixed(3).padStart(9)).join('')} ${r.stepUs.toFixed(0).padStart(8)}  budget-other ${r.budgetOther.toFixed(1)}${r.fell ? '  FELL' : ''}`,
           );
           const c = r.cpu;
-          console.log(`${''.padEnd(24)} main-thread CPU ms/frame: frame ${c.frame.toFixed(2)} = page JS ${c.callback.toFixed(2)} (stepping in it ${r.step.toFixed(2)} wall) + canvas raster ${c.canvas.toFixed(2)} + DOM ${c.dom.toFixed(2)} + rest; GC ${c.gc.toFixed(2)}`);
+          console.log(`${''.padEnd(24)} main-thread CPU ms/frame: frame ${c.frame.toFixed(2)} = page JS ${c.callback.toFixed(2)} (stepping in it ${r.step.toFixed(2)} wall) + canvas raster ${c.canvas.toFixed(2)} + DOM ${c.dom.toFixed(2)} + rest; GC ${c.gc.toFixed(2)}; backdrop copied in ${r.copies} of ${r.frames} frames (painted ${r.paints})`);
           const key = `${root}|${mode}`;
-          const s = sums.get(key) ?? { n: 0, other: 0, render: 0, shadow: 0, plots: 0, rtf: 0, cpuFrame: 0, cpuCanvas: 0, cpuNonStep: 0, fps: 0 };
+          const s = sums.get(key) ?? { n: 0, other: 0, render: 0, shadow: 0, plots: 0, rtf: 0, cpuFrame: 0, cpuCanvas: 0, cpuDom: 0, fps: 0 };
           s.n++;
           s.cpuFrame += c.frame;
           s.cpuCanvas += c.canvas;
-          s.cpuNonStep += c.frame - r.step;
+          s.cpuDom += c.dom;
           s.fps += r.fps;
           s.other += r.other;
           s.render += r.parts.render;
@@ -209,11 +215,11 @@ async function main() {
     }
   }
   if (o.rounds > 1 || o.roots.length > 1) {
-    console.log('means: ROOT MODE | JS wall ms/frame: other render shadow plots | main-thread CPU ms/frame: frame canvas, frame − stepping | fps RTF');
+    console.log('means: ROOT MODE | JS wall ms/frame: other render shadow plots | main-thread CPU ms/frame: frame, canvas raster, DOM | fps RTF');
     for (const [key, s] of sums) {
       const [root, mode] = key.split('|');
       const m = (x) => (x / s.n).toFixed(2);
-      console.log(`  ${path.relative(process.cwd(), root) || root} ${mode} | ${m(s.other)} ${m(s.render)} ${m(s.shadow)} ${m(s.plots)} | ${m(s.cpuFrame)} ${m(s.cpuCanvas)}, ${m(s.cpuNonStep)} | ${(s.fps / s.n).toFixed(1)} ${m(s.rtf)}`);
+      console.log(`  ${path.relative(process.cwd(), root) || root} ${mode} | ${m(s.other)} ${m(s.render)} ${m(s.shadow)} ${m(s.plots)} | ${m(s.cpuFrame)}, ${m(s.cpuCanvas)}, ${m(s.cpuDom)} | ${(s.fps / s.n).toFixed(1)} ${m(s.rtf)}`);
     }
   }
 }

@@ -124,15 +124,15 @@ const KEY_LENGTH = 20;
  * least the eye's height away: a ground point's shift is the eye's over its
  * depth, times the focal length).
  */
-function sameView(a, b, cam) {
+function sameView(a, b, cam, tolerance = BACKDROP_TOLERANCE_PX) {
   for (let k = 12; k < KEY_LENGTH; k++) if (a[k] !== b[k]) return false;
   const f = a[12];
   let turn = 0;
   for (let k = 3; k < 12; k++) turn = Math.max(turn, Math.abs(a[k] - b[k]));
-  if (turn * f > BACKDROP_TOLERANCE_PX) return false;
+  if (turn * f > tolerance) return false;
   const shift = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
   const nearest = Math.max(cam.near, Math.min(a[2], b[2]));
-  return (shift * f) / nearest <= BACKDROP_TOLERANCE_PX;
+  return (shift * f) / nearest <= tolerance;
 }
 
 export class Renderer {
@@ -312,12 +312,16 @@ export class Renderer {
    * robot's follow camera moves by less than that, and the sky gradient, the
    * floor, its 57 grid lines and the terrain's quads (a thousand on uneven
    * ground) cost the browser far more to rasterize than one copy. A camera
-   * that moved since the last frame (orbiting, following a kick) paints
-   * straight onto the view, as before.
+   * that moved since the last frame by more than a quarter of the tolerance
+   * (orbiting, following a kick) paints straight onto the view, as before.
+   * Counted for the tests: backdropCopies (frames copied), backdropPaints
+   * (of which painted into the offscreen canvas first).
    */
   drawBackdrop(cam) {
     const key = this.cameraKey(cam, this.keyNow ?? (this.keyNow = new Float64Array(KEY_LENGTH)));
-    const moving = !this.keyLast || !sameView(key, this.keyLast, cam);
+    // Moving: by more than a quarter of the tolerance since the last frame (a
+    // backdrop painted now would be stale within a few frames: not worth its copy).
+    const moving = !this.keyLast || !sameView(key, this.keyLast, cam, BACKDROP_TOLERANCE_PX / 4);
     (this.keyLast ??= new Float64Array(KEY_LENGTH)).set(key);
     const c = this.backdrop ?? (this.backdrop = this.offscreen());
     if (!c) return this.paintBackdrop(cam);
@@ -337,6 +341,7 @@ export class Renderer {
         this.ctx = ctx;
       }
       (this.backdropKey ??= new Float64Array(KEY_LENGTH)).set(key);
+      this.backdropPaints = (this.backdropPaints ?? 0) + 1;
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(c.canvas, 0, 0);
