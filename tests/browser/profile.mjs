@@ -33,7 +33,7 @@ import path from 'node:path';
 import { openPage, pressAtHalfSecond, sleep, ROOT } from './harness.mjs';
 
 function parseArgs(argv) {
-  const o = { robot: 'unitree_g1', hz: 1000, modes: ['balance', 'kick'], roots: [path.join(ROOT, 'www')], rounds: 1, warmup: 2, window: 6, cpu: false };
+  const o = { robot: 'unitree_g1', hz: 1000, modes: ['balance', 'kick'], roots: [path.join(ROOT, 'www')], rounds: 1, warmup: 2, window: 6, cpu: false, speed: 1 };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i], v = argv[i + 1];
     if (a === '--robot') (o.robot = v), i++;
@@ -44,8 +44,11 @@ function parseArgs(argv) {
     else if (a === '--warmup') (o.warmup = Number(v)), i++;
     else if (a === '--window') (o.window = Number(v)), i++;
     else if (a === '--cpu') o.cpu = true;
+    // A slow simulation (the page's speed menu, e.g. 0.1): the frames do the same drawing with little stepping,
+    // so that the main thread's CPU per frame is the drawing's.
+    else if (a === '--speed') (o.speed = Number(v)), i++;
     else if (a === '-h' || a === '--help') {
-      console.log('usage: node tests/browser/profile.mjs [--robot unitree_g1] [--hz 1000] [--modes balance,kick] [--roots DIR,DIR] [--rounds 1] [--warmup 2] [--window 6] [--cpu]');
+      console.log('usage: node tests/browser/profile.mjs [--robot unitree_g1] [--hz 1000] [--modes balance,kick] [--roots DIR,DIR] [--rounds 1] [--warmup 2] [--window 6] [--cpu] [--speed 1]');
       process.exit(0);
     } else throw new Error(`unknown argument '${a}' (see --help)`);
   }
@@ -137,6 +140,7 @@ async function measure(page, cdp, o, mode) {
   await page.selectOption('#opt-formulation', 'conic');
   await page.selectOption('#opt-solver', 'dense');
   await page.selectOption('#opt-control-hz', String(o.hz));
+  await page.selectOption('#opt-speed', String(o.speed));
   await page.click('#btn-reset');
   if (mode === 'balance') await sleep(o.warmup * 1000);
   else await pressAtHalfSecond(page, mode);
@@ -171,7 +175,7 @@ async function measure(page, cdp, o, mode) {
 
 async function main() {
   const o = parseArgs(process.argv.slice(2));
-  console.log(`page profile: ${o.robot} at ${o.hz} Hz, conic on the dense solver; ${o.window} s windows; ${o.rounds} round(s) over ${o.roots.length} root(s), alternated`);
+  console.log(`page profile: ${o.robot} at ${o.hz} Hz, conic on the dense solver, speed ${o.speed}; ${o.window} s windows; ${o.rounds} round(s) over ${o.roots.length} root(s), alternated`);
   const head = `${'ROOT'.padEnd(24)} ${'MODE'.padEnd(8)}   fps   RTF steps  tick  step other ${PARTS.map((p) => p.padStart(9)).join('')}  µs/step`;
   const sums = new Map();
   for (let round = 0; round < o.rounds; round++) {
