@@ -16,6 +16,7 @@ export const CAPACITY = 8192;
  * At 30 fps each plot is redrawn at 10 Hz, at 60 fps at 20 Hz.
  */
 export const PLOT_INTERVAL_MS = 50;
+const FRAME_60 = 1000 / 60;
 
 export class TimePlot {
   /**
@@ -276,9 +277,12 @@ export class TimePlot {
     const pad = (hi - lo) * 0.08;
     lo -= pad;
     hi += pad;
-    // Grow at once, shrink slowly.
-    this.lo = lo < this.lo ? lo : this.lo + (lo - this.lo) * 0.05;
-    this.hi = hi > this.hi ? hi : this.hi + (hi - this.hi) * 0.05;
+    // Grow at once, shrink slowly: 5 % a 60 Hz frame, whatever the time
+    // since the last draw (`drawPlots` draws a plot every few frames).
+    const ease = 1 - 0.95 ** (Math.max(FRAME_60, this.drawDt ?? FRAME_60) / FRAME_60);
+    this.drawDt = undefined;
+    this.lo = lo < this.lo ? lo : this.lo + (lo - this.lo) * ease;
+    this.hi = hi > this.hi ? hi : this.hi + (hi - this.hi) * ease;
     if (this.hi - this.lo < 1e-9) this.hi = this.lo + 1;
     const X = (t) => L + ((t - tStart) / this.window) * pw;
     let Y = (v) => T + (1 - (v - this.lo) / (this.hi - this.lo)) * ph;
@@ -541,7 +545,10 @@ export class TimePlot {
 export function drawPlots(plots, now, live) {
   if (!live) {
     for (const p of plots) {
-      if (p.dirty) p.drawnAt = now;
+      if (p.dirty) {
+        p.drawDt = Math.min(500, now - p.drawnAt);
+        p.drawnAt = now;
+      }
       p.draw();
     }
     return;
@@ -549,6 +556,7 @@ export function drawPlots(plots, now, live) {
   let next = null;
   for (const p of plots) if (p.dirty && now - p.drawnAt >= PLOT_INTERVAL_MS && (!next || p.drawnAt < next.drawnAt)) next = p;
   if (next) {
+    next.drawDt = Math.min(500, now - next.drawnAt);
     next.drawnAt = now;
     next.draw();
   }
