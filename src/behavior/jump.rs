@@ -130,6 +130,7 @@ impl JumpMemory {
                 let drop = c0.z - land_z;
                 let disc = (v0.z * v0.z + 2.0 * GRAVITY * drop).max(0.0);
                 let tf = ((v0.z + disc.sqrt()) / GRAVITY).max(0.1);
+                let weak = !reaches_landing_height(core);
                 for k in 0..2 {
                     // From the foot's offset and velocity relative to the CoM at
                     // takeoff (a rest start would ask the level-1 foot task to stop
@@ -139,6 +140,14 @@ impl JumpMemory {
                     let od0 = point_velocity(&core.data, core.body.feet[k], &Transform::IDENTITY).linear - v0;
                     let forward = js.land_forward + js.land_velocity_gain * v0.x;
                     let o1 = core.nominal_foot_offset[k] + Vector3::new(forward, 0.0, js.land_lift);
+                    let mut o1 = o1;
+                    if weak {
+                        // Too slow to fly: the CoM will not come back down to
+                        // the landing height, so the nominal offset would
+                        // extend the legs and press the soles back into the
+                        // ground. The feet rise `land_lift` from where they are.
+                        o1.z = o1.z.max(o0.z + js.land_lift);
+                    }
                     self.offsets[k] = Cubic3::new(o0, od0, o1, Vector3::zeros(), js.tuck_fraction * tf);
                     // The sole turns smoothly from its takeoff rotation (often on
                     // the toes) to flat: snapping it flat while the toes still
@@ -223,4 +232,14 @@ impl JumpMemory {
             _ => {}
         }
     }
+}
+
+/// The CoM, moving up as it is now, rises ballistically to the height it
+/// lands at (the stance height less `land_lift` over the soles' middle): a
+/// takeoff that does not is too weak to fly with the legs at their landing
+/// length (the dm_control humanoid's and OP3's, docs/robots.md).
+fn reaches_landing_height(core: &Shared) -> bool {
+    let land_z = core.support_middle([true, true]).z + core.stand_height - core.settings.jump.land_lift;
+    let (c, v) = (core.data.com.z, core.data.com_velocity.z);
+    c >= land_z || (v > 0.0 && v * v >= 2.0 * GRAVITY * (land_z - c))
 }
