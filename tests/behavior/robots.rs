@@ -291,6 +291,80 @@ fn dm_control_humanoid_kicks_and_stands_at_200_hz_and_1_khz() {
     }
 }
 
+/// The jump on a shipped robot (its defaults, `sets` on top, flat ground):
+/// its summary, and the longest stretch with both soles' vertical forces zero
+/// in the telemetry (s; one row per control period).
+fn jump_airborne(file: &str, hz: f64, sets: &[(&str, f64)]) -> (ptsc::scenario::RunSummary, f64) {
+    let robot = load(file);
+    let mut b = robot.behavior_defaults().unwrap();
+    for &(k, v) in sets {
+        b.set(k, v).unwrap();
+    }
+    let s = ScenarioSettings {
+        world: WorldSettings { control_hz: hz, behavior: b, ..WorldSettings::default() },
+        behavior: Behavior::Jump,
+        robot: Some(Arc::new(robot)),
+        record: true,
+        ..ScenarioSettings::default()
+    };
+    let (sum, rows, _) = run(&s).unwrap();
+    let (mut run_len, mut longest) = (0usize, 0usize);
+    for r in rows.chunks_exact(ptsc::world::TELEMETRY_STRIDE).map(ptsc::world::TelemetryRow::read) {
+        run_len = if r.left_foot_fz == 0.0 && r.right_foot_fz == 0.0 { run_len + 1 } else { 0 };
+        longest = longest.max(run_len);
+    }
+    let airborne = longest as f64 / hz;
+    eprintln!("{file} jump {hz} Hz {sets:?}: airborne {:.0} ms, {sum:?}", airborne * 1e3);
+    (sum, airborne)
+}
+
+/// The dm_control humanoid's jump lands and stands at 200 Hz and 1 kHz, with
+/// both soles off the ground. Its knees are weak (0.24 m g L): its takeoff
+/// does not carry the CoM back up to the landing height, and the jump's rule
+/// for such a takeoff (the feet tuck `land_lift` from where they are instead
+/// of the legs extending to the nominal offset) keeps the soles from pressing
+/// back into the ground in Flight, which had pitched it forward and made it
+/// fall after the landing. A short hop, not yet a broad jump (docs/robots.md).
+#[test]
+fn dm_control_humanoid_jumps_lands_and_stands_at_200_hz_and_1_khz() {
+    for hz in [200.0, 1000.0] {
+        let (s, airborne) = jump_airborne("dm_control_humanoid/humanoid.xml", hz, &[]);
+        assert!(!s.fell && s.success && s.completed, "{hz} Hz: {s:?}");
+        assert!(s.touchdown_time_s.is_finite() && s.flight_angular_momentum.iter().all(|x| x.is_finite()), "{hz} Hz: no flight: {s:?}");
+        assert!(airborne >= 0.04, "{hz} Hz: both soles off the ground only {:.0} ms", airborne * 1e3);
+        // It takes off without the forward spin (+6 N·m·s) that the soles
+        // pressing back into the ground gave it.
+        assert!(s.flight_angular_momentum[1].abs() < 2.0, "{hz} Hz: {:?}", s.flight_angular_momentum);
+    }
+}
+
+/// Unitree H1's jump lands and stands at 200 Hz and 1 kHz (at 1 kHz it fell
+/// in the Balance after the landing before the weak-takeoff rule above).
+#[test]
+fn unitree_h1_jumps_lands_and_stands_at_200_hz_and_1_khz() {
+    for hz in [200.0, 1000.0] {
+        let (s, airborne) = jump_airborne("unitree_h1/h1.xml", hz, &[]);
+        assert!(!s.fell && s.success && s.completed, "{hz} Hz: {s:?}");
+        assert!(airborne >= 0.1 && s.jump_distance_m > 0.1, "{hz} Hz: airborne {airborne} s, {} m", s.jump_distance_m);
+    }
+}
+
+/// OP3's servos are modelled with a viscous damping of 1.084 N·m·s/rad on
+/// every joint (a no-load speed of 5 / 1.084 = 4.6 rad/s), which the
+/// controller does not know: at the defaults its jump is a hop with the soles
+/// never both off the ground (docs/robots.md). A deeper squat, a takeoff at
+/// bent knees and a higher tuck (these settings, in humanoid26's units) give
+/// it a flight of both soles, and it lands and stands at 200 Hz and 1 kHz.
+#[test]
+fn op3_leaves_the_ground_with_a_deep_squat_and_stands() {
+    let sets = [("jump.squat_depth", 0.4), ("jump.knee_threshold", 1.5), ("jump.land_lift", 0.15)];
+    for hz in [200.0, 1000.0] {
+        let (s, airborne) = jump_airborne("robotis_op3/op3.xml", hz, &sets);
+        assert!(!s.fell && s.success && s.completed, "{hz} Hz: {s:?}");
+        assert!(airborne >= 0.02, "{hz} Hz: both soles off the ground only {:.0} ms", airborne * 1e3);
+    }
+}
+
 /// A push sweep one of whose runs blows the simulation up goes on and counts
 /// the run as a failure that fell (a light unactuated finger past the
 /// simulator's `max_speed`, as Talos's once did at 60 N·s): here a robot whose

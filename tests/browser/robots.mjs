@@ -24,11 +24,11 @@ import { openPage, ROOT, sleep, waitFor } from './harness.mjs';
 // balanced: those that stand at the page's defaults natively and in wasm
 // (the page computes the native bits; `node scripts/robots-wasm.mjs` lists
 // the outcomes, docs/robots.md the table). Issue 18 asks for Kick and Jump on
-// G1, OP3 and the dm_control humanoid; the dm_control humanoid's jump does
-// not stand yet (docs/robots.md says why).
+// G1, OP3 and the dm_control humanoid (the dm_control humanoid's jump is a
+// short hop, OP3's has no flight: docs/robots.md says why).
 const BEHAVIORS = {
   kick: new Set(['humanoid26', 'unitree_g1', 'robotis_op3', 'dm_control_humanoid']),
-  jump: new Set(['humanoid26', 'unitree_g1', 'robotis_op3']),
+  jump: new Set(['humanoid26', 'unitree_g1', 'robotis_op3', 'dm_control_humanoid']),
 };
 const SHOTS = path.resolve(ROOT, process.env.SCREENSHOT_DIR ?? 'target/browser-test');
 let passed = 0, failed = 0;
