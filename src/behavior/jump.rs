@@ -7,6 +7,10 @@
 //!   extended past a threshold, both switches open, or on a timeout.
 //! * Flight: the desired CoM follows the ballistic path from takeoff; the feet,
 //!   ballistic with it, move smoothly to their landing offsets and turn flat.
+//!   After a takeoff too slow to bring the CoM back to its landing height
+//!   (a weak robot's), the legs do not extend to those offsets: the feet
+//!   rise `land_lift` from where they were (docs/robots.md, the dm_control
+//!   humanoid's jump).
 //! * Land: a softened CoM PD over the middle of the support, below standing
 //!   height, on the balance regime's commands (`balance.rs`).
 //!

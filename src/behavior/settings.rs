@@ -347,7 +347,10 @@ pub struct JumpSettings {
     /// touchdown: the feet lag their PD targets and a bump comes up early, and
     /// a sole still turning when it touches lands on an edge, which after a
     /// landing is never turned level (`level_kp` is the kick's; G1's jump
-    /// fell so at 0.8: docs/robots.md). Defaults 0.03 m,
+    /// fell so at 0.8: docs/robots.md). After a takeoff whose CoM would not
+    /// rise back to the landing height (stance height less `land_lift`), the
+    /// feet instead end at least `land_lift` above where they were at
+    /// takeoff, so the legs never extend into the ground (`jump.rs`). Defaults 0.03 m,
     /// 0.3 s, 0.06 m, 0.6 (what a fixed offset did, and the cost of
     /// `land_forward`: docs/tuning.md).
     #[serde(deserialize_with = "settings::finite")]
