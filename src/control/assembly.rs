@@ -4,6 +4,7 @@
 //! limits and the friction cones of eq. (23). Each writer goes through a
 //! [`Sink`], so that one function fixes a pattern and later fills its values.
 
+use super::joint_limits::JointRow;
 use super::settings::PriorityHold;
 use super::solver::{Cone, Sink};
 use nalgebra::DVector;
@@ -34,6 +35,8 @@ pub(crate) struct LevelData<'a> {
     /// exact, e*_j = 0) are held by equality rows W_j e_j = W_j e*_j instead of
     /// their cones ([`super::SkippedHold::Equality`]); 0 for none.
     pub equality_levels: usize,
+    /// The joint-range rows of this step (`joint_limits.rs`; empty when off).
+    pub joint_rows: &'a [JointRow],
 }
 
 impl LevelData<'_> {

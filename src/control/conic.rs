@@ -19,6 +19,7 @@
 //! | zero | R_k (explicit e only) | eq. (21): Λ_tτ⁻¹τ + Λ_ts⁻¹F + e = b_t |
 //! | zero | R_{k−1} ([`PriorityHold::Exact`]; with [`super::SkippedHold::Equality`] the rows of the skipped levels) | eq. (22): W e = W e* for every earlier row |
 //! | nonneg | one per finite torque limit | τ ≤ τ̄, −τ ≤ −τ̲ |
+//! | nonneg | one per slot ([`super::ControllerSettings::joint_limits`], at most `joint_limit_slots`, the limited hinges with the tightest bounds) | s·X_d(τ, F) ≤ u + s·X_d,h: s·q̈_d ≤ u, the braking bound of `joint_limits.rs`, q̈_d through eq. (2) (row d of X = H⁻¹[S_aᵀ J_spᵀ (Cq̇+G)]) |
 //! | soc | 1 + m_k | (z, W_k e_k): eq. (21)'s cone, ‖W_k e_k‖ ≤ z ([`ConicObjective::Epigraph`] only) |
 //! | soc | 1 + m_j per earlier level j ([`PriorityHold::Relaxed`], not held by zero rows) | c_j (ε_j, W_j(e_j − e*_j)), c_j > 0 a row scaling |
 //! | soc | 3 per contact point | (μ f_z, f_x, f_y): eq. (23), about world z |
@@ -27,6 +28,7 @@
 //! directly (their A rows are W Λ and their b entries W b_t).
 
 use super::assembly::LevelData;
+use super::joint_limits;
 use super::settings::{ConicObjective, ErrorVariables, PriorityHold};
 use super::solver::{dot4, Cone, Sink};
 use nalgebra::{DMatrix, DVector};
@@ -40,6 +42,11 @@ pub(crate) struct ConicContext<'a> {
     pub weighted: &'a DMatrix<f64>,
     /// [Λ_tτ⁻¹ Λ_ts⁻¹], m × (nu + 3·npoints); the first nu + 3·nc columns are used.
     pub lambda: &'a DMatrix<f64>,
+    /// X = H⁻¹[S_aᵀ J_spᵀ (Cq̇+G)] (nv × (nu + 3·npoints + 1)), for the joint-range rows.
+    pub x: &'a DMatrix<f64>,
+    /// The joint-range rows of this step, the tightest of all limited hinges'
+    /// ([`super::ControllerSettings::joint_limit_slots`]).
+    pub joint_slots: &'a [super::joint_limits::JointRow],
     /// b_t of eq. (17), one per stack row.
     pub b_t: &'a DVector<f64>,
     pub errors: ErrorVariables,
@@ -163,6 +170,7 @@ impl ConicContext<'_> {
         // Torque limits.
         let nn_start = row;
         self.common.torque_limit_rows(a, b, &mut row, 0);
+        joint_limits::rows_on_forces(self.joint_slots, self.x, nx, a, b, &mut row);
         if row > nn_start {
             cones.push(Cone::Nonneg(row - nn_start));
         }

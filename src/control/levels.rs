@@ -28,6 +28,7 @@ impl Controller {
             mu: self.settings.friction_coefficient,
             hold: self.settings.priority_hold,
             equality_levels: 0,
+            joint_rows: &self.ws.joint_rows,
         }
     }
 
@@ -37,6 +38,8 @@ impl Controller {
             common: self.level_data(nc),
             weighted: &self.ws.wa,
             lambda: &self.ws.lambda,
+            x: &self.ws.x,
+            joint_slots: &self.ws.joint_slots,
             b_t: &self.ws.b_t,
             errors: self.settings.error_variables,
             force_regularization: self.settings.force_regularization * rho_scale,

@@ -106,6 +106,7 @@ mod conic;
 mod contacts;
 pub mod dump;
 mod hold;
+mod joint_limits;
 mod layout;
 mod levels;
 mod operational;
@@ -125,12 +126,13 @@ pub use commands::{
 };
 pub use contacts::{ContactFoot, Support};
 pub use output::{ControlOutput, ControlStatus, LevelReport, Timing};
-pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, PriorityHold, SkippedHold, SolverBackend};
+pub use settings::{ConicObjective, ControllerSettings, ErrorVariables, Fallback, Formulation, JointLimitRows, PriorityHold, SkippedHold, SolverBackend};
 pub use solver::{ClarabelFactor, SolveStatus};
 pub use stack::PriorityStack;
 pub use tasks::{FrameTarget, Task, TaskId, TaskKind};
 
 use crate::dynamics::TreeCholesky;
+use joint_limits::{JointRow, LimitedJoint};
 use crate::error::ControlError;
 use crate::model::{Data, Model};
 use crate::spatial::Vector3;
@@ -243,6 +245,12 @@ struct Workspace {
     p_dense: DMatrix<f64>,
     b_scratch: Vec<f64>,
     cones_scratch: Vec<Cone>,
+    /// The joint-range rows of this step: one per limited hinge when
+    /// [`ControllerSettings::joint_limits`] is on, none when off.
+    joint_rows: Vec<JointRow>,
+    /// The conic formulation's rows: the [`ControllerSettings::joint_limit_slots`]
+    /// tightest of `joint_rows` (all of them if fewer), chosen each step.
+    joint_slots: Vec<JointRow>,
 }
 
 /// The prioritized task-space controller. See the [module docs](self).
@@ -286,6 +294,8 @@ pub struct Controller {
     has_last_good_tau: bool,
     /// [`Controller::set_sole_inset`]'s fraction (0: the feet's own points).
     sole_inset: f64,
+    /// The model's limited hinges (the joint-range rows', `joint_limits.rs`).
+    limited: Vec<LimitedJoint>,
 }
 
 impl Controller {
@@ -330,6 +340,7 @@ impl Controller {
             }
         }
         h_pattern.iter_mut().for_each(|r| r.sort_unstable());
+        let limited = joint_limits::limited_joints(model);
         let ws = Workspace {
             chol: TreeCholesky::new(model),
             jac6: DMatrix::zeros(6, nv),
@@ -358,6 +369,8 @@ impl Controller {
             p_dense: DMatrix::zeros(nv, nv),
             b_scratch: Vec::new(),
             cones_scratch: Vec::new(),
+            joint_rows: Vec::with_capacity(limited.len()),
+            joint_slots: Vec::with_capacity(limited.len()),
         };
         Ok(Controller {
             settings,
@@ -390,7 +403,34 @@ impl Controller {
             last_good_tau: vec![0.0; nu],
             has_last_good_tau: false,
             sole_inset: 0.0,
-        })
+            limited,
+        }
+        .with_joint_rows())
+    }
+
+    /// Sizes the joint-range rows for the settings (one per limited hinge, or none);
+    /// their values are written at each step.
+    fn with_joint_rows(mut self) -> Controller {
+        self.size_joint_rows();
+        self
+    }
+
+    fn size_joint_rows(&mut self) {
+        let n = if self.settings.joint_limits == JointLimitRows::On { self.limited.len() } else { 0 };
+        self.ws.joint_rows.clear();
+        self.ws.joint_rows.extend(self.limited[..n].iter().map(|j| JointRow { dof: j.dof, sign: 1.0, bound: 0.0 }));
+        let slots = n.min(self.settings.joint_limit_slots);
+        self.ws.joint_slots.clear();
+        self.ws.joint_slots.extend_from_slice(&self.ws.joint_rows[..slots]);
+    }
+
+    /// The joint-range rows' (dof, s, u) of the last step in the level problems, in
+    /// their order: s·q̈_dof ≤ u (`joint_limits.rs`): one per limited hinge with q̈ as
+    /// variables (the QP, [`ErrorVariables::Accelerations`]), else the
+    /// [`ControllerSettings::joint_limit_slots`] tightest.
+    pub fn joint_limit_rows(&self) -> impl ExactSizeIterator<Item = (usize, f64, f64)> + '_ {
+        let rows = if self.uses_accelerations() { &self.ws.joint_rows } else { &self.ws.joint_slots };
+        rows.iter().map(|r| (r.dof, r.sign, r.bound))
     }
 
     pub fn settings(&self) -> &ControllerSettings {
@@ -401,6 +441,7 @@ impl Controller {
     pub fn set_settings(&mut self, settings: ControllerSettings) -> Result<(), ControlError> {
         validate_settings(&settings)?;
         self.settings = settings;
+        self.size_joint_rows();
         self.invalidate();
         Ok(())
     }
@@ -649,6 +690,15 @@ fn validate_settings(s: &ControllerSettings) -> Result<(), ControlError> {
     }
     if s.conic_objective == ConicObjective::Squared && s.error_variables == ErrorVariables::Accelerations {
         return bad("conic_objective", "Squared needs eliminated or explicit errors");
+    }
+    if !(s.joint_limit_margin.is_finite() && s.joint_limit_margin >= 0.0) {
+        return bad("joint_limit_margin", "must be finite and non-negative");
+    }
+    if !(s.joint_limit_deceleration.is_finite() && s.joint_limit_deceleration > 0.0) {
+        return bad("joint_limit_deceleration", "must be finite and positive");
+    }
+    if !(s.joint_limit_horizon.is_finite() && s.joint_limit_horizon > 0.0) {
+        return bad("joint_limit_horizon", "must be finite and positive");
     }
     if s.max_iter == 0 {
         return bad("max_iter", "must be at least 1");

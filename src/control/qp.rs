@@ -12,6 +12,7 @@
 //! | zero | R_{k−1} ([`PriorityHold::Exact`]) | W(A q̈) = W(ṙ*_j − Ȧq̇) for every earlier row not implied by eq. (12) |
 //! | nonneg | 2·R_{k−1} ([`PriorityHold::Relaxed`]) (same rows) | ±c_j W(A q̈ − (ṙ*_j − Ȧq̇)) ≤ c_j ε_j, c_j > 0 a row scaling |
 //! | nonneg | one per finite torque limit | τ ≤ τ̄, −τ ≤ −τ̲ |
+//! | nonneg | one per limited hinge ([`super::ControllerSettings::joint_limits`]) | s·q̈_d ≤ u: the braking bound of `joint_limits.rs` on the nearer limit |
 //! | nonneg | N per contact point | n_s·(f_x, f_y) ≤ μ cos(π/N) f_z: the pyramid inscribed in the cone, eq. (11) |
 //!
 //! P = A_kᵀW²A_k on the q̈ block (upper triangle, on the union of the rows'
@@ -20,6 +21,7 @@
 //! only on its body's path.
 
 use super::assembly::LevelData;
+use super::joint_limits;
 use super::settings::PriorityHold;
 use super::solver::{Cone, Sink};
 use nalgebra::{DMatrix, DVector};
@@ -109,6 +111,7 @@ impl QpContext<'_> {
             }
         }
         self.common.torque_limit_rows(a, b, &mut row, nv);
+        joint_limits::rows_on_accelerations(self.common.joint_rows, a, b, &mut row, 0);
         let mu_face = self.common.mu * crate::math::cos(std::f64::consts::PI / self.sides as f64);
         for p in 0..self.common.nc {
             let f = f0 + 3 * p;
@@ -129,7 +132,7 @@ impl QpContext<'_> {
 
     /// The conic level k with q̈ as variables ([`super::ErrorVariables::Accelerations`]):
     /// variables (q̈, τ, F, z); rows: zero (eq. 2; exact holds), nonneg (torque
-    /// limits), soc (z, W_k e_k), soc per earlier level c_j(ε_j, W_j(e_j − e*_j)),
+    /// limits, joint-range rows), soc (z, W_k e_k), soc per earlier level c_j(ε_j, W_j(e_j − e*_j)),
     /// soc(3) per contact point (μ f_z, f_x, f_y); e = ṙ_c − Ȧq̇ − A q̈.
     pub fn assemble_conic<S: Sink>(&self, k: usize, a: &mut S, b: &mut Vec<f64>, cones: &mut Vec<Cone>) {
         b.clear();
@@ -155,6 +158,7 @@ impl QpContext<'_> {
         cones.push(Cone::Zero(row));
         let nn_start = row;
         self.common.torque_limit_rows(a, b, &mut row, nv);
+        joint_limits::rows_on_accelerations(self.common.joint_rows, a, b, &mut row, 0);
         if row > nn_start {
             cones.push(Cone::Nonneg(row - nn_start));
         }

@@ -149,6 +149,18 @@ pub enum SolverBackend {
 
 crate::named_enum!(SolverBackend, "solver" { Clarabel => "clarabel", Dense => "dense" });
 
+/// Whether every level bounds the joint accelerations so that each limited
+/// hinge stays inside its `range` (`control/joint_limits.rs`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointLimitRows {
+    /// No joint-range rows: the controller bounds torques only (the paper).
+    Off,
+    /// One braking-bound row per limited hinge in every level (not in the paper).
+    On,
+}
+
+crate::named_enum!(JointLimitRows, "joint limits" { Off => "off", On => "on" });
+
 /// Settings of the prioritized task-space controller.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerSettings {
@@ -249,6 +261,30 @@ pub struct ControllerSettings {
     /// Accumulate the dense solver's per-part timers ([`super::Controller::solver_profile`]);
     /// costs a clock read per part and iteration. Default false.
     pub solver_profile: bool,
+    /// Joint-range rows in every level (`control/joint_limits.rs`): per limited
+    /// hinge, s·q̈ ≤ the braking bound of its nearer limit. Default [`JointLimitRows::On`].
+    pub joint_limits: JointLimitRows,
+    /// How far inside each end of a joint's range the rows stop it, m (rad;
+    /// at most a quarter of the range is used). Default 0.05.
+    pub joint_limit_margin: f64,
+    /// The deceleration a the braking curve assumes, rad/s²: a joint moving at
+    /// q̇ toward its limit is slowed to √(2 a d) at distance d, and no row asks
+    /// for more than 2a back from a limit (so a state past one stays feasible).
+    /// Default 20.
+    pub joint_limit_deceleration: f64,
+    /// The horizon h over which a row asks for the velocity of the braking
+    /// curve, s (the rows act as a critically damped spring of time constant h
+    /// at the limit). Default 0.02.
+    pub joint_limit_horizon: f64,
+    /// The conic formulation's joint-range rows (eliminated or explicit errors): at
+    /// most this many, given each step to the limited hinges whose bounds are the
+    /// tightest. There q̈ = X(τ, F) − X_h is eliminated, so every row is dense over
+    /// the level's variables and costs the dense solver a rank-one update of its
+    /// normal equations per iteration; a joint far from its limits has a loose
+    /// bound that no optimum touches. The QP (and the conic form with
+    /// accelerations), whose rows are one entry each on q̈, keeps one row per
+    /// limited hinge. Default 6.
+    pub joint_limit_slots: usize,
 }
 
 impl Default for ControllerSettings {
@@ -276,6 +312,11 @@ impl Default for ControllerSettings {
             dense_warm_start: 0.3,
             dense_equality_rows: false,
             solver_profile: false,
+            joint_limits: JointLimitRows::On,
+            joint_limit_margin: 0.05,
+            joint_limit_deceleration: 20.0,
+            joint_limit_horizon: 0.02,
+            joint_limit_slots: 6,
         }
     }
 }

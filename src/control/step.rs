@@ -6,6 +6,7 @@
 //! fallback torques when the first level fails.
 
 use super::contacts::Support;
+use super::joint_limits::{self, Braking};
 use super::output::{ControlOutput, ControlStatus, LevelReport, Timing};
 use super::settings::{Fallback, PriorityHold};
 use super::tasks::TaskKind;
@@ -22,6 +23,7 @@ impl Controller {
         let t0 = Instant::now();
         self.check_step(model, q, v, support)?;
         self.tick += 1;
+        self.update_joint_rows(q, v);
         // Dynamics quantities: H, C q̇ + G, kinematics with velocities, A_G.
         let data = &mut self.data;
         crba(model, data, q);
@@ -64,6 +66,20 @@ impl Controller {
         self.finish(model, q, v, nc, solved, operational_ok);
         self.output.timing.total = t0.elapsed().as_secs_f64();
         Ok(&self.output)
+    }
+
+    /// The joint-range rows' sides and bounds at (q, q̇) (`joint_limits.rs`).
+    fn update_joint_rows(&mut self, q: &[f64], v: &[f64]) {
+        let braking = Braking {
+            margin: self.settings.joint_limit_margin,
+            deceleration: self.settings.joint_limit_deceleration,
+            horizon: self.settings.joint_limit_horizon,
+        };
+        let ws = &mut self.ws;
+        for (row, j) in ws.joint_rows.iter_mut().zip(&self.limited) {
+            *row = braking.row(j, q, v);
+        }
+        joint_limits::tightest(&ws.joint_rows, &mut ws.joint_slots);
     }
 
     /// The support set's feet, their Jacobians and biases at the body origin, and

@@ -25,7 +25,7 @@ pub struct RowBlock {
     pub end: usize,
     /// "zero", "nonneg" or "soc": the cone these rows are in.
     pub cone: &'static str,
-    /// What the rows say: "dynamics", "support", "own", "hold", "torque", "friction", "pyramid", "errors".
+    /// What the rows say: "dynamics", "support", "own", "hold", "torque", "joint", "friction", "pyramid", "errors".
     pub role: &'static str,
     /// The level held (1-based; relaxed conic "hold" rows), or the support point (1-based; friction/pyramid rows, one block per point).
     pub index: Option<usize>,
@@ -315,6 +315,8 @@ fn row_blocks(form: &StandardForm, c: &Controller, k: usize, nc: usize, nv: usiz
     let level_rows = c.level_rows();
     let held_rows = level_rows[k].start;
     let ntorque = torque_rows(c);
+    let njoint = c.joint_limit_rows().len();
+    let joint_meaning = || "joint ranges: s·q̈ ≤ u, each limited hinge's braking bound on its nearer limit (control/joint_limits.rs)".to_string();
     let mut r = Rows { out: Vec::new(), row: 0 };
     let cones: Vec<(&'static str, usize)> = form
         .cones
@@ -351,9 +353,10 @@ fn row_blocks(form: &StandardForm, c: &Controller, k: usize, nc: usize, nv: usiz
         // One nonneg cone: holds (relaxed), torque limits, then N rows per contact point.
         if let Some((_, n)) = it.next() {
             let pyramids = s.pyramid_sides * nc;
-            let holds = n.saturating_sub(ntorque + pyramids);
+            let holds = n.saturating_sub(ntorque + njoint + pyramids);
             r.add(holds, "nonneg", "hold", None, format!("eq. (22) as boxes: |W(ṙ − ṙ*)| ≤ ε for the {held_rows} rows of the levels above (less those eq. (12) fixes), both signs"));
             r.add(ntorque.min(n - holds), "nonneg", "torque", None, "torque limits τ̲ ≤ τ ≤ τ̄".into());
+            r.add(njoint.min(n - holds - ntorque.min(n - holds)), "nonneg", "joint", None, joint_meaning());
             for p in 0..nc {
                 r.add(s.pyramid_sides, "nonneg", "pyramid", Some(p + 1), format!("eq. (11): the {}-sided pyramid inscribed in the friction cone, point {}", s.pyramid_sides, p + 1));
             }
@@ -362,7 +365,8 @@ fn row_blocks(form: &StandardForm, c: &Controller, k: usize, nc: usize, nv: usiz
     }
     if let Some(&("nonneg", n)) = it.peek() {
         it.next();
-        r.add(n, "nonneg", "torque", None, "torque limits τ̲ ≤ τ ≤ τ̄".into());
+        r.add(ntorque.min(n), "nonneg", "torque", None, "torque limits τ̲ ≤ τ ≤ τ̄".into());
+        r.add(n - ntorque.min(n), "nonneg", "joint", None, joint_meaning());
     }
     if s.conic_objective == ConicObjective::Epigraph || qdd {
         if let Some(&("soc", n)) = it.peek() {

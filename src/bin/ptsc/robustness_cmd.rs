@@ -43,6 +43,9 @@ pub struct RobustnessArgs {
     pub seed: u64,
     #[arg(long, default_value_t = 200.0)]
     pub control_hz: f64,
+    /// The controller's joint-range rows (on, off; `ControllerSettings::joint_limits`).
+    #[arg(long, value_parser = crate::args::named::<ptsc::control::JointLimitRows>(), default_value = "on")]
+    pub joint_limits: ptsc::control::JointLimitRows,
     /// Terrain: uneven (a random course seed per run, as the issue asks) or flat / slippery.
     #[arg(long, value_parser = crate::args::named::<ptsc::sim::TerrainKind>(), default_value = "uneven")]
     pub terrain: ptsc::sim::TerrainKind,
@@ -397,6 +400,8 @@ fn run_one(
         behavior: settings,
         ..WorldSettings::default()
     };
+    let mut world = world;
+    world.controller.joint_limits = args.joint_limits;
     let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
     let mut s =
         ScenarioSettings { world, behavior, initial_q: Some(q), record, robot: Some(robot.clone()), ..ScenarioSettings::default() };

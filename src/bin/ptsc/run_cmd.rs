@@ -7,7 +7,7 @@
 use crate::sim_cmd;
 use crate::args::named;
 use clap::Args;
-use ptsc::control::{Formulation, SolverBackend};
+use ptsc::control::{Formulation, JointLimitRows, SolverBackend};
 use ptsc::names::Named;
 use ptsc::sim::TerrainKind;
 use ptsc::behavior::Behavior;
@@ -48,6 +48,9 @@ pub struct RunArgs {
     /// Solver of the conic levels (the QP's levels always use Clarabel).
     #[arg(long, value_parser = named::<SolverBackend>(), default_value = "dense")]
     pub solver: SolverBackend,
+    /// The controller's joint-range rows (on, off; `ControllerSettings::joint_limits`).
+    #[arg(long, value_parser = named::<JointLimitRows>(), default_value = "on")]
+    pub joint_limits: JointLimitRows,
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
     pub control_hz: f64,
@@ -158,6 +161,7 @@ pub fn run(args: &RunArgs, given: &dyn Fn(&str) -> bool) -> Result<(), Box<dyn s
     world.behavior.arms_locked = args.arms_locked;
     world.controller.formulation = args.formulation;
     world.controller.solver = args.solver;
+    world.controller.joint_limits = args.joint_limits;
     if args.push_sweep {
         if behavior != Behavior::Balance {
             return Err("--push-sweep needs --behavior balance".into());
