@@ -10,6 +10,7 @@ mod conic_objective;
 mod dense_ipm;
 mod dumped;
 mod force_tiebreak;
+mod joint_limits;
 mod no_alloc;
 mod null_space;
 mod operational;
