@@ -44,7 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     w.advance(0.5)?;
     w.trigger(if behavior_name == "jump" { Behavior::Jump } else { Behavior::Kick })?;
     let near = 5f64.to_radians();
-    for _ in 0..250 {
+    for _ in 0..300 {
         w.advance(0.02)?;
         let q = w.simulator().q();
         let close: Vec<String> = limited
@@ -58,5 +58,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let st = w.status();
         println!("{:.2} {:8} {:?} {}", w.time(), format!("{:?}", st.state), st.levels.iter().map(|l| l.iterations).collect::<Vec<_>>(), close.join(" "));
     }
+    println!("fell {} touched_non_sole {}", w.fell(), w.touched_non_sole());
     Ok(())
 }

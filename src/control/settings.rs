@@ -262,19 +262,23 @@ pub struct ControllerSettings {
     /// costs a clock read per part and iteration. Default false.
     pub solver_profile: bool,
     /// Joint-range rows in every level (`control/joint_limits.rs`): per limited
-    /// hinge, s·q̈ ≤ the braking bound of its nearer limit. Default [`JointLimitRows::On`].
+    /// hinge, s·q̈ ≤ the braking bound of its nearer limit. Default [`JointLimitRows::Off`]:
+    /// humanoid26's squat rests its ankles on their stops, and with the rows its
+    /// jump sweeps fail far more often (docs/robots.md, "Joint ranges in the controller").
     pub joint_limits: JointLimitRows,
     /// How far inside each end of a joint's range the rows stop it, m (rad;
-    /// at most a quarter of the range is used). Default 0.05.
+    /// at most a quarter of the range is used). Default 0: at the stop itself
+    /// (a margin holds humanoid26's squatting ankles off the stops it leans on).
     pub joint_limit_margin: f64,
     /// The deceleration a the braking curve assumes, rad/s²: a joint moving at
     /// q̇ toward its limit is slowed to √(2 a d) at distance d, and no row asks
     /// for more than 2a back from a limit (so a state past one stays feasible).
-    /// Default 20.
+    /// Of the order of what the joints do in a jump (a knee extends at up to
+    /// ~10 rad/s): a small a brakes them long before their stops. Default 400.
     pub joint_limit_deceleration: f64,
     /// The horizon h over which a row asks for the velocity of the braking
     /// curve, s (the rows act as a critically damped spring of time constant h
-    /// at the limit). Default 0.02.
+    /// at the limit). Default 0.01.
     pub joint_limit_horizon: f64,
     /// The conic formulation's joint-range rows (eliminated or explicit errors): at
     /// most this many, given each step to the limited hinges whose bounds are the
@@ -312,10 +316,10 @@ impl Default for ControllerSettings {
             dense_warm_start: 0.3,
             dense_equality_rows: false,
             solver_profile: false,
-            joint_limits: JointLimitRows::On,
-            joint_limit_margin: 0.05,
-            joint_limit_deceleration: 20.0,
-            joint_limit_horizon: 0.02,
+            joint_limits: JointLimitRows::Off,
+            joint_limit_margin: 0.0,
+            joint_limit_deceleration: 400.0,
+            joint_limit_horizon: 0.01,
             joint_limit_slots: 6,
         }
     }

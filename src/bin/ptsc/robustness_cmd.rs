@@ -44,7 +44,7 @@ pub struct RobustnessArgs {
     #[arg(long, default_value_t = 200.0)]
     pub control_hz: f64,
     /// The controller's joint-range rows (on, off; `ControllerSettings::joint_limits`).
-    #[arg(long, value_parser = crate::args::named::<ptsc::control::JointLimitRows>(), default_value = "on")]
+    #[arg(long, value_parser = crate::args::named::<ptsc::control::JointLimitRows>(), default_value = "off")]
     pub joint_limits: ptsc::control::JointLimitRows,
     /// Terrain: uneven (a random course seed per run, as the issue asks) or flat / slippery.
     #[arg(long, value_parser = crate::args::named::<ptsc::sim::TerrainKind>(), default_value = "uneven")]

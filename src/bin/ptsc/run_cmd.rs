@@ -49,7 +49,7 @@ pub struct RunArgs {
     #[arg(long, value_parser = named::<SolverBackend>(), default_value = "dense")]
     pub solver: SolverBackend,
     /// The controller's joint-range rows (on, off; `ControllerSettings::joint_limits`).
-    #[arg(long, value_parser = named::<JointLimitRows>(), default_value = "on")]
+    #[arg(long, value_parser = named::<JointLimitRows>(), default_value = "off")]
     pub joint_limits: JointLimitRows,
     /// Control rate (Hz); must divide the simulation rate (2 kHz).
     #[arg(long, default_value_t = 1000.0)]
