@@ -138,3 +138,40 @@ pub(crate) fn rows_on_forces<S: Sink>(rows: &[JointRow], x: &DMatrix<f64>, nx: u
         *row += 1;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const B: Braking = Braking { margin: 0.02, deceleration: 400.0, horizon: 0.01 };
+
+    /// Past a limit, or rushing at it, the row asks for a return at most 2a hard;
+    /// at rest inside the range it allows acceleration toward the limit; at rest
+    /// past it, it asks for a return.
+    #[test]
+    fn the_bound_is_bounded_below_and_returns_from_past_the_limit() {
+        for d in [-0.5, -0.05, -0.001, 0.0, 0.001, 0.1, 1.0] {
+            for v in [-20.0, -1.0, 0.0, 1.0, 20.0] {
+                let u = B.bound(d, v);
+                assert!(u.is_finite() && u >= -2.0 * B.deceleration, "d {d} v {v}: u {u}");
+            }
+        }
+        assert!(B.bound(0.1, 0.0) > 100.0);
+        assert!(B.bound(-0.01, 0.0) < 0.0);
+        assert_eq!(B.bound(0.0, 0.0), 0.0);
+        // The joint's nearer side: a joint near its lower end gets s = −1.
+        let j = LimitedJoint { coord: 0, dof: 0, lower: -1.0, upper: 1.0 };
+        assert_eq!(B.row(&j, &[-0.97], &[0.0]).sign, -1.0);
+        assert_eq!(B.row(&j, &[0.97], &[0.0]).sign, 1.0);
+    }
+
+    #[test]
+    fn the_tightest_rows_fill_the_slots() {
+        let rows: Vec<JointRow> = [5.0, 1.0, 7.0, -3.0, 2.0].iter().enumerate().map(|(dof, &bound)| JointRow { dof, sign: 1.0, bound }).collect();
+        let mut slots = [JointRow::default(); 2];
+        tightest(&rows, &mut slots);
+        let mut dofs: Vec<usize> = slots.iter().map(|r| r.dof).collect();
+        dofs.sort_unstable();
+        assert_eq!(dofs, [1, 3]);
+    }
+}

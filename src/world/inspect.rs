@@ -390,7 +390,7 @@ fn row_blocks(form: &StandardForm, c: &Controller, k: usize, nc: usize, nv: usiz
 #[cfg(test)]
 mod tests {
     use super::super::{World, WorldSettings};
-    use crate::control::{ConicObjective, ControllerSettings, ErrorVariables, Formulation, PriorityHold};
+    use crate::control::{ConicObjective, ControllerSettings, ErrorVariables, Formulation, JointLimitRows, PriorityHold};
     use crate::control::dump::ConeJson;
 
     /// Every layout conic.rs and qp.rs write: the row blocks cover the rows of
@@ -407,6 +407,9 @@ mod tests {
             ("conic exact", ControllerSettings { priority_hold: PriorityHold::Exact, ..base.clone() }),
             ("qp", ControllerSettings { formulation: Formulation::Qp, ..base.clone() }),
             ("qp exact", ControllerSettings { formulation: Formulation::Qp, priority_hold: PriorityHold::Exact, ..base.clone() }),
+            ("conic joint rows", ControllerSettings { joint_limits: JointLimitRows::On, ..base.clone() }),
+            ("conic accelerations joint rows", ControllerSettings { error_variables: ErrorVariables::Accelerations, joint_limits: JointLimitRows::On, ..base.clone() }),
+            ("qp joint rows", ControllerSettings { formulation: Formulation::Qp, joint_limits: JointLimitRows::On, ..base.clone() }),
         ];
         for (name, controller) in variants {
             let mut w = World::humanoid(WorldSettings { controller, control_hz: 200.0, ..WorldSettings::default() }).unwrap();

@@ -2,7 +2,7 @@
 //! the controller balancing and without it, in both formulations and in compare
 //! mode: the loop the page runs every frame.
 
-use ptsc::control::{ControllerSettings, Formulation, SolverBackend};
+use ptsc::control::{ControllerSettings, Formulation, JointLimitRows, SolverBackend};
 use ptsc::world::{World, WorldSettings};
 
 fn allocations_in(world: &mut World, steps: usize) -> usize {
@@ -69,6 +69,8 @@ fn world_step_does_not_allocate() {
     check("passive", WorldSettings { run_controller: false, ..WorldSettings::default() });
     check("conic, dense", WorldSettings { controller: dense.clone(), control_hz: 200.0, ..WorldSettings::default() });
     check_live_edits(WorldSettings { controller: dense.clone(), control_hz: 200.0, ..WorldSettings::default() });
+    let rows = ControllerSettings { joint_limits: JointLimitRows::On, ..dense.clone() };
+    check("conic, dense, joint-range rows", WorldSettings { controller: rows, control_hz: 200.0, ..WorldSettings::default() });
     // Compare mode on one dense solver: the QP in the shadow, its equality rows by the null-space reduction.
     let one_solver = ControllerSettings { dense_equality_rows: true, ..dense };
     let both = WorldSettings { controller: one_solver.clone(), compare: true, control_hz: 200.0, ..WorldSettings::default() };

@@ -56,15 +56,18 @@ fn rollout(model: &Model, settings: ControllerSettings, target: f64, steps: usiz
     (lowest, first)
 }
 
+/// The rows stop the joint `MARGIN` inside its range (the default margin is 0).
+const MARGIN: f64 = 0.05;
+
 fn settings(form: Formulation, solver: SolverBackend, rows: JointLimitRows) -> ControllerSettings {
-    ControllerSettings { formulation: form, solver, joint_limits: rows, ..ControllerSettings::default() }
+    ControllerSettings { formulation: form, solver, joint_limits: rows, joint_limit_margin: MARGIN, ..ControllerSettings::default() }
 }
 
 #[test]
 fn a_target_beyond_the_stop_is_followed_to_the_margin_only() {
     let model = humanoid();
     let (_, lo, _) = elbow(&model);
-    let margin = ControllerSettings::default().joint_limit_margin;
+    let margin = MARGIN;
     for (form, solver) in CONFIGS {
         let (off, _) = rollout(&model, settings(form, solver, JointLimitRows::Off), -0.8, 120, 0.005);
         let (on, _) = rollout(&model, settings(form, solver, JointLimitRows::On), -0.8, 120, 0.005);

@@ -6,7 +6,7 @@
 //! that per level solved and nothing else. One test in this file: the counter is global.
 
 use ptsc::control::presets::{apply_sequence_targets, humanoid_controller, reference_sequence, HumanoidGains, HumanoidStack, SequenceKind};
-use ptsc::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, SkippedHold, SolverBackend};
+use ptsc::control::{ConicObjective, ControlStatus, ControllerSettings, Formulation, JointLimitRows, SkippedHold, SolverBackend};
 use ptsc::model::Data;
 
 /// Allocations of one Clarabel `solve()` on a persistent solver after an in-place update.
@@ -49,12 +49,14 @@ fn control_steps_do_not_allocate() {
     // And the conic on the dense solver with the skipped levels' holds as equality
     // rows (SkippedHold::Equality: its second form of each level, null-space reduced).
     let holds = configs.iter().map(|&(f, s, x)| (f, s, x, SkippedHold::Cone)).chain([(Formulation::Conic, SolverBackend::Dense, false, SkippedHold::Equality)]);
-    for (form, solver, flag, skipped_holds) in holds {
+    // Each with the joint-range rows off and on (their sides and slots change from step to step).
+    let holds: Vec<_> = holds.flat_map(|h| [(h, JointLimitRows::Off), (h, JointLimitRows::On)]).collect();
+    for ((form, solver, flag, skipped_holds), joint_limits) in holds {
         // The flag: QP, dense_equality_rows; conic, the squared objective.
         let dense_equality_rows = flag && form == Formulation::Qp;
         let conic_objective = if flag && form == Formulation::Conic { ConicObjective::Squared } else { ConicObjective::Epigraph };
         let gains = HumanoidGains::default();
-        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, conic_objective, skipped_holds, ..ControllerSettings::default() };
+        let settings = ControllerSettings { formulation: form, solver, dense_equality_rows, conic_objective, skipped_holds, joint_limits, ..ControllerSettings::default() };
         let (mut ctrl, ids) = humanoid_controller(&model, settings, &seq[0].q, &gains, HumanoidStack::Kick).unwrap();
         let mut data = Data::new(&model);
         // Warm-up: builds the solvers of every support set in the sequence.

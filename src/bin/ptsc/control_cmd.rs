@@ -254,7 +254,7 @@ pub fn median_p95(samples: &mut [f64]) -> (f64, f64) {
 /// (`ConicObjective::Squared`, and its ratio to the QP), then conic and QP with the
 /// dense interior-point solver (the QP's equality rows removed by its null-space
 /// reduction) and their ratio. Same settings otherwise. The configurations' timed passes take turns
-/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense, and conic_dense_cone / conic_dense_equality: conic_dense with each `SkippedHold`, run only when named) runs only those.
+/// (see [`SequenceTimer`]). `PTSC_BENCH_ONLY=conic,qp` (any of conic, qp, conic_squared, conic_dense, qp_dense, conic_dense_cone / conic_dense_equality: conic_dense with each `SkippedHold`, and conic_dense_joint_rows / qp_joint_rows: with `JointLimitRows::On`, run only when named) runs only those.
 /// Returns each configuration's median per sequence: ("control_CONFIG_SEQUENCE", µs).
 pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSettings) -> Result<Vec<(String, f64)>, Box<dyn std::error::Error>> {
     use ptsc::control::presets::{reference_sequence_for, SequenceKind};
@@ -273,11 +273,14 @@ pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSet
             // conic_dense with each SkippedHold, whatever the default (not run unless named).
             ("conic_dense_cone", Formulation::Conic, SolverBackend::Dense),
             ("conic_dense_equality", Formulation::Conic, SolverBackend::Dense),
+            // conic_dense and qp (Clarabel) with the joint-range rows on (not run unless named).
+            ("conic_dense_joint_rows", Formulation::Conic, SolverBackend::Dense),
+            ("qp_joint_rows", Formulation::Qp, SolverBackend::Clarabel),
         ];
         let mut runs = Vec::new();
         for (fname, form, backend) in configs {
             let only = std::env::var("PTSC_BENCH_ONLY");
-            if only.as_ref().map_or(fname.starts_with("conic_dense_"), |o| !o.split(',').any(|x| x == fname)) {
+            if only.as_ref().map_or(fname.starts_with("conic_dense_") || fname.ends_with("_joint_rows"), |o| !o.split(',').any(|x| x == fname)) {
                 continue;
             }
             let mut base = ControllerSettings { solver: backend, dense_equality_rows: fname == "qp_dense", ..settings.clone() };
@@ -287,6 +290,7 @@ pub fn bench(robot: &ptsc::robot::Robot, passes: usize, settings: &ControllerSet
             match fname {
                 "conic_dense_cone" => base.skipped_holds = ptsc::control::SkippedHold::Cone,
                 "conic_dense_equality" => base.skipped_holds = ptsc::control::SkippedHold::Equality,
+                "conic_dense_joint_rows" | "qp_joint_rows" => base.joint_limits = ptsc::control::JointLimitRows::On,
                 _ => {}
             }
             // Experiments: PTSC_FORCE_REG=ρ overrides ControllerSettings::force_regularization.
