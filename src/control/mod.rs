@@ -54,6 +54,13 @@
 //!   [`ErrorVariables::Accelerations`] (not in the paper) keeps q̈ instead.
 //!   [`ConicObjective::Squared`] (not the paper's literal form) minimizes
 //!   ½‖W_k e_k‖² instead of z, without the level's own cone.
+//! * **Joint ranges** (not in the paper; [`ControllerSettings::joint_limits`], off by
+//!   default): in every level of both formulations, per limited hinge d one row
+//!   s·q̈_d ≤ u on the nearer end of its range, u = max((v̄(d_q − h q̇) − q̇)/h, −2a)
+//!   with d_q the distance left to the end less a margin and v̄(x) =
+//!   sign(x)(√(2a|x| + (ah)²) − ah) a braking curve (`joint_limits.rs`). The QP's
+//!   row is one entry on q̈; the conic's is row d of X (q̈ = X(τ, F) − X_h, eq. 2
+//!   eliminated), dense, so it carries only the `joint_limit_slots` tightest.
 //! * **QP** (the baseline, eqs. 10-12): per level, min ½‖W(A q̈ + Ȧq̇ − ṙ_c)‖²
 //!   over (q̈, τ, f) with eq. (2) and the support constraint as equality rows,
 //!   N-sided pyramids inscribed in the cones and the same torque limits; see

@@ -99,10 +99,11 @@ pub struct RunArgs {
 
 /// Options that only the passive drop test takes, and options only the behaviors take.
 const PASSIVE_ONLY: [&str; 2] = ["x", "drop_height"];
-const BEHAVIORS_ONLY: [&str; 12] = [
+const BEHAVIORS_ONLY: [&str; 13] = [
     "arms_locked",
     "formulation",
     "solver",
+    "joint_limits",
     "control_hz",
     "warmup",
     "ground_friction",
