@@ -19,14 +19,15 @@
 //!   a critically damped spring of time constant h; far from the limit it is
 //!   loose (u ≈ √(2ad)/h).
 //!
-//! The floor −2a keeps every level feasible: a row never asks for more than a
-//! bounded deceleration, whatever the state (past the limit, moving fast toward
-//! it), and the rows are the same in every level, so that each level's earlier
-//! optimum satisfies them (only the first level's feasibility is at stake, and
-//! the free-floating dynamics reach a bounded q̈ of one joint with small torques).
-//! Hard rows rather than soft ones because of that: no slack variables, no
-//! change of the objective, and a row far from its limit costs only its
-//! (inactive) inequality.
+//! The floor −2a bounds what a row can ask: whatever the state (past the
+//! limit, moving fast toward it) a row never demands more than 2a back from a
+//! stop, which the free-floating dynamics reach with small torques for one
+//! joint, so a state past a stop does not make the first level infeasible. The
+//! rows are the same in every level, so each level's earlier optimum satisfies
+//! them and only the first level's feasibility is at stake; if it fails the
+//! controller's fallback applies as for any failed first level. Hard rows rather
+//! than soft ones because of that: no slack variables and no change to the
+//! objective of Table I.
 //!
 //! One row per joint, on the side whose bound is the tighter (s = +1: q̈ ≤ u_up;
 //! s = −1: −q̈ ≤ u_lo): the pattern is the same for either side (only the values'
