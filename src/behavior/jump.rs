@@ -143,8 +143,7 @@ impl JumpMemory {
                     let o0 = core.foot_pos(k) - c0;
                     let od0 = point_velocity(&core.data, core.body.feet[k], &Transform::IDENTITY).linear - v0;
                     let forward = js.land_forward + js.land_velocity_gain * v0.x;
-                    let o1 = core.nominal_foot_offset[k] + Vector3::new(forward, 0.0, js.land_lift);
-                    let mut o1 = o1;
+                    let mut o1 = core.nominal_foot_offset[k] + Vector3::new(forward, 0.0, js.land_lift);
                     if weak {
                         // Too slow to fly: the CoM will not come back down to
                         // the landing height, so the nominal offset would

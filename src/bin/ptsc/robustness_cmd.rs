@@ -398,10 +398,9 @@ fn run_one(
         terrain_seed: course,
         ground_friction: mu,
         behavior: settings,
+        controller: ptsc::control::ControllerSettings { joint_limits: args.joint_limits, ..Default::default() },
         ..WorldSettings::default()
     };
-    let mut world = world;
-    world.controller.joint_limits = args.joint_limits;
     let record = (args.only.is_some() && args.out.is_some()) || args.csv_dir.is_some();
     let mut s =
         ScenarioSettings { world, behavior, initial_q: Some(q), record, robot: Some(robot.clone()), ..ScenarioSettings::default() };
